@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(gics VERSION 0.1.0 DESCRIPTION "Geodesic Iso-Curve Signature studio" LANGUAGES CXX)
+
+option(GICS_BUILD_VIEWER "Build gics-viewer (Qt6)" OFF)
+option(GICS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GICS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(GICS_WERROR "Treat compiler warnings as errors" OFF)
+option(GICS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GicsCompilerOptions)
+include(GicsDependencies)
+
+# Where tests and benchmarks find meshes: shipped resources, and the shared research corpus
+# (absent in a user's fresh clone; tests needing it skip).
+set(GICS_RESOURCES "${CMAKE_CURRENT_SOURCE_DIR}/resources" CACHE PATH "Bundled resources")
+get_filename_component(_gics_default_data "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(GICS_DATA "${_gics_default_data}" CACHE PATH "Shared mesh corpus (optional)")
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(GICS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GICS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

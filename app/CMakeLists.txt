@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: MIT
+add_executable(gics
+  cli/main.cpp
+  cli/info_command.cpp
+)
+target_link_libraries(gics PRIVATE gics::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+gics_target_options(gics)
+
+if(GICS_BUILD_VIEWER)
+  message(FATAL_ERROR "GICS_BUILD_VIEWER: gics-viewer is not part of this version yet")
+endif()

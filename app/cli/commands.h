@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: MIT
+// Subcommands of `gics`; each registers itself on the top-level CLI11 app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace gics::cli {
+
+/// `gics info MESH [--json] [--repair]`: counts, topology, geometry and problems of a mesh.
+void add_info_command(CLI::App& app);
+
+}  // namespace gics::cli

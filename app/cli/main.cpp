@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// `gics`: the command-line tool. Exit codes: 0 success, 1 bad input (one line on stderr),
+// 2 bad usage (CLI11's message), 3 internal error.
+#include "commands.h"
+
+#include "gics/core/error.h"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gics: Geodesic Iso-Curve Signatures (Gehre, Bommes, Kobbelt, VMV 2016) on triangle meshes.\n"
+      "Meshes are read from OFF, OBJ, PLY or STL. Run 'gics COMMAND --help' for one command."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "gics 0.1.0");
+  gics::cli::add_info_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const gics::InternalError& e) {
+    std::cerr << "gics: " << e.what() << '\n';
+    return 3;
+  } catch (const gics::Error& e) {
+    std::cerr << "gics: error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "gics: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return 0;
+}

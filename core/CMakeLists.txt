@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: MIT
+add_library(gics_core STATIC
+  src/error.cpp
+  src/mesh.cpp
+  src/mesh_build.cpp
+  src/mesh_io.cpp
+  src/obj_reader.cpp
+  src/off_reader.cpp
+  src/openmesh_readers.cpp
+  src/procedural.cpp
+  src/soup_checks.cpp
+  src/soup_importer.cpp
+  src/text_lines.cpp
+  src/topology.cpp
+)
+add_library(gics::core ALIAS gics_core)
+target_include_directories(gics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore)
+# OpenMesh's headers need _USE_MATH_DEFINES on some platforms; harmless elsewhere.
+target_compile_definitions(gics_core PUBLIC _USE_MATH_DEFINES)
+gics_target_options(gics_core)

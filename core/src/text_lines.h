@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// Line-by-line tokenizing of text mesh formats, with the line number kept for messages.
+#pragma once
+
+#include <charconv>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gics::detail {
+
+/// Iterates the lines of a text held in memory, splitting each into whitespace tokens and
+/// dropping '#' comments.
+class TextLines {
+ public:
+  explicit TextLines(std::string_view text) : text_(text) {}
+
+  /// Advances to the next line that has tokens; false at the end of the text.
+  bool next();
+  /// 1-based number of the current line.
+  long long line() const { return line_; }
+  const std::vector<std::string_view>& tokens() const { return tokens_; }
+
+ private:
+  std::string_view text_;
+  size_t pos_ = 0;
+  long long line_ = 0;
+  std::vector<std::string_view> tokens_;
+};
+
+/// Parses the whole token as a number; false if it is not one.
+bool parse_double(std::string_view token, double& value);
+bool parse_integer(std::string_view token, long long& value);
+
+/// Reads a whole file; throws IoError naming the path when it cannot.
+std::string read_file(const std::string& path);
+
+}  // namespace gics::detail
