@@ -55,8 +55,9 @@ PolygonSoup read_obj(const std::string& path, const std::string& text) {
   for (size_t f = 0; f < soup.polygons.size(); ++f)
     for (const long long v : soup.polygons[f])
       if (v >= n)
-        throw FormatError(at(path, face_lines[f]) + "face refers to vertex " + std::to_string(v + 1) +
-                          " (1-based), but the file has " + std::to_string(n) + " vertices");
+        throw FormatError(at(path, face_lines[f]) + "face refers to vertex " +
+                          std::to_string(v + 1) + " (1-based), but the file has " +
+                          std::to_string(n) + " vertices");
   return soup;
 }
 

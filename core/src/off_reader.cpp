@@ -25,7 +25,8 @@ PolygonSoup read_off(const std::string& path, const std::string& text) {
   std::vector<std::string_view> counts(lines.tokens().begin() + 1, lines.tokens().end());
   if (!counts.empty() && counts[0] == "BINARY") return read_with_openmesh(path);
   if (counts.empty()) {
-    if (!lines.next()) throw FormatError(at(path, lines.line()) + "truncated: no vertex and face counts");
+    if (!lines.next())
+      throw FormatError(at(path, lines.line()) + "truncated: no vertex and face counts");
     counts = lines.tokens();
   }
   long long nv = 0;
@@ -51,11 +52,11 @@ PolygonSoup read_off(const std::string& path, const std::string& text) {
     std::array<double, 3> p{};
     for (int k = 0; k < 3; ++k) {
       if (k >= static_cast<int>(t.size()))
-        throw FormatError(at(path, lines.line()) + "vertex " + std::to_string(i) +
-                          " has " + std::to_string(t.size()) + " coordinates, expected 3");
+        throw FormatError(at(path, lines.line()) + "vertex " + std::to_string(i) + " has " +
+                          std::to_string(t.size()) + " coordinates, expected 3");
       if (!parse_double(t[k], p[k]))
-        throw FormatError(at(path, lines.line()) + "vertex " + std::to_string(i) +
-                          ": '" + std::string(t[k].substr(0, 40)) + "' is not a number");
+        throw FormatError(at(path, lines.line()) + "vertex " + std::to_string(i) + ": '" +
+                          std::string(t[k].substr(0, 40)) + "' is not a number");
     }
     soup.points.push_back(p);
   }
@@ -65,7 +66,8 @@ PolygonSoup read_off(const std::string& path, const std::string& text) {
     long long n = 0;
     if (!parse_integer(t[0], n) || n < 1)
       throw FormatError(at(path, lines.line()) + "face " + std::to_string(f) +
-                        ": expected the number of corners, found '" + std::string(t[0].substr(0, 40)) + "'");
+                        ": expected the number of corners, found '" +
+                        std::string(t[0].substr(0, 40)) + "'");
     if (static_cast<long long>(t.size()) < n + 1)
       throw FormatError(at(path, lines.line()) + "face " + std::to_string(f) + " declares " +
                         std::to_string(n) + " corners but lists " + std::to_string(t.size() - 1));
@@ -76,8 +78,9 @@ PolygonSoup read_off(const std::string& path, const std::string& text) {
                           std::string(t[k + 1].substr(0, 40)) + "' is not a vertex index");
       if (polygon[k] < 0 || polygon[k] >= nv)
         throw FormatError(at(path, lines.line()) + "face " + std::to_string(f) +
-                          " refers to vertex " + std::to_string(polygon[k]) + ", but the file has " +
-                          std::to_string(nv) + " vertices (valid ids 0.." + std::to_string(nv - 1) + ")");
+                          " refers to vertex " + std::to_string(polygon[k]) +
+                          ", but the file has " + std::to_string(nv) + " vertices (valid ids 0.." +
+                          std::to_string(nv - 1) + ")");
     }
     soup.polygons.push_back(std::move(polygon));
   }

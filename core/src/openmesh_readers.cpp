@@ -18,20 +18,19 @@ namespace {
 
 /// What a PLY header declares.
 struct PlyHeader {
-  std::string format;                 // ascii, binary_little_endian, binary_big_endian
+  std::string format;  // ascii, binary_little_endian, binary_big_endian
   long long vertices = -1;
   long long faces = -1;
-  long long vertex_bytes = 0;         // bytes of one binary vertex record, -1 if variable
-  long long face_min_bytes = 0;       // smallest binary face record (a triangle)
-  size_t data_offset = 0;             // first byte after end_header
+  long long vertex_bytes = 0;    // bytes of one binary vertex record, -1 if variable
+  long long face_min_bytes = 0;  // smallest binary face record (a triangle)
+  size_t data_offset = 0;        // first byte after end_header
 };
 
 int ply_type_size(std::string_view type) {
   static const std::map<std::string_view, int> sizes = {
-      {"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},   {"short", 2},
-      {"ushort", 2}, {"int16", 2},  {"uint16", 2}, {"int", 4},     {"uint", 4},
-      {"int32", 4},  {"uint32", 4}, {"float", 4},  {"float32", 4}, {"double", 8},
-      {"float64", 8}};
+      {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+      {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   const auto it = sizes.find(type);
   return it == sizes.end() ? -1 : it->second;
 }
@@ -42,7 +41,8 @@ PlyHeader parse_ply_header(const std::string& path, const std::string& text) {
   if (end == std::string::npos) throw FormatError(path + ": truncated PLY header (no end_header)");
   PlyHeader header;
   header.data_offset = text.find('\n', end);
-  header.data_offset = header.data_offset == std::string::npos ? text.size() : header.data_offset + 1;
+  header.data_offset =
+      header.data_offset == std::string::npos ? text.size() : header.data_offset + 1;
   TextLines lines(std::string_view(text).substr(0, end));
   std::string element;
   while (lines.next()) {
@@ -124,24 +124,24 @@ PolygonSoup read_ply(const std::string& path, const std::string& text) {
 }
 
 PolygonSoup read_stl(const std::string& path, const std::string& text) {
+  // Binary STL: 80-byte header, uint32 triangle count, 50 bytes per triangle.
+  std::uint32_t count = 0;
+  if (text.size() >= 84) std::memcpy(&count, text.data() + 80, sizeof(count));
+  const unsigned long long binary_size = 84ULL + 50ULL * count;
   const bool looks_ascii = text.rfind("solid", 0) == 0;
-  const bool has_endsolid = text.find("endsolid", text.size() > 512 ? text.size() - 512 : 0) !=
-                            std::string::npos;
-  if (!looks_ascii || !has_endsolid) {
-    // Binary: 80-byte header, uint32 triangle count, 50 bytes per triangle.
-    if (text.size() < 84)
-      throw FormatError(path + ": truncated: " + std::to_string(text.size()) +
-                        " bytes is shorter than a binary STL header (84 bytes)");
-    std::uint32_t count = 0;
-    std::memcpy(&count, text.data() + 80, sizeof(count));
-    const unsigned long long needed = 84ULL + 50ULL * count;
-    if (looks_ascii && text.size() != needed)
+  if (looks_ascii && !(text.size() >= 84 && text.size() == binary_size)) {
+    const size_t tail = text.size() > 512 ? text.size() - 512 : 0;
+    if (text.find("endsolid", tail) == std::string::npos)
       throw FormatError(path + ": truncated: ASCII STL without a closing 'endsolid'");
-    if (text.size() < needed)
-      throw FormatError(path + ": truncated: the binary STL header declares " + std::to_string(count) +
-                        " triangles (" + std::to_string(needed) + " bytes), but the file has " +
-                        std::to_string(text.size()) + " bytes");
+    return read_with_openmesh(path);
   }
+  if (text.size() < 84)
+    throw FormatError(path + ": truncated: " + std::to_string(text.size()) +
+                      " bytes is shorter than a binary STL header (84 bytes)");
+  if (text.size() < binary_size)
+    throw FormatError(path + ": truncated: the binary STL header declares " +
+                      std::to_string(count) + " triangles (" + std::to_string(binary_size) +
+                      " bytes), but the file has " + std::to_string(text.size()) + " bytes");
   return read_with_openmesh(path);
 }
 

@@ -48,7 +48,8 @@ Faces grid_faces(int nu, int nv, bool wrap_u, bool wrap_v) {
 }  // namespace
 
 Mesh plane_patch(double width, double height, int nx, int ny, double jitter, unsigned seed) {
-  require(width > 0 && height > 0 && nx >= 1 && ny >= 1, "plane_patch: sizes and counts must be positive");
+  require(width > 0 && height > 0 && nx >= 1 && ny >= 1,
+          "plane_patch: sizes and counts must be positive");
   require(jitter >= 0 && jitter < 0.5, "plane_patch: jitter must be in [0, 0.5)");
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> offset(-jitter, jitter);
@@ -67,13 +68,15 @@ Mesh plane_patch(double width, double height, int nx, int ny, double jitter, uns
 }
 
 Mesh icosphere(double radius, int subdivisions) {
-  require(radius > 0 && subdivisions >= 0 && subdivisions <= 9, "icosphere: radius > 0, 0 <= subdivisions <= 9");
+  require(radius > 0 && subdivisions >= 0 && subdivisions <= 9,
+          "icosphere: radius > 0, 0 <= subdivisions <= 9");
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  Points points = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  Faces faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                 {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  Points points = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  Faces faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   for (auto& p : points) p.normalize();
   for (int s = 0; s < subdivisions; ++s) {
     std::map<std::pair<int, int>, int> midpoint;
@@ -99,7 +102,8 @@ Mesh icosphere(double radius, int subdivisions) {
 }
 
 Mesh uv_sphere(double radius, int rings, int segments) {
-  require(radius > 0 && rings >= 2 && segments >= 3, "uv_sphere: radius > 0, rings >= 2, segments >= 3");
+  require(radius > 0 && rings >= 2 && segments >= 3,
+          "uv_sphere: radius > 0, rings >= 2, segments >= 3");
   const double pi = std::numbers::pi;
   Points points = {{0, 0, radius}};
   for (int r = 1; r < rings; ++r) {
@@ -154,7 +158,8 @@ Mesh cylinder(double radius, double height, int n_around, int n_along) {
 }
 
 Mesh bent_strip(double length, double width, int nx, int ny, double angle) {
-  require(length > 0 && width > 0 && nx >= 1 && ny >= 1, "bent_strip: sizes and counts must be positive");
+  require(length > 0 && width > 0 && nx >= 1 && ny >= 1,
+          "bent_strip: sizes and counts must be positive");
   require(std::abs(angle) < 2 * std::numbers::pi, "bent_strip: |angle| must be below 2 pi");
   // Column i sits at the i-th corner of a polygon whose edges have the flat column width and
   // turn by angle/nx at each corner.

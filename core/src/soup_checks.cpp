@@ -113,11 +113,10 @@ void check_duplicate_faces(const TriangleSoup& soup, const std::string& prefix) 
   for (size_t i = 1; i < keys.size(); ++i) {
     if (keys[i].first == keys[i - 1].first) {
       const auto& k = keys[i].first;
-      throw MeshError(prefix + "duplicate face: faces " +
-                      std::to_string(soup.polygon_of[keys[i - 1].second]) + " and " +
-                      std::to_string(soup.polygon_of[keys[i].second]) + " both join vertices " +
-                      std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " +
-                      std::to_string(k[2]));
+      throw MeshError(
+          prefix + "duplicate face: faces " + std::to_string(soup.polygon_of[keys[i - 1].second]) +
+          " and " + std::to_string(soup.polygon_of[keys[i].second]) + " both join vertices " +
+          std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]));
     }
   }
 }
@@ -149,9 +148,8 @@ long long find_duplicate_vertices(const std::vector<std::array<double, 3>>& poin
                                   std::vector<int>& representative) {
   std::vector<int> order(points.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int x, int y) {
-    return std::tie(points[x], x) < std::tie(points[y], y);
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int x, int y) { return std::tie(points[x], x) < std::tie(points[y], y); });
   representative.resize(points.size());
   long long duplicates = 0;
   for (size_t i = 0; i < order.size(); ++i) {

@@ -19,7 +19,8 @@ bool TextLines::next() {
     std::string_view line = text_.substr(pos_, end - pos_);
     pos_ = end + 1;
     ++line_;
-    if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    if (const size_t hash = line.find('#'); hash != std::string_view::npos)
+      line = line.substr(0, hash);
     tokens_.clear();
     size_t i = 0;
     while (i < line.size()) {
@@ -47,7 +48,8 @@ bool parse_integer(std::string_view token, long long& value) {
 
 std::string read_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, not a mesh file");
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError(path + ": is a directory, not a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open: " + std::strerror(errno));
   std::ostringstream buffer;

@@ -52,8 +52,7 @@ namespace detail {
 }  // namespace gics
 
 /// An invariant check that stays on in release builds; throws gics::InternalError.
-#define GICS_CHECK(condition, message)                                            \
-  do {                                                                            \
-    if (!(condition)) ::gics::detail::throw_internal(#condition, __FILE__, __LINE__, \
-                                                     (message));                 \
+#define GICS_CHECK(condition, message)                                                           \
+  do {                                                                                           \
+    if (!(condition)) ::gics::detail::throw_internal(#condition, __FILE__, __LINE__, (message)); \
   } while (false)

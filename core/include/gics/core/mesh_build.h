@@ -71,7 +71,8 @@ BuiltMesh build_mesh(PolygonSoup soup, const BuildOptions& options = {},
                      std::string_view name = "mesh");
 
 /// build_mesh() on Eigen arrays (V #V×3, F #F×3); the report is dropped.
-Mesh make_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, std::string_view name = "mesh");
+Mesh make_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+               std::string_view name = "mesh");
 
 /// One-line text for a ProblemKind ("unreferenced vertices", …).
 std::string_view to_string(ProblemKind kind);

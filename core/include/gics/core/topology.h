@@ -7,11 +7,11 @@
 namespace gics {
 
 struct Topology {
-  int vertices = 0;              ///< all vertices, including unreferenced ones
-  int unreferenced_vertices = 0; ///< vertices no face uses (not counted in chi)
+  int vertices = 0;               ///< all vertices, including unreferenced ones
+  int unreferenced_vertices = 0;  ///< vertices no face uses (not counted in chi)
   int faces = 0;
   int edges = 0;
-  int components = 0;            ///< connected components of faces
+  int components = 0;  ///< connected components of faces
   int boundary_loops = 0;
   int boundary_edges = 0;
   int euler_characteristic = 0;  ///< chi = V - E + F over referenced vertices
