@@ -1,23 +1,36 @@
 # SPDX-License-Identifier: MIT
 # Every third-party dependency is found here, from Debian packages (installed by scripts/setup).
-#   libeigen3-dev      Eigen 3.4       numerics: dense and sparse matrices
-#   libopenmesh-dev    OpenMesh 9      halfedge meshes, PLY/STL readers
-#   libcli11-dev       CLI11 2         command-line parsing of `gics`
-#   nlohmann-json3-dev nlohmann_json 3 JSON output (`gics info --json`)
-#   libgtest-dev       GoogleTest      tests (GICS_BUILD_TESTS)
+#   libeigen3-dev      Eigen 3.4         numerics: dense and sparse matrices
+#   libopenmesh-dev    OpenMesh 9        halfedge meshes, PLY/STL readers
+#   libsuitesparse-dev CHOLMOD           supernodal sparse Cholesky (heat method)
+#   libtbb-dev         oneTBB            parallel loops over sources
+#   libcli11-dev       CLI11 2           command-line parsing of `gics`
+#   nlohmann-json3-dev nlohmann_json 3   JSON output
+#   libgtest-dev       GoogleTest        tests (GICS_BUILD_TESTS)
 #   libbenchmark-dev   Google Benchmark  benchmarks (GICS_BUILD_BENCH)
+#   libcgal-dev        CGAL 5.5          the peer the benchmarks race (GICS_BUILD_BENCH only)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
 if(NOT TARGET OpenMeshCore)
   message(FATAL_ERROR "OpenMesh found but its OpenMeshCore target is missing; install libopenmesh-dev")
 endif()
+find_package(TBB REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+
+# Debian's SuiteSparse 5 ships no CMake package: find CHOLMOD by hand.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(gics_cholmod INTERFACE)
+target_include_directories(gics_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(gics_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+add_library(SuiteSparse::CHOLMOD ALIAS gics_cholmod)
 
 if(GICS_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 if(GICS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
+  find_package(CGAL REQUIRED)
 endif()

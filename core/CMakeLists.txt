@@ -1,6 +1,10 @@
 # SPDX-License-Identifier: MIT
 add_library(gics_core STATIC
+  src/dijkstra_solver.cpp
   src/error.cpp
+  src/fmm_solver.cpp
+  src/geodesic.cpp
+  src/heat_solver.cpp
   src/mesh.cpp
   src/mesh_build.cpp
   src/mesh_io.cpp
@@ -10,13 +14,15 @@ add_library(gics_core STATIC
   src/procedural.cpp
   src/soup_checks.cpp
   src/soup_importer.cpp
+  src/source.cpp
   src/text_lines.cpp
   src/topology.cpp
 )
 add_library(gics::core ALIAS gics_core)
 target_include_directories(gics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore)
+target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore TBB::tbb
+                                PRIVATE SuiteSparse::CHOLMOD)
 # OpenMesh's headers need _USE_MATH_DEFINES on some platforms; harmless elsewhere.
 target_compile_definitions(gics_core PUBLIC _USE_MATH_DEFINES)
 gics_target_options(gics_core)

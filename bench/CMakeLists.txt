@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: MIT
+# gics_add_bench(NAME SOURCES...): a Google Benchmark program with GICS_DATA/GICS_RESOURCES.
+function(gics_add_bench name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE gics::core benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE
+    GICS_RESOURCES="${GICS_RESOURCES}" GICS_DATA="${GICS_DATA}")
+  gics_target_options(${name})
+endfunction()
+

@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: MIT
+include(GoogleTest)
+
+# Test support: fixture paths baked in by CMake (STYLE.md §8).
+add_library(gics_test_support STATIC support/test_paths.cpp)
+target_include_directories(gics_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(gics_test_support PUBLIC gics::core GTest::gtest)
+target_compile_definitions(gics_test_support PRIVATE
+  GICS_RESOURCES="${GICS_RESOURCES}" GICS_DATA="${GICS_DATA}" GICS_CLI="$<TARGET_FILE:gics>")
+gics_target_options(gics_test_support)
+
+# gics_add_test(NAME SOURCES... [LABELS l...]): one GoogleTest program, its tests discovered
+# into ctest. Label slow tests "slow"; `ctest -LE slow` is the default run.
+function(gics_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE gics_test_support GTest::gtest_main)
+  gics_target_options(${name})
+  set(labels ${ARG_LABELS})
+  if(NOT labels)
+    set(labels fast)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
