@@ -12,6 +12,7 @@ add_library(gics_core STATIC
   src/off_reader.cpp
   src/openmesh_readers.cpp
   src/procedural.cpp
+  src/solver_factory.cpp
   src/soup_checks.cpp
   src/soup_importer.cpp
   src/source.cpp

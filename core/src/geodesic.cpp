@@ -1,10 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "gics/core/geodesic.h"
 
-#include "gics/core/dijkstra_solver.h"
 #include "gics/core/error.h"
-#include "gics/core/fmm_solver.h"
-#include "gics/core/heat_solver.h"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -66,20 +63,6 @@ std::vector<DistanceField> GeodesicSolver::solve_many(std::span<const Source> so
   solve_many(
       sources, [&](std::size_t i, DistanceField&& f) { fields[i] = std::move(f); }, options);
   return fields;
-}
-
-std::unique_ptr<GeodesicSolver> make_solver(const Mesh& mesh, Method method) {
-  switch (method) {
-    case Method::heat: return std::make_unique<HeatSolver>(mesh);
-    case Method::fmm: return std::make_unique<FmmSolver>(mesh);
-    case Method::dijkstra: return std::make_unique<DijkstraSolver>(mesh);
-    case Method::exact: break;
-  }
-  throw InvalidArgument("geodesic method 'exact' is not available in this version; use heat, fmm or dijkstra");
-}
-
-DistanceField geodesic_distance(const Mesh& mesh, const Source& source, Method method) {
-  return make_solver(mesh, method)->solve(source);
 }
 
 }  // namespace gics
