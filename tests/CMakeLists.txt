@@ -23,3 +23,4 @@ function(gics_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+gics_add_test(source_test SOURCES core/source_test.cpp)

@@ -38,10 +38,11 @@ std::vector<int> compact_vertices(PolygonSoup& soup, const std::vector<int>& rep
 }
 
 long long count_unreferenced(const PolygonSoup& soup) {
-  std::vector<char> used(soup.points.size(), 0);
+  // std::vector<bool>: GCC 12 -O2 reports a false -Wfree-nonheap-object on vector<char> here.
+  std::vector<bool> used(soup.points.size(), false);
   for (const auto& poly : soup.polygons)
-    for (const auto v : poly) used[static_cast<size_t>(v)] = 1;
-  return static_cast<long long>(std::count(used.begin(), used.end(), 0));
+    for (const auto v : poly) used[static_cast<size_t>(v)] = true;
+  return static_cast<long long>(std::count(used.begin(), used.end(), false));
 }
 
 TriMesh to_openmesh(const detail::TriangleSoup& soup, const std::string& prefix) {
