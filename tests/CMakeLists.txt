@@ -24,3 +24,4 @@ function(gics_add_test name)
 endfunction()
 
 gics_add_test(source_test SOURCES core/source_test.cpp)
+gics_add_test(dijkstra_solver_test SOURCES core/dijkstra_solver_test.cpp)
