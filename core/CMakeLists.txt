@@ -5,6 +5,7 @@ add_library(gics_core STATIC
   src/fmm_solver.cpp
   src/geodesic.cpp
   src/heat_solver.cpp
+  src/isocontour.cpp
   src/mesh.cpp
   src/mesh_build.cpp
   src/mesh_io.cpp
@@ -12,6 +13,7 @@ add_library(gics_core STATIC
   src/off_reader.cpp
   src/openmesh_readers.cpp
   src/procedural.cpp
+  src/signature.cpp
   src/solver_factory.cpp
   src/soup_checks.cpp
   src/soup_importer.cpp

@@ -25,3 +25,5 @@ endfunction()
 
 gics_add_test(source_test SOURCES core/source_test.cpp)
 gics_add_test(dijkstra_solver_test SOURCES core/dijkstra_solver_test.cpp)
+gics_add_test(isocontour_test SOURCES core/isocontour_test.cpp)
+gics_add_test(signature_test SOURCES core/signature_test.cpp)

@@ -55,6 +55,16 @@ Mesh::Mesh(TriMesh mesh) : mesh_(std::move(mesh)) {
     edge_lengths_[eh.idx()] = (V_.row(i) - V_.row(j)).norm();
   }
   mean_edge_length_ = edge_lengths_.mean();
+
+  FE_.resize(nf, 3);
+  for (const auto fh : mesh_.faces()) {
+    for (const auto heh : fh.halfedges()) {
+      // The halfedge from corner k to corner k+1 of F().
+      const int from = heh.from().idx();
+      for (int k = 0; k < 3; ++k)
+        if (F_(fh.idx(), k) == from) FE_(fh.idx(), k) = heh.edge().idx();
+    }
+  }
 }
 
 }  // namespace gics

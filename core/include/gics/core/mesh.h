@@ -50,6 +50,8 @@ class Mesh {
   const Eigen::MatrixX3i& F() const { return F_; }
   /// #E×2 vertex indices of each edge, in OpenMesh's edge order.
   const Eigen::MatrixX2i& E() const { return E_; }
+  /// #F×3 edge ids of each face: FE(f, k) joins corners k and (k+1) % 3 of F().row(f).
+  const Eigen::MatrixX3i& FE() const { return FE_; }
 
   /// #F face areas.
   const Eigen::VectorXd& face_areas() const { return face_areas_; }
@@ -68,6 +70,7 @@ class Mesh {
   Eigen::MatrixX3d V_;
   Eigen::MatrixX3i F_;
   Eigen::MatrixX2i E_;
+  Eigen::MatrixX3i FE_;
   Eigen::VectorXd face_areas_;
   Eigen::VectorXd vertex_areas_;
   Eigen::VectorXd edge_lengths_;
