@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
 add_library(gics_core STATIC
+  src/descriptors.cpp
   src/dijkstra_solver.cpp
   src/error.cpp
   src/fmm_solver.cpp

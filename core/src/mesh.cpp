@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -65,6 +67,21 @@ Mesh::Mesh(TriMesh mesh) : mesh_(std::move(mesh)) {
         if (F_(fh.idx(), k) == from) FE_(fh.idx(), k) = heh.edge().idx();
     }
   }
+}
+
+std::string Mesh::checksum() const {
+  std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a, 64 bit
+  const auto mix = [&](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ULL;
+  };
+  const std::int64_t counts[2] = {V_.rows(), F_.rows()};
+  mix(counts, sizeof counts);
+  mix(V_.data(), sizeof(double) * static_cast<std::size_t>(V_.size()));
+  mix(F_.data(), sizeof(int) * static_cast<std::size_t>(F_.size()));
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
 }
 
 }  // namespace gics

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <string>
 
 namespace gics {
 
@@ -62,6 +63,10 @@ class Mesh {
 
   double mean_edge_length() const { return mean_edge_length_; }
   double total_area() const { return total_area_; }
+  /// 16 hex digits identifying the geometry and connectivity (FNV-1a over V and F), for
+  /// caches keyed by mesh.
+  std::string checksum() const;
+
   /// Bounding box of the referenced vertices (unreferenced ones, if kept, are ignored).
   const BoundingBox& bounding_box() const { return bbox_; }
 
