@@ -8,3 +8,5 @@ function(gics_add_bench name)
   gics_target_options(${name})
 endfunction()
 
+gics_add_bench(fmm_bench fmm_bench.cpp)
+target_link_libraries(fmm_bench PRIVATE CGAL::CGAL)

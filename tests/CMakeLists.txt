@@ -25,3 +25,4 @@ endfunction()
 
 gics_add_test(source_test SOURCES core/source_test.cpp)
 gics_add_test(dijkstra_solver_test SOURCES core/dijkstra_solver_test.cpp)
+gics_add_test(fmm_solver_test SOURCES core/fmm_solver_test.cpp)
