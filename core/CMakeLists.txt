@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_library(gics_core STATIC
+  src/array_io.cpp
+  src/atomic_file.cpp
   src/dijkstra_solver.cpp
   src/error.cpp
   src/fmm_solver.cpp

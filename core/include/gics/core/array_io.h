@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// Per-vertex arrays on disk: NumPy .npy (for Python users) and .csv (for everything else).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+namespace gics {
+
+/// Writes `values` (e.g. #V distances) as NumPy .npy format 1.0: dtype '<f8', C order, shape
+/// (n,), the header padded with spaces to a multiple of 64 bytes exactly as numpy.save (≥ 1.24)
+/// lays it out. Throws IoError when the stream fails.
+void write_npy(std::ostream& out, const Eigen::VectorXd& values);
+
+/// Writes one value a line in the shortest form that reads back to the same double
+/// (std::to_chars); infinities as "inf" / "-inf", NaN as "nan".
+void write_csv(std::ostream& out, const Eigen::VectorXd& values);
+
+/// One value formatted as write_csv() formats it.
+std::string format_value(double value);
+
+/// Writes `values` to `path` as .npy or .csv, chosen by the extension (case-insensitive), through
+/// write_file_atomically(): no partial file is ever left. Throws InvalidArgument for any other
+/// extension, IoError when the file cannot be written.
+void write_vector(const std::filesystem::path& path, const Eigen::VectorXd& values);
+
+}  // namespace gics
