@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_executable(gics
   cli/main.cpp
+  cli/geodesic_command.cpp
   cli/info_command.cpp
 )
 target_link_libraries(gics PRIVATE gics::core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -9,4 +9,8 @@ namespace gics::cli {
 /// `gics info MESH [--json] [--repair]`: counts, topology, geometry and problems of a mesh.
 void add_info_command(CLI::App& app);
 
+/// `gics geodesic MESH --source S [--source S2 ...] [--method M] [--out FILE.npy|FILE.csv]`:
+/// one distance field, to a file or one value a line on stdout.
+void add_geodesic_command(CLI::App& app);
+
 }  // namespace gics::cli

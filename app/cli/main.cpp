@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "gics 0.1.0");
   gics::cli::add_info_command(app);
+  gics::cli::add_geodesic_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
