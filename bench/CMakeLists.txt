@@ -10,3 +10,6 @@ endfunction()
 
 gics_add_bench(fmm_bench fmm_bench.cpp)
 target_link_libraries(fmm_bench PRIVATE CGAL::CGAL)
+gics_add_bench(heat_bench heat_bench.cpp)
+target_link_libraries(heat_bench PRIVATE CGAL::CGAL SuiteSparse::CHOLMOD)
+target_compile_definitions(heat_bench PRIVATE CGAL_EIGEN3_ENABLED)

@@ -2,11 +2,14 @@
 add_library(gics_core STATIC
   src/array_io.cpp
   src/atomic_file.cpp
+  src/cholesky.cpp
   src/dijkstra_solver.cpp
   src/error.cpp
   src/fmm_solver.cpp
   src/geodesic.cpp
   src/heat_solver.cpp
+  src/intrinsic_delaunay.cpp
+  src/laplacian.cpp
   src/mesh.cpp
   src/mesh_build.cpp
   src/mesh_io.cpp
@@ -29,3 +32,6 @@ target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore TBB::tbb
 # OpenMesh's headers need _USE_MATH_DEFINES on some platforms; harmless elsewhere.
 target_compile_definitions(gics_core PUBLIC _USE_MATH_DEFINES)
 gics_target_options(gics_core)
+# The heat method's batched solves are bit-identical to single ones only if no multiply-add is
+# fused differently in vectorized and scalar code.
+set_source_files_properties(src/cholesky.cpp src/heat_solver.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

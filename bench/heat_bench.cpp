@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: MIT
+// Heat method benchmark: our HeatSolver against CGAL's Heat_method_3 (intrinsic Delaunay) on
+// man_6890, refined_elephant and a ~164k-vertex icosphere; accuracy of both against CGAL's exact
+// Surface_mesh_shortest_path on man_6890; and the sparse solver choice (Eigen SimplicialLDLT,
+// CHOLMOD supernodal, our simplicial kernel) on man_6890's heat system.
+//   heat_bench --benchmark_counters_tabular=true
+#include "gics/core/cholesky.h"
+#include "gics/core/heat_solver.h"
+#include "gics/core/intrinsic_delaunay.h"
+#include "gics/core/laplacian.h"
+#include "gics/core/mesh_io.h"
+#include "gics/core/procedural.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using VertexIndex = SurfaceMesh::Vertex_index;
+using CgalHeat = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh, CGAL::Heat_method_3::Intrinsic_Delaunay>;
+using ShortestPath = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>>;
+
+struct Case {
+  gics::Mesh mesh;
+  SurfaceMesh surface;
+  std::vector<gics::Source> sources;  // evenly spaced vertices
+};
+
+SurfaceMesh to_surface_mesh(const gics::Mesh& mesh) {
+  SurfaceMesh sm;
+  for (int v = 0; v < mesh.n_vertices(); ++v) sm.add_vertex(Kernel::Point_3(mesh.V()(v, 0), mesh.V()(v, 1), mesh.V()(v, 2)));
+  for (int f = 0; f < mesh.n_faces(); ++f) {
+    const auto face = sm.add_face(VertexIndex(static_cast<unsigned>(mesh.F()(f, 0))), VertexIndex(static_cast<unsigned>(mesh.F()(f, 1))),
+                                  VertexIndex(static_cast<unsigned>(mesh.F()(f, 2))));
+    if (face == SurfaceMesh::null_face()) throw std::runtime_error("CGAL rejected face " + std::to_string(f));
+  }
+  return sm;
+}
+
+gics::Mesh load_case_mesh(const std::string& name) {
+  if (name == "icosphere7") return gics::procedural::icosphere(1.0, 7);
+  return gics::load_mesh(std::filesystem::path(GICS_DATA) / "single/cgal" / (name + ".off")).mesh;
+}
+
+Case& get_case(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Case>> cases;
+  auto& slot = cases[name];
+  if (!slot) {
+    gics::Mesh mesh = load_case_mesh(name);
+    SurfaceMesh surface = to_surface_mesh(mesh);
+    const int count = mesh.n_vertices() > 50000 ? 16 : 64;
+    std::vector<gics::Source> sources;
+    for (int i = 0; i < count; ++i)
+      sources.push_back(gics::Source::vertex(static_cast<int>(static_cast<long long>(i) * mesh.n_vertices() / count)));
+    slot = std::make_unique<Case>(Case{std::move(mesh), std::move(surface), std::move(sources)});
+  }
+  return *slot;
+}
+
+/// ms per source of each method per mesh, for the ratio rows.
+std::map<std::string, double>& timings() {
+  static std::map<std::string, double> t;
+  return t;
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BM_HeatPrecompute(benchmark::State& state, const std::string& name) {
+  const Case& c = get_case(name);
+  for (auto _ : state) benchmark::DoNotOptimize(gics::HeatSolver(c.mesh));
+  state.counters["vertices"] = c.mesh.n_vertices();
+  state.counters["flips"] = static_cast<double>(gics::HeatSolver(c.mesh).intrinsic_flips());
+}
+
+void BM_HeatSolve(benchmark::State& state, const std::string& name) {
+  const Case& c = get_case(name);
+  const gics::HeatSolver solver(c.mesh);
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const gics::Source& s : c.sources) benchmark::DoNotOptimize(solver.solve(s));
+    ms = ms_since(start) / static_cast<double>(c.sources.size());
+    state.SetIterationTime(ms * 1e-3 * static_cast<double>(c.sources.size()));
+  }
+  timings()[name + "/ours_solve"] = ms;
+  state.counters["ms_per_source"] = ms;
+}
+
+void BM_HeatSolveMany(benchmark::State& state, const std::string& name) {
+  const Case& c = get_case(name);
+  const gics::HeatSolver solver(c.mesh);
+  const auto threads = static_cast<int>(state.range(0));
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    solver.solve_many(c.sources, [](std::size_t, gics::DistanceField&& f) { benchmark::DoNotOptimize(f); },
+                      {.threads = threads});
+    ms = ms_since(start) / static_cast<double>(c.sources.size());
+    state.SetIterationTime(ms * 1e-3 * static_cast<double>(c.sources.size()));
+  }
+  timings()[name + "/ours_many" + std::to_string(threads)] = ms;
+  state.counters["ms_per_source"] = ms;
+}
+
+void BM_CgalHeatPrecompute(benchmark::State& state, const std::string& name) {
+  const Case& c = get_case(name);
+  for (auto _ : state) {
+    CgalHeat heat(c.surface);
+    benchmark::DoNotOptimize(heat);
+  }
+}
+
+void BM_CgalHeatSolve(benchmark::State& state, const std::string& name) {
+  Case& c = get_case(name);
+  CgalHeat heat(c.surface);
+  auto distance = c.surface.add_property_map<VertexIndex, double>("v:bench_distance", 0.0).first;
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const gics::Source& s : c.sources) {
+      const VertexIndex v(static_cast<unsigned>(std::get<int>(s.elements.front())));
+      heat.add_source(v);
+      heat.estimate_geodesic_distances(distance);
+      heat.remove_source(v);
+    }
+    ms = ms_since(start) / static_cast<double>(c.sources.size());
+    state.SetIterationTime(ms * 1e-3 * static_cast<double>(c.sources.size()));
+  }
+  c.surface.remove_property_map(distance);
+  timings()[name + "/cgal_solve"] = ms;
+  state.counters["ms_per_source"] = ms;
+}
+
+/// Ratios of CGAL's ms per source to ours, from the rows above.
+void BM_Ratio(benchmark::State& state, const std::string& name) {
+  for (auto _ : state) benchmark::DoNotOptimize(name);
+  auto& t = timings();
+  const double cgal = t[name + "/cgal_solve"];
+  state.counters["cgal_over_solve"] = cgal / t[name + "/ours_solve"];
+  state.counters["cgal_over_many2"] = cgal / t[name + "/ours_many2"];
+}
+
+/// Mean relative error over all vertices but the source's one-ring, for a few sources.
+double mean_relative_error(const gics::Mesh& mesh, int source, const std::vector<double>& d, const std::vector<double>& exact) {
+  std::vector<char> skip(static_cast<size_t>(mesh.n_vertices()), 0);
+  skip[static_cast<size_t>(source)] = 1;
+  for (int e = 0; e < mesh.n_edges(); ++e) {
+    if (mesh.E()(e, 0) == source) skip[static_cast<size_t>(mesh.E()(e, 1))] = 1;
+    if (mesh.E()(e, 1) == source) skip[static_cast<size_t>(mesh.E()(e, 0))] = 1;
+  }
+  double sum = 0.0;
+  int count = 0;
+  for (int v = 0; v < mesh.n_vertices(); ++v) {
+    if (skip[static_cast<size_t>(v)] || !(exact[static_cast<size_t>(v)] > 0.0)) continue;
+    sum += std::abs(d[static_cast<size_t>(v)] - exact[static_cast<size_t>(v)]) / exact[static_cast<size_t>(v)];
+    ++count;
+  }
+  return sum / count;
+}
+
+void BM_Accuracy(benchmark::State& state, const std::string& name) {
+  Case& c = get_case(name);
+  const std::vector<int> sources = {0, c.mesh.n_vertices() / 3, 2 * c.mesh.n_vertices() / 3};
+  std::vector<std::vector<double>> exact;
+  for (const int s : sources) {  // exact distances, once, outside the timed loop
+    ShortestPath sp(c.surface);
+    sp.add_source_point(VertexIndex(static_cast<unsigned>(s)));
+    sp.build_sequence_tree();
+    std::vector<double> d(static_cast<size_t>(c.mesh.n_vertices()));
+    for (int v = 0; v < c.mesh.n_vertices(); ++v) d[static_cast<size_t>(v)] = sp.shortest_distance_to_source_points(VertexIndex(static_cast<unsigned>(v))).first;
+    exact.push_back(std::move(d));
+  }
+  const gics::HeatSolver ours(c.mesh);
+  gics::HeatOptions extrinsic;
+  extrinsic.intrinsic_delaunay = false;
+  const gics::HeatSolver ours_extrinsic(c.mesh, extrinsic);
+  CgalHeat cgal(c.surface);
+  auto distance = c.surface.add_property_map<VertexIndex, double>("v:accuracy_distance", 0.0).first;
+  double e_ours = 0.0, e_extrinsic = 0.0, e_cgal = 0.0;
+  for (auto _ : state) {
+    e_ours = e_extrinsic = e_cgal = 0.0;
+    for (size_t i = 0; i < sources.size(); ++i) {
+      const Eigen::VectorXd d = ours.solve(gics::Source::vertex(sources[i])).values;
+      e_ours += mean_relative_error(c.mesh, sources[i], std::vector<double>(d.begin(), d.end()), exact[i]);
+      const Eigen::VectorXd dx = ours_extrinsic.solve(gics::Source::vertex(sources[i])).values;
+      e_extrinsic += mean_relative_error(c.mesh, sources[i], std::vector<double>(dx.begin(), dx.end()), exact[i]);
+      const VertexIndex v(static_cast<unsigned>(sources[i]));
+      cgal.add_source(v);
+      cgal.estimate_geodesic_distances(distance);
+      cgal.remove_source(v);
+      std::vector<double> dc(static_cast<size_t>(c.mesh.n_vertices()));
+      for (int u = 0; u < c.mesh.n_vertices(); ++u) dc[static_cast<size_t>(u)] = distance[VertexIndex(static_cast<unsigned>(u))];
+      e_cgal += mean_relative_error(c.mesh, sources[i], dc, exact[i]);
+    }
+  }
+  c.surface.remove_property_map(distance);
+  const auto n = static_cast<double>(sources.size());
+  state.counters["err_ours_idt"] = e_ours / n;
+  state.counters["err_ours_extrinsic"] = e_extrinsic / n;
+  state.counters["err_cgal_idt"] = e_cgal / n;
+}
+
+/// One heat-system solve per right-hand side, k right-hand sides at once, for each backend.
+struct BackendSystem {
+  Eigen::SparseMatrix<double> A;
+  Eigen::MatrixXd B;  // column-major, for Eigen and CHOLMOD
+  gics::RowMajorBlock Bt;
+};
+
+BackendSystem& backend_system() {
+  static BackendSystem s = [] {
+    const gics::Mesh& mesh = get_case("man_6890").mesh;
+    const gics::EdgeLengthMesh tri = gics::intrinsic_delaunay(mesh).triangles;
+    const double h = mesh.mean_edge_length();
+    BackendSystem b;
+    b.A = h * h * gics::cotan_laplacian(tri);
+    b.A += Eigen::SparseMatrix<double>(gics::lumped_mass(tri).asDiagonal());
+    b.B = Eigen::MatrixXd::Random(mesh.n_vertices(), 64);
+    b.Bt = b.B;
+    return b;
+  }();
+  return s;
+}
+
+void BM_BackendEigenLDLT(benchmark::State& state) {
+  const BackendSystem& s = backend_system();
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(s.A);
+  const Eigen::MatrixXd B = s.B.leftCols(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(Eigen::MatrixXd(ldlt.solve(B)));
+  state.counters["ms_per_rhs"] = benchmark::Counter(1e3 / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_BackendCholmodSupernodal(benchmark::State& state) {
+  const BackendSystem& s = backend_system();
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(s.A);
+  const Eigen::MatrixXd B = s.B.leftCols(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(Eigen::MatrixXd(llt.solve(B)));
+  state.counters["ms_per_rhs"] = benchmark::Counter(1e3 / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_BackendGicsSimplicial(benchmark::State& state) {
+  const BackendSystem& s = backend_system();
+  const gics::SparseCholesky chol(s.A);
+  const auto k = static_cast<int>(state.range(0));
+  gics::RowMajorBlock X = s.Bt.leftCols(k);
+  for (auto _ : state) {
+    gics::RowMajorBlock Y = X;  // permuted-order solve, as HeatSolver uses it
+    chol.solve_permuted(Y.data(), k, k);
+    benchmark::DoNotOptimize(Y.data());
+  }
+  state.counters["ms_per_rhs"] = benchmark::Counter(1e3 / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["factor_nnz"] = static_cast<double>(chol.factor_nonzeros());
+}
+
+const int registered = [] {
+  for (const std::string name : {"man_6890", "refined_elephant", "icosphere7"}) {
+    benchmark::RegisterBenchmark(("HeatPrecompute/" + name).c_str(), BM_HeatPrecompute, name)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatSolve/" + name).c_str(), BM_HeatSolve, name)->UseManualTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatSolveMany/" + name).c_str(), BM_HeatSolveMany, name)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("CgalHeatPrecompute/" + name).c_str(), BM_CgalHeatPrecompute, name)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("CgalHeatSolve/" + name).c_str(), BM_CgalHeatSolve, name)->UseManualTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Ratio/" + name).c_str(), BM_Ratio, name)->Iterations(1);
+  }
+  benchmark::RegisterBenchmark("Accuracy/man_6890", BM_Accuracy, std::string("man_6890"))->Iterations(1)->Unit(benchmark::kMillisecond);
+  for (const auto bm : {benchmark::RegisterBenchmark("BackendEigenLDLT/man_6890", BM_BackendEigenLDLT),
+                        benchmark::RegisterBenchmark("BackendCholmodSupernodal/man_6890", BM_BackendCholmodSupernodal),
+                        benchmark::RegisterBenchmark("BackendGicsSimplicial/man_6890", BM_BackendGicsSimplicial)})
+    bm->Arg(1)->Arg(16)->Unit(benchmark::kMicrosecond);
+  return 0;
+}();
+
+}  // namespace
+
+BENCHMARK_MAIN();
