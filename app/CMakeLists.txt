@@ -1,8 +1,14 @@
 # SPDX-License-Identifier: MIT
 add_executable(gics
-  cli/main.cpp
+  cli/cli_common.cpp
+  cli/descriptors_command.cpp
+  cli/distance_map_command.cpp
   cli/geodesic_command.cpp
   cli/info_command.cpp
+  cli/isocontours_command.cpp
+  cli/main.cpp
+  cli/progress_bar.cpp
+  cli/signature_command.cpp
 )
 target_link_libraries(gics PRIVATE gics::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 gics_target_options(gics)

@@ -3,6 +3,7 @@ add_library(gics_core STATIC
   src/array_io.cpp
   src/atomic_file.cpp
   src/cholesky.cpp
+  src/descriptor_io.cpp
   src/descriptors.cpp
   src/dijkstra_solver.cpp
   src/error.cpp
@@ -31,7 +32,7 @@ add_library(gics::core ALIAS gics_core)
 target_include_directories(gics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore TBB::tbb
-                                PRIVATE SuiteSparse::CHOLMOD)
+                                PRIVATE SuiteSparse::CHOLMOD nlohmann_json::nlohmann_json)
 # OpenMesh's headers need _USE_MATH_DEFINES on some platforms; harmless elsewhere.
 target_compile_definitions(gics_core PUBLIC _USE_MATH_DEFINES)
 gics_target_options(gics_core)

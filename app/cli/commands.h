@@ -13,4 +13,16 @@ void add_info_command(CLI::App& app);
 /// one distance field, to a file or one value a line on stdout.
 void add_geodesic_command(CLI::App& app);
 
+/// `gics signature MESH --source S [options] [--out FILE.csv] [--json]`: one signature.
+void add_signature_command(CLI::App& app);
+
+/// `gics descriptors MESH [--vertices LIST] [options] --out FILE.npy`: many signatures.
+void add_descriptors_command(CLI::App& app);
+
+/// `gics distance-map MESH --source S --targets MESH... [--out-dir D]`: the heatmaps.
+void add_distance_map_command(CLI::App& app);
+
+/// `gics isocontours MESH --source S --radius R --out FILE.obj|.ply`: the curves.
+void add_isocontours_command(CLI::App& app);
+
 }  // namespace gics::cli

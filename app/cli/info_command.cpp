@@ -70,8 +70,8 @@ void print_text(const std::string& path, const BuiltMesh& built, const Topology&
   line("faces", std::to_string(t.faces));
   line("edges", std::to_string(t.edges));
   line("components", std::to_string(t.components));
-  line("boundary loops", std::to_string(t.boundary_loops) + " (" + std::to_string(t.boundary_edges) +
-                             " edges)");
+  line("boundary loops",
+       std::to_string(t.boundary_loops) + " (" + std::to_string(t.boundary_edges) + " edges)");
   line("euler characteristic", std::to_string(t.euler_characteristic));
   line("genus", std::to_string(t.genus));
   line("bounding box", vec(box.min) + " to " + vec(box.max) + ", diagonal " + num(box.diagonal()));
@@ -89,7 +89,8 @@ void add_info_command(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand(
       "info",
-      "Print counts, topology (components, boundary loops, genus), bounding box, mean edge length,\n"
+      "Print counts, topology (components, boundary loops, genus), bounding box, mean edge "
+      "length,\n"
       "total area and the problems found in a mesh. A mesh that cannot be used (truncated file,\n"
       "non-manifold, degenerate faces, ...) is refused with one line naming the problem.");
   cmd->add_option("mesh", options->path, "Mesh file (.off, .obj, .ply, .stl)")->required();

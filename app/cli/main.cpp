@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 // `gics`: the command-line tool. Exit codes: 0 success, 1 bad input (one line on stderr),
-// 2 bad usage (CLI11's message), 3 internal error.
+// 2 bad usage (CLI11's message), 3 internal error, 130 cancelled (Ctrl-C).
 #include "commands.h"
 
 #include "gics/core/error.h"
+#include "gics/core/progress.h"
 
 #include <iostream>
 
@@ -15,10 +16,17 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "gics 0.1.0");
   gics::cli::add_info_command(app);
   gics::cli::add_geodesic_command(app);
+  gics::cli::add_signature_command(app);
+  gics::cli::add_descriptors_command(app);
+  gics::cli::add_distance_map_command(app);
+  gics::cli::add_isocontours_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const gics::Cancelled&) {
+    std::cerr << "gics: cancelled; nothing was written\n";
+    return 130;
   } catch (const gics::InternalError& e) {
     std::cerr << "gics: " << e.what() << '\n';
     return 3;

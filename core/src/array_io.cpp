@@ -7,16 +7,19 @@
 #include <algorithm>
 #include <bit>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace gics {
 namespace {
 
-constexpr std::size_t kNpyAlign = 64;           // numpy's ARRAY_ALIGN
+constexpr std::size_t kNpyAlign = 64;             // numpy's ARRAY_ALIGN
 constexpr std::size_t kGrowthAxisMaxDigits = 21;  // numpy's GROWTH_AXIS_MAX_DIGITS
 
 /// The little-endian bytes of a double.
@@ -30,16 +33,19 @@ void put_double(std::string& bytes, double value) {
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
-}  // namespace
-
-void write_npy(std::ostream& out, const Eigen::VectorXd& values) {
-  const std::string count = std::to_string(values.size());
-  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + count + ",), }";
-  header.append(kGrowthAxisMaxDigits - std::min(kGrowthAxisMaxDigits, count.size()), ' ');
+/// The .npy 1.0 preamble (magic, version, header length, dict padded to 64 bytes).
+std::string npy_preamble(const char* descr, const std::string& shape) {
+  std::string header = "{'descr': '";  // appended piecewise: GCC 12 warns falsely on chains of +
+  header += descr;
+  header += "', 'fortran_order': False, 'shape': (";
+  header += shape;
+  header += "), }";
+  header.append(kGrowthAxisMaxDigits - std::min(kGrowthAxisMaxDigits, shape.size()), ' ');
   // magic (6) + version (2) + header length (2) + header + newline, a multiple of 64.
   const std::size_t unpadded = 10 + header.size() + 1;
   header.append((kNpyAlign - unpadded % kNpyAlign) % kNpyAlign, ' ');
@@ -51,10 +57,91 @@ void write_npy(std::ostream& out, const Eigen::VectorXd& values) {
   bytes.push_back(static_cast<char>(length & 0xffu));
   bytes.push_back(static_cast<char>(length >> 8));
   bytes += header;
+  return bytes;
+}
+
+/// The value of `key` in a .npy header dict, up to the next top-level comma or brace.
+std::string_view dict_value(std::string_view dict, std::string_view key) {
+  std::string quoted = "'";
+  quoted += key;
+  quoted += '\'';
+  const size_t at = dict.find(quoted);
+  if (at == std::string_view::npos) return {};
+  size_t start = dict.find(':', at + quoted.size());
+  if (start == std::string_view::npos) return {};
+  ++start;
+  while (start < dict.size() && dict[start] == ' ') ++start;
+  size_t end = start;
+  int depth = 0;
+  for (; end < dict.size(); ++end) {
+    const char c = dict[end];
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (depth == 0 && (c == ',' || c == '}')) break;
+  }
+  return dict.substr(start, end - start);
+}
+
+}  // namespace
+
+void write_npy(std::ostream& out, const Eigen::VectorXd& values) {
+  std::string bytes = npy_preamble("<f8", std::to_string(values.size()) + ",");
   bytes.reserve(bytes.size() + 8 * static_cast<std::size_t>(values.size()));
   for (const double v : values) put_double(bytes, v);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (!out) throw IoError("write error while writing .npy data");
+}
+
+void write_npy(std::ostream& out, const MatrixXfRowMajor& values) {
+  static_assert(std::endian::native == std::endian::little,
+                "descriptor files are written little-endian");
+  const std::string bytes =
+      npy_preamble("<f4", std::to_string(values.rows()) + ", " + std::to_string(values.cols()));
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(values.data()),
+            static_cast<std::streamsize>(sizeof(float) * values.size()));
+  if (!out) throw IoError("write error while writing .npy data");
+}
+
+MatrixXfRowMajor read_npy_f4_matrix(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path.string() + ": cannot open: " + std::strerror(errno));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string name = path.string();
+  if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0)
+    throw FormatError(name + ": not a .npy file");
+  const auto major = static_cast<unsigned char>(bytes[6]);
+  size_t header_length = 0, offset = 0;
+  if (major == 1) {
+    header_length = static_cast<unsigned char>(bytes[8]) |
+                    (static_cast<size_t>(static_cast<unsigned char>(bytes[9])) << 8);
+    offset = 10;
+  } else if (major == 2 && bytes.size() >= 12) {
+    for (int k = 0; k < 4; ++k)
+      header_length |= static_cast<size_t>(static_cast<unsigned char>(bytes[8 + k])) << (8 * k);
+    offset = 12;
+  } else {
+    throw FormatError(name + ": unsupported .npy version " + std::to_string(major));
+  }
+  if (bytes.size() < offset + header_length) throw FormatError(name + ": truncated .npy header");
+  const std::string_view dict(bytes.data() + offset, header_length);
+  if (dict_value(dict, "descr") != "'<f4'")
+    throw FormatError(name + ": expected float32 data ('<f4')");
+  if (dict_value(dict, "fortran_order") != "False") throw FormatError(name + ": expected C order");
+  const std::string_view shape = dict_value(dict, "shape");
+  long long rows = -1, cols = -1;
+  if (std::sscanf(std::string(shape).c_str(), "(%lld, %lld)", &rows, &cols) != 2 || rows < 0 ||
+      cols < 0)
+    throw FormatError(name + ": expected a 2-D array, shape is " + std::string(shape));
+  const size_t data = offset + header_length;
+  const auto needed = static_cast<size_t>(rows) * static_cast<size_t>(cols) * sizeof(float);
+  if (bytes.size() - data != needed)
+    throw FormatError(name + ": truncated: shape (" + std::to_string(rows) + ", " +
+                      std::to_string(cols) + ") needs " + std::to_string(needed) +
+                      " data bytes, the file has " + std::to_string(bytes.size() - data));
+  MatrixXfRowMajor values(rows, cols);
+  std::memcpy(values.data(), bytes.data() + data, needed);
+  return values;
 }
 
 std::string format_value(double value) {

@@ -91,11 +91,22 @@ Descriptors compute_descriptors(const GeodesicSolver& solver, std::span<const in
 }
 
 Eigen::VectorXd distance_map(const Signature& source, const Descriptors& target) {
+  if (source.lengths.size() != target.unit_radii.size())
+    throw InvalidArgument(
+        "distance map: the source signature has " + std::to_string(source.lengths.size()) +
+        " samples, the target descriptors " + std::to_string(target.unit_radii.size()));
+  // Compare at the precision of the descriptors: radii as unit_radii · d_max and float32
+  // lengths, so that a vertex's own descriptor row is at distance exactly 0.
+  Signature src;
+  src.dmax = source.dmax;
+  src.radii = target.options.normalized ? target.unit_radii
+                                        : Eigen::VectorXd(target.unit_radii * source.dmax);
+  src.lengths = source.lengths.cast<float>().cast<double>();
   const auto rows = static_cast<Eigen::Index>(target.vertices.size());
   Eigen::VectorXd d(rows);
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, rows, 256), [&](const auto& range) {
     for (Eigen::Index k = range.begin(); k != range.end(); ++k)
-      d[k] = signature_distance(source, target.signature(k));
+      d[k] = signature_distance(src, target.signature(k));
   });
   return d;
 }

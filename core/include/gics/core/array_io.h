@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 namespace gics {
 
@@ -14,6 +15,17 @@ namespace gics {
 /// (n,), the header padded with spaces to a multiple of 64 bytes exactly as numpy.save (≥ 1.24)
 /// lays it out. Throws IoError when the stream fails.
 void write_npy(std::ostream& out, const Eigen::VectorXd& values);
+
+/// Row-major float32 matrix, the layout of a descriptor file.
+using MatrixXfRowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Writes a #rows × #cols float32 matrix as .npy 1.0: dtype '<f4', C order, shape (rows, cols),
+/// so numpy.load gives it directly. Throws IoError when the stream fails.
+void write_npy(std::ostream& out, const MatrixXfRowMajor& values);
+
+/// Reads a 2-D '<f4' C-order .npy file (format 1.0 or 2.0) as written by write_npy() or numpy.
+/// Throws IoError (unreadable) or FormatError (not .npy, other dtype or rank, truncated).
+MatrixXfRowMajor read_npy_f4_matrix(const std::filesystem::path& path);
 
 /// Writes one value a line in the shortest form that reads back to the same double
 /// (std::to_chars); infinities as "inf" / "-inf", NaN as "nan".

@@ -42,7 +42,9 @@ struct Descriptors {
 Descriptors compute_descriptors(const GeodesicSolver& solver, std::span<const int> vertices = {},
                                 const DescriptorOptions& options = {});
 
-/// D_GICS from `source` to every row of `target`: #rows distances. Parallel over rows.
+/// D_GICS from `source` to every row of `target`: #rows distances, parallel over rows. The
+/// source is compared at the descriptors' precision (float32 lengths, radii unit_radii · d_max),
+/// so a vertex's own row is at distance 0. Throws InvalidArgument when the sample counts differ.
 Eigen::VectorXd distance_map(const Signature& source, const Descriptors& target);
 
 /// Parses a vertex list "0,5,10-99" (ids and inclusive ranges) against a mesh of n vertices;

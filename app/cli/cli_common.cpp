@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+#include "cli_common.h"
+
+#include "gics/core/error.h"
+
+#include <charconv>
+
+namespace gics::cli {
+
+CLI::Option* add_source_option(CLI::App* cmd, std::vector<std::string>& specs) {
+  return cmd
+      ->add_option(
+          "-s,--source", specs,
+          "Source; repeat for a set source (the distance to the nearest of them).\n"
+          "  v:VERTEX          a vertex, e.g. v:123 (0-based)\n"
+          "  f:FACE:B0,B1      a point inside a face by barycentrics, B2 = 1 - B0 - B1,\n"
+          "                    e.g. f:77:0.2,0.3\n"
+          "  poly:FILE         a polyline on the surface: one point a line, either\n"
+          "                    'FACE B0 B1' or 'v:VERTEX'; consecutive points share a face;\n"
+          "                    '#' starts a comment")
+      ->required()
+      ->allow_extra_args(false)  // one value per --source, so the mesh may follow it
+      ->take_all();
+}
+
+Source parse_sources(const std::vector<std::string>& specs, const Mesh& mesh) {
+  Source source;
+  for (const std::string& spec : specs)
+    for (SourceElement& element : parse_source(spec, mesh).elements)
+      source.elements.push_back(std::move(element));
+  return source;
+}
+
+void add_signature_flags(CLI::App* cmd, SignatureFlags& flags) {
+  cmd->add_option("-n,--samples", flags.samples, "Number of radii n")->capture_default_str();
+  cmd->add_option("--sampling", flags.sampling,
+                  "Radius sampling function f: x, x2, x4 or pow:P (f(x) = x^P); r_i = f(i l_s/n)\n"
+                  "d_max / f(l_s)")
+      ->capture_default_str();
+  cmd->add_option("--ls", flags.ls, "Sampling domain [0, l_s]")->capture_default_str();
+  cmd->add_flag(
+      "--normalized", flags.normalized,
+      "Divide radii and lengths by d_max (scale invariant; the paper uses absolute lengths)");
+  cmd->add_option(
+         "-m,--method", flags.method,
+         "Geodesic method: heat (Crane et al. 2013), fmm (fast marching), dijkstra (edge graph)")
+      ->capture_default_str();
+}
+
+SignatureOptions to_signature_options(const SignatureFlags& flags) {
+  SignatureOptions o;
+  o.samples = flags.samples;
+  o.ls = flags.ls;
+  o.normalized = flags.normalized;
+  const std::string& s = flags.sampling;
+  if (s == "x") {
+    o.sampling = Sampling::power(1);
+  } else if (s == "x2") {
+    o.sampling = Sampling::power(2);
+  } else if (s == "x4") {
+    o.sampling = Sampling::power(4);
+  } else if (s.rfind("pow:", 0) == 0) {
+    double p = 0;
+    const auto [ptr, ec] = std::from_chars(s.data() + 4, s.data() + s.size(), p);
+    if (ec != std::errc() || ptr != s.data() + s.size())
+      throw InvalidArgument("--sampling: '" + s + "' is not pow:P with a number P");
+    o.sampling = Sampling::power(p);
+  } else {
+    throw InvalidArgument("--sampling: unknown function '" + s + "' (expected x, x2, x4 or pow:P)");
+  }
+  signature_radii(1.0, o);  // validates n and l_s now, before any work
+  return o;
+}
+
+}  // namespace gics::cli

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// Options and parsing shared by several `gics` subcommands.
+#pragma once
+
+#include "gics/core/geodesic.h"
+#include "gics/core/signature.h"
+#include "gics/core/source.h"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace gics::cli {
+
+/// Adds the repeatable -s/--source option with the help text of the source syntax.
+CLI::Option* add_source_option(CLI::App* cmd, std::vector<std::string>& specs);
+
+/// The union of the parsed sources (a set source when there are several).
+Source parse_sources(const std::vector<std::string>& specs, const Mesh& mesh);
+
+/// Signature and geodesic flags as typed on the command line.
+struct SignatureFlags {
+  int samples = 100;
+  std::string sampling = "x4";
+  double ls = 2.0;
+  bool normalized = false;
+  std::string method = "heat";
+};
+
+/// Adds --samples, --sampling, --ls, --normalized and --method.
+void add_signature_flags(CLI::App* cmd, SignatureFlags& flags);
+
+/// Throws InvalidArgument on a bad sampling name ("x", "x2", "x4" or "pow:P").
+SignatureOptions to_signature_options(const SignatureFlags& flags);
+
+}  // namespace gics::cli

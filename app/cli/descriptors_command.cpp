@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+#include "cli_common.h"
+#include "commands.h"
+#include "progress_bar.h"
+
+#include "gics/core/descriptor_io.h"
+#include "gics/core/mesh_io.h"
+
+#include <iostream>
+#include <memory>
+
+namespace gics::cli {
+namespace {
+
+struct DescriptorsCommand {
+  std::string mesh;
+  std::string vertices;
+  SignatureFlags flags;
+  int threads = 0;
+  std::string out;
+};
+
+void run(const DescriptorsCommand& c) {
+  DescriptorOptions options;
+  options.signature = to_signature_options(c.flags);
+  options.threads = c.threads;
+  const Method method = parse_method(c.flags.method);
+  const Mesh mesh = load_mesh(c.mesh).mesh;
+  const std::vector<int> vertices =
+      c.vertices.empty() ? std::vector<int>{} : parse_vertex_list(c.vertices, mesh.n_vertices());
+  const auto solver = make_solver(mesh, method);
+  install_interrupt_handler();
+  Descriptors d;
+  {
+    ProgressBar bar("descriptors");
+    options.progress = bar.callback();
+    d = compute_descriptors(*solver, vertices, options);
+  }
+  save_descriptors(c.out, d);
+}
+
+}  // namespace
+
+void add_descriptors_command(CLI::App& app) {
+  auto c = std::make_shared<DescriptorsCommand>();
+  CLI::App* cmd = app.add_subcommand(
+      "descriptors",
+      "Signatures of all vertices (or --vertices) of a mesh: FILE.npy holds the #vertices x n "
+      "float32\n"
+      "lengths (numpy.load reads it), FILE.json beside it d_max per row, the vertex ids, the "
+      "options\n"
+      "and the mesh checksum. Progress on stderr; Ctrl-C cancels and writes nothing.");
+  cmd->add_option("mesh", c->mesh, "Mesh file (.off, .obj, .ply, .stl)")->required();
+  cmd->add_option("--vertices", c->vertices,
+                  "Vertex ids and ranges, e.g. 0,5,10-99 (default: all)");
+  add_signature_flags(cmd, c->flags);
+  cmd->add_option("-j,--threads", c->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  cmd->add_option("-o,--out", c->out, "Output FILE.npy (and FILE.json)")->required();
+  cmd->callback([c]() { run(*c); });
+}
+
+}  // namespace gics::cli

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+#include "cli_common.h"
+#include "commands.h"
+#include "progress_bar.h"
+
+#include "gics/core/array_io.h"
+#include "gics/core/descriptor_io.h"
+#include "gics/core/error.h"
+#include "gics/core/mesh_io.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <set>
+
+namespace gics::cli {
+namespace {
+
+struct DistanceMapCommand {
+  std::string mesh;
+  std::vector<std::string> sources;
+  std::vector<std::string> targets;
+  SignatureFlags flags;
+  std::string out_dir = ".";
+  std::string cache_dir;
+  bool no_cache = false;
+};
+
+void run(const DistanceMapCommand& c) {
+  DescriptorOptions options;
+  options.signature = to_signature_options(c.flags);
+  const Method method = parse_method(c.flags.method);
+  const Mesh mesh = load_mesh(c.mesh).mesh;
+  const Source source = parse_sources(c.sources, mesh);
+  const Signature s = signature(*make_solver(mesh, method), source, options.signature);
+
+  // Output names are the targets' file stems; refuse two targets that would overwrite each other.
+  std::set<std::string> stems;
+  for (const auto& t : c.targets)
+    if (!stems.insert(std::filesystem::path(t).stem().string()).second)
+      throw InvalidArgument("two targets are named '" + std::filesystem::path(t).stem().string() +
+                            "': their outputs would collide in " + c.out_dir);
+  if (!std::filesystem::is_directory(c.out_dir)) throw IoError(c.out_dir + ": no such folder");
+
+  install_interrupt_handler();
+  const std::filesystem::path cache =
+      c.cache_dir.empty() ? default_cache_dir() : std::filesystem::path(c.cache_dir);
+  for (const auto& target_path : c.targets) {
+    const Mesh target = load_mesh(target_path).mesh;
+    const auto solver = make_solver(target, method);
+    Descriptors d;
+    {
+      ProgressBar bar(std::filesystem::path(target_path).filename().string());
+      options.progress = bar.callback();
+      d = c.no_cache ? compute_descriptors(*solver, {}, options)
+                     : cached_descriptors(*solver, options, cache);
+    }
+    const auto out = std::filesystem::path(c.out_dir) /
+                     (std::filesystem::path(target_path).stem().string() + ".npy");
+    write_vector(out, distance_map(s, d));
+  }
+}
+
+}  // namespace
+
+void add_distance_map_command(CLI::App& app) {
+  auto c = std::make_shared<DistanceMapCommand>();
+  CLI::App* cmd = app.add_subcommand(
+      "distance-map",
+      "D_GICS from the signature of a source on MESH to every vertex of each target mesh: one\n"
+      "OUT_DIR/<target name>.npy of #V float64 distances per target. Target descriptors are read\n"
+      "from the cache when present and computed (with progress) otherwise.");
+  cmd->add_option("mesh", c->mesh, "Mesh of the source (.off, .obj, .ply, .stl)")->required();
+  add_source_option(cmd, c->sources);
+  cmd->add_option("-t,--targets", c->targets, "Target meshes (MESH itself may be one)")->required();
+  add_signature_flags(cmd, c->flags);
+  cmd->add_option("--out-dir", c->out_dir, "Folder for the outputs")->capture_default_str();
+  cmd->add_option(
+      "--cache-dir", c->cache_dir,
+      "Descriptor cache (default $GICS_CACHE_DIR, $XDG_CACHE_HOME/gics or ~/.cache/gics)");
+  cmd->add_flag("--no-cache", c->no_cache, "Neither read nor write the descriptor cache");
+  cmd->callback([c]() { run(*c); });
+}
+
+}  // namespace gics::cli

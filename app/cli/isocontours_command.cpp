@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+#include "cli_common.h"
+#include "commands.h"
+
+#include "gics/core/atomic_file.h"
+#include "gics/core/error.h"
+#include "gics/core/isocontour.h"
+#include "gics/core/mesh_io.h"
+
+#include <memory>
+
+namespace gics::cli {
+namespace {
+
+struct IsocontoursCommand {
+  std::string mesh;
+  std::vector<std::string> sources;
+  double radius = 0.0;
+  std::string method = "heat";
+  std::string out;
+};
+
+/// OBJ: "v" lines, then one "l" polyline per curve (a closed curve repeats its first vertex).
+void write_obj(std::ostream& out, const Isocontours& c) {
+  out << "# gics isocontours: radius " << c.radius << ", " << c.components() << " curves, length "
+      << c.length << "\n";
+  for (const auto& curve : c.curves)
+    for (const auto& p : curve.points) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  size_t base = 1;
+  for (const auto& curve : c.curves) {
+    out << 'l';
+    for (size_t i = 0; i < curve.points.size(); ++i) out << ' ' << base + i;
+    if (curve.closed) out << ' ' << base;
+    out << '\n';
+    base += curve.points.size();
+  }
+}
+
+/// PLY (ASCII): vertices and an edge element.
+void write_ply(std::ostream& out, const Isocontours& c) {
+  size_t vertices = 0, edges = 0;
+  for (const auto& curve : c.curves) {
+    vertices += curve.points.size();
+    edges += curve.points.size() - (curve.closed ? 0 : 1);
+  }
+  out << "ply\nformat ascii 1.0\ncomment gics isocontours radius " << c.radius
+      << "\nelement vertex " << vertices
+      << "\nproperty double x\nproperty double y\nproperty double z\nelement edge " << edges
+      << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  for (const auto& curve : c.curves)
+    for (const auto& p : curve.points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  size_t base = 0;
+  for (const auto& curve : c.curves) {
+    const size_t n = curve.points.size();
+    for (size_t i = 0; i + 1 < n; ++i) out << base + i << ' ' << base + i + 1 << '\n';
+    if (curve.closed && n > 1) out << base + n - 1 << ' ' << base << '\n';
+    base += n;
+  }
+}
+
+void run(const IsocontoursCommand& c) {
+  const std::string ext = std::filesystem::path(c.out).extension().string();
+  if (ext != ".obj" && ext != ".ply")
+    throw InvalidArgument(c.out + ": isocontours are written as .obj or .ply");
+  const Method method = parse_method(c.method);
+  const Mesh mesh = load_mesh(c.mesh).mesh;
+  const Source source = parse_sources(c.sources, mesh);
+  const DistanceField field = make_solver(mesh, method)->solve(source);
+  const Isocontours contours = isocontours(mesh, field.values, c.radius);
+  write_file_atomically(c.out, [&](std::ostream& out) {
+    out.precision(17);
+    if (ext == ".obj")
+      write_obj(out, contours);
+    else
+      write_ply(out, contours);
+  });
+}
+
+}  // namespace
+
+void add_isocontours_command(CLI::App& app) {
+  auto c = std::make_shared<IsocontoursCommand>();
+  CLI::App* cmd = app.add_subcommand(
+      "isocontours",
+      "The geodesic isocontour {d = R} of a source as polylines (.obj 'l' lines or .ply edges).");
+  cmd->add_option("mesh", c->mesh, "Mesh file (.off, .obj, .ply, .stl)")->required();
+  add_source_option(cmd, c->sources);
+  cmd->add_option("-r,--radius", c->radius, "Geodesic radius R (mesh units)")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("-m,--method", c->method, "Geodesic method: heat, fmm or dijkstra")
+      ->capture_default_str();
+  cmd->add_option("-o,--out", c->out, "Output FILE.obj or FILE.ply")->required();
+  cmd->callback([c]() { run(*c); });
+}
+
+}  // namespace gics::cli
