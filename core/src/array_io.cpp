@@ -92,7 +92,7 @@ void write_npy(std::ostream& out, const Eigen::VectorXd& values) {
   if (!out) throw IoError("write error while writing .npy data");
 }
 
-void write_npy(std::ostream& out, const MatrixXfRowMajor& values) {
+void write_npy_matrix(std::ostream& out, const MatrixXfRowMajor& values) {
   static_assert(std::endian::native == std::endian::little,
                 "descriptor files are written little-endian");
   const std::string bytes =

@@ -57,7 +57,7 @@ void save_descriptors(const std::filesystem::path& npy, const Descriptors& d) {
       {"unit_radii",
        std::vector<double>(d.unit_radii.data(), d.unit_radii.data() + d.unit_radii.size())},
       {"lengths_checksum", fnv1a(lengths.data(), sizeof(float) * lengths.size())}};
-  write_file_atomically(npy, [&](std::ostream& out) { write_npy(out, lengths); });
+  write_file_atomically(npy, [&](std::ostream& out) { write_npy_matrix(out, lengths); });
   write_file_atomically(sidecar_path(npy), [&](std::ostream& out) { out << meta.dump(1) << '\n'; });
 }
 

@@ -21,7 +21,7 @@ using MatrixXfRowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Ei
 
 /// Writes a #rows × #cols float32 matrix as .npy 1.0: dtype '<f4', C order, shape (rows, cols),
 /// so numpy.load gives it directly. Throws IoError when the stream fails.
-void write_npy(std::ostream& out, const MatrixXfRowMajor& values);
+void write_npy_matrix(std::ostream& out, const MatrixXfRowMajor& values);
 
 /// Reads a 2-D '<f4' C-order .npy file (format 1.0 or 2.0) as written by write_npy() or numpy.
 /// Throws IoError (unreadable) or FormatError (not .npy, other dtype or rank, truncated).
