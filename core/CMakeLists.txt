@@ -1,6 +1,18 @@
 # SPDX-License-Identifier: MIT
 add_library(gics_core STATIC
+  src/array_io.cpp
+  src/atomic_file.cpp
+  src/cholesky.cpp
+  src/descriptor_io.cpp
+  src/descriptors.cpp
+  src/dijkstra_solver.cpp
   src/error.cpp
+  src/fmm_solver.cpp
+  src/geodesic.cpp
+  src/heat_solver.cpp
+  src/intrinsic_delaunay.cpp
+  src/isocontour.cpp
+  src/laplacian.cpp
   src/mesh.cpp
   src/mesh_build.cpp
   src/mesh_io.cpp
@@ -8,15 +20,22 @@ add_library(gics_core STATIC
   src/off_reader.cpp
   src/openmesh_readers.cpp
   src/procedural.cpp
+  src/signature.cpp
+  src/solver_factory.cpp
   src/soup_checks.cpp
   src/soup_importer.cpp
+  src/source.cpp
   src/text_lines.cpp
   src/topology.cpp
 )
 add_library(gics::core ALIAS gics_core)
 target_include_directories(gics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore)
+target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore TBB::tbb
+                                PRIVATE SuiteSparse::CHOLMOD nlohmann_json::nlohmann_json)
 # OpenMesh's headers need _USE_MATH_DEFINES on some platforms; harmless elsewhere.
 target_compile_definitions(gics_core PUBLIC _USE_MATH_DEFINES)
 gics_target_options(gics_core)
+# The heat method's batched solves are bit-identical to single ones only if no multiply-add is
+# fused differently in vectorized and scalar code.
+set_source_files_properties(src/cholesky.cpp src/heat_solver.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <string>
 
 namespace gics {
 
@@ -50,6 +51,8 @@ class Mesh {
   const Eigen::MatrixX3i& F() const { return F_; }
   /// #E×2 vertex indices of each edge, in OpenMesh's edge order.
   const Eigen::MatrixX2i& E() const { return E_; }
+  /// #F×3 edge ids of each face: FE(f, k) joins corners k and (k+1) % 3 of F().row(f).
+  const Eigen::MatrixX3i& FE() const { return FE_; }
 
   /// #F face areas.
   const Eigen::VectorXd& face_areas() const { return face_areas_; }
@@ -60,6 +63,10 @@ class Mesh {
 
   double mean_edge_length() const { return mean_edge_length_; }
   double total_area() const { return total_area_; }
+  /// 16 hex digits identifying the geometry and connectivity (FNV-1a over V and F), for
+  /// caches keyed by mesh.
+  std::string checksum() const;
+
   /// Bounding box of the referenced vertices (unreferenced ones, if kept, are ignored).
   const BoundingBox& bounding_box() const { return bbox_; }
 
@@ -68,6 +75,7 @@ class Mesh {
   Eigen::MatrixX3d V_;
   Eigen::MatrixX3i F_;
   Eigen::MatrixX2i E_;
+  Eigen::MatrixX3i FE_;
   Eigen::VectorXd face_areas_;
   Eigen::VectorXd vertex_areas_;
   Eigen::VectorXd edge_lengths_;
