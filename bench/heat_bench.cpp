@@ -238,33 +238,46 @@ BackendSystem& backend_system() {
   return s;
 }
 
+/// Times `solve` (k right-hand sides at once) and reports ms per right-hand side.
+template <class Solve>
+void time_backend(benchmark::State& state, const Solve& solve) {
+  const auto k = static_cast<double>(state.range(0));
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    solve();
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms = elapsed / k;
+  }
+  state.counters["ms_per_rhs"] = ms;
+}
+
 void BM_BackendEigenLDLT(benchmark::State& state) {
   const BackendSystem& s = backend_system();
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(s.A);
   const Eigen::MatrixXd B = s.B.leftCols(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(Eigen::MatrixXd(ldlt.solve(B)));
-  state.counters["ms_per_rhs"] = benchmark::Counter(1e3 / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  time_backend(state, [&] { benchmark::DoNotOptimize(Eigen::MatrixXd(ldlt.solve(B))); });
 }
 
 void BM_BackendCholmodSupernodal(benchmark::State& state) {
   const BackendSystem& s = backend_system();
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(s.A);
   const Eigen::MatrixXd B = s.B.leftCols(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(Eigen::MatrixXd(llt.solve(B)));
-  state.counters["ms_per_rhs"] = benchmark::Counter(1e3 / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  time_backend(state, [&] { benchmark::DoNotOptimize(Eigen::MatrixXd(llt.solve(B))); });
 }
 
 void BM_BackendGicsSimplicial(benchmark::State& state) {
   const BackendSystem& s = backend_system();
   const gics::SparseCholesky chol(s.A);
   const auto k = static_cast<int>(state.range(0));
-  gics::RowMajorBlock X = s.Bt.leftCols(k);
-  for (auto _ : state) {
-    gics::RowMajorBlock Y = X;  // permuted-order solve, as HeatSolver uses it
+  const gics::RowMajorBlock X = s.Bt.leftCols(k);
+  gics::RowMajorBlock Y = X;
+  time_backend(state, [&] {
+    Y = X;  // permuted-order solve, as HeatSolver uses it
     chol.solve_permuted(Y.data(), k, k);
     benchmark::DoNotOptimize(Y.data());
-  }
-  state.counters["ms_per_rhs"] = benchmark::Counter(1e3 / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  });
   state.counters["factor_nnz"] = static_cast<double>(chol.factor_nonzeros());
 }
 
@@ -281,7 +294,7 @@ const int registered = [] {
   for (const auto bm : {benchmark::RegisterBenchmark("BackendEigenLDLT/man_6890", BM_BackendEigenLDLT),
                         benchmark::RegisterBenchmark("BackendCholmodSupernodal/man_6890", BM_BackendCholmodSupernodal),
                         benchmark::RegisterBenchmark("BackendGicsSimplicial/man_6890", BM_BackendGicsSimplicial)})
-    bm->Arg(1)->Arg(16)->Unit(benchmark::kMicrosecond);
+    bm->Arg(1)->Arg(16)->UseManualTime()->Unit(benchmark::kMicrosecond);
   return 0;
 }();
 

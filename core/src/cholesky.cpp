@@ -25,8 +25,8 @@ struct CholmodSession {
 ///   forward  (L y = x):  for j ascending: y_j *= 1/L_jj; then y_i -= L_ij·y_j for i > j ascending;
 ///   backward (Lᵀ z = y): for j descending: z_j = (… (y_j − L_{i1 j} z_{i1}) − … − L_{im j} z_{im}) / L_jj
 ///                        with i1 > … > im the rows below the diagonal, largest first.
-/// The backward pass gathers (column j of L) for blocks, and scatters (row i of L) for a single
-/// column, which gives the same subtraction sequence without a serial dependency chain.
+/// (A scattering backward pass over the rows of L was tried for single columns: it gives the
+/// same sequence, but its scattered writes made it 2.4× slower on refined_elephant.)
 constexpr int max_block = 64;
 
 template <int K>
@@ -50,7 +50,7 @@ void forward(const SparseCholesky::Csc& L, double* X, int k_runtime, int stride)
 }
 
 template <int K>
-void backward_gather(const SparseCholesky::Csc& L, double* X, int k_runtime, int stride) {
+void backward(const SparseCholesky::Csc& L, double* X, int k_runtime, int stride) {
   const int k = K > 0 ? K : k_runtime;
   double acc[K > 0 ? K : max_block];
   for (int j = L.n - 1; j >= 0; --j) {
@@ -67,24 +67,10 @@ void backward_gather(const SparseCholesky::Csc& L, double* X, int k_runtime, int
   }
 }
 
-/// Single column: Lᵀ by rows (`Lt` holds the rows of L, diagonal last, columns ascending), so
-/// z_j is final once every row below it has been scattered, in descending row order.
-void backward_scatter(const SparseCholesky::Csc& Lt, double* x) {
-  for (int i = Lt.n - 1; i >= 0; --i) {
-    const double zi = x[i] *= Lt.inv_diag[static_cast<size_t>(i)];
-    const int last = Lt.start[static_cast<size_t>(i) + 1] - 1;  // the diagonal
-    for (int p = Lt.start[static_cast<size_t>(i)]; p < last; ++p)
-      x[Lt.index[static_cast<size_t>(p)]] -= Lt.value[static_cast<size_t>(p)] * zi;
-  }
-}
-
 template <int K>
-void solve_block(const SparseCholesky::Csc& L, const SparseCholesky::Csc& Lt, double* X, int k, int stride) {
+void solve_block(const SparseCholesky::Csc& L, double* X, int k, int stride) {
   forward<K>(L, X, k, stride);
-  if (K == 1 && stride == 1)
-    backward_scatter(Lt, X);
-  else
-    backward_gather<K>(L, X, k, stride);
+  backward<K>(L, X, k, stride);
 }
 
 }  // namespace
@@ -117,10 +103,12 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, std::span<c
 
   std::vector<int> given(permutation.begin(), permutation.end());
   if (given.empty()) {
-    // AMD and METIS nested dissection; CHOLMOD keeps the one with the least fill.
+    // AMD and CHOLMOD's nested dissection (METIS-based); CHOLMOD keeps the one with the least
+    // fill. On man_6890 AMD wins (116k vs 127k non-zeros), on a 164k-vertex sphere nested
+    // dissection does (8.3M vs 11.8M).
     c.nmethods = 2;
     c.method[0].ordering = CHOLMOD_AMD;
-    c.method[1].ordering = CHOLMOD_METIS;
+    c.method[1].ordering = CHOLMOD_NESDIS;
   } else {
     c.nmethods = 1;
     c.method[0].ordering = CHOLMOD_GIVEN;
@@ -128,6 +116,8 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, std::span<c
   // A given ordering is kept exactly (no postordering), so that systems sharing it share the
   // permuted numbering their callers work in.
   c.postorder = given.empty() ? 1 : 0;
+  c.print = 0;     // failures are reported by the exceptions below
+  c.final_ll = 1;  // simplicial LL' as well, which (unlike LDL') detects indefiniteness
   const auto free_factor = [&c](cholmod_factor* f) { cholmod_free_factor(&f, &c); };
   std::unique_ptr<cholmod_factor, decltype(free_factor)> factor(
       cholmod_analyze_p(&a, given.empty() ? nullptr : given.data(), nullptr, 0, &c), free_factor);
@@ -138,6 +128,8 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, std::span<c
                           std::to_string(factor->minor) + ")");
   GICS_CHECK(c.status >= CHOLMOD_OK, "CHOLMOD factorization failed");
   cholmod_change_factor(CHOLMOD_REAL, 1, 0, 1, 1, factor.get(), &c);
+  if (c.status == CHOLMOD_NOT_POSDEF)
+    throw InvalidArgument("Cholesky: matrix is not positive definite");
   GICS_CHECK(c.status >= CHOLMOD_OK && factor->is_ll && !factor->is_super,
              "CHOLMOD could not convert the factor to simplicial LL'");
 
@@ -146,29 +138,23 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, std::span<c
   const auto* fx = static_cast<const double*>(factor->x);
   const auto* fperm = static_cast<const int*>(factor->Perm);
   perm_.assign(fperm, fperm + n);
-  L_.n = Lt_.n = n;
-  L_.start.assign(fp, fp + n + 1);
-  L_.index.assign(fi, fi + fp[n]);
-  L_.value.assign(fx, fx + fp[n]);
+  // Relaxed supernodes carry explicit zeros into the simplicial copy; they are dropped (each
+  // would only subtract 0·y).
+  L_.n = n;
+  L_.start.assign(1, 0);
+  L_.index.reserve(static_cast<size_t>(fp[n]));
+  L_.value.reserve(static_cast<size_t>(fp[n]));
   L_.inv_diag.resize(static_cast<size_t>(n));
   for (int j = 0; j < n; ++j) {
-    GICS_CHECK(L_.index[static_cast<size_t>(fp[j])] == j, "Cholesky factor column does not start at its diagonal");
-    L_.inv_diag[static_cast<size_t>(j)] = 1.0 / L_.value[static_cast<size_t>(fp[j])];
+    GICS_CHECK(fi[fp[j]] == j, "Cholesky factor column does not start at its diagonal");
+    L_.inv_diag[static_cast<size_t>(j)] = 1.0 / fx[fp[j]];
+    for (int p = fp[j]; p < fp[j + 1]; ++p)
+      if (p == fp[j] || fx[p] != 0.0) {
+        L_.index.push_back(fi[p]);
+        L_.value.push_back(fx[p]);
+      }
+    L_.start.push_back(static_cast<int>(L_.index.size()));
   }
-  // Rows of L (columns ascending, so the diagonal comes last in each row).
-  Lt_.start.assign(static_cast<size_t>(n) + 1, 0);
-  for (int p = 0; p < fp[n]; ++p) ++Lt_.start[static_cast<size_t>(fi[p]) + 1];
-  for (int i = 0; i < n; ++i) Lt_.start[static_cast<size_t>(i) + 1] += Lt_.start[static_cast<size_t>(i)];
-  Lt_.index.resize(static_cast<size_t>(fp[n]));
-  Lt_.value.resize(static_cast<size_t>(fp[n]));
-  std::vector<int> fill(Lt_.start.begin(), Lt_.start.end() - 1);
-  for (int j = 0; j < n; ++j)
-    for (int p = fp[j]; p < fp[j + 1]; ++p) {
-      const auto q = static_cast<size_t>(fill[static_cast<size_t>(fi[p])]++);
-      Lt_.index[q] = j;
-      Lt_.value[q] = fx[p];
-    }
-  Lt_.inv_diag = L_.inv_diag;
 }
 
 RowMajorBlock SparseCholesky::solve(const RowMajorBlock& B) const {
@@ -188,13 +174,13 @@ void SparseCholesky::solve_permuted(double* X, int k, int stride) const {
   GICS_CHECK(stride >= k, "Cholesky solve: row stride smaller than the block width");
   GICS_CHECK(k <= max_block, "Cholesky solve: block wider than 64 columns");
   switch (k) {
-    case 1: solve_block<1>(L_, Lt_, X, k, stride); break;
-    case 2: solve_block<2>(L_, Lt_, X, k, stride); break;
-    case 4: solve_block<4>(L_, Lt_, X, k, stride); break;
-    case 8: solve_block<8>(L_, Lt_, X, k, stride); break;
-    case 16: solve_block<16>(L_, Lt_, X, k, stride); break;
-    case 32: solve_block<32>(L_, Lt_, X, k, stride); break;
-    default: solve_block<0>(L_, Lt_, X, k, stride); break;
+    case 1: solve_block<1>(L_, X, k, stride); break;
+    case 2: solve_block<2>(L_, X, k, stride); break;
+    case 4: solve_block<4>(L_, X, k, stride); break;
+    case 8: solve_block<8>(L_, X, k, stride); break;
+    case 16: solve_block<16>(L_, X, k, stride); break;
+    case 32: solve_block<32>(L_, X, k, stride); break;
+    default: solve_block<0>(L_, X, k, stride); break;
   }
 }
 

@@ -22,7 +22,7 @@ using RowMajorBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eige
 class SparseCholesky {
  public:
   /// Factors the n×n matrix A (only its lower triangle is read). With `permutation` empty,
-  /// CHOLMOD picks the fill-reducing ordering (the best of AMD and nested dissection); otherwise
+  /// CHOLMOD picks the fill-reducing ordering (the better of AMD and nested dissection); otherwise
   /// new index i is old index permutation[i] (reuse one ordering for matrices of equal pattern).
   /// Throws InvalidArgument when A is not square, or not positive definite (naming the column).
   explicit SparseCholesky(const Eigen::SparseMatrix<double>& A, std::span<const int> permutation = {});
@@ -30,7 +30,7 @@ class SparseCholesky {
   int size() const { return static_cast<int>(perm_.size()); }
   /// #n fill-reducing permutation: permuted index i is original index permutation()[i].
   const std::vector<int>& permutation() const { return perm_; }
-  /// Non-zeros of L, diagonal included.
+  /// Non-zeros of L, diagonal included (explicit zeros dropped).
   long long factor_nonzeros() const { return static_cast<long long>(L_.value.size()); }
 
   /// Solves A X = B for B of n×k, in original ordering; returns X.
@@ -51,8 +51,7 @@ class SparseCholesky {
 
  private:
   std::vector<int> perm_;
-  Csc L_;   // columns of L, diagonal first
-  Csc Lt_;  // rows of L, diagonal last (the single-column backward pass)
+  Csc L_;  // columns of L, diagonal first
 };
 
 }  // namespace gics
