@@ -103,12 +103,10 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, std::span<c
 
   std::vector<int> given(permutation.begin(), permutation.end());
   if (given.empty()) {
-    // AMD and CHOLMOD's nested dissection (METIS-based); CHOLMOD keeps the one with the least
-    // fill. On man_6890 AMD wins (116k vs 127k non-zeros), on a 164k-vertex sphere nested
-    // dissection does (8.3M vs 11.8M).
-    c.nmethods = 2;
-    c.method[0].ordering = CHOLMOD_AMD;
-    c.method[1].ordering = CHOLMOD_NESDIS;
+    // CHOLMOD's default strategy: AMD, and METIS nested dissection as well when AMD's fill is
+    // poor, keeping the one with the least fill. On man_6890 AMD stands (116k non-zeros); on a
+    // 164k-vertex sphere nested dissection wins (8.4M vs 11.8M).
+    c.nmethods = 0;
   } else {
     c.nmethods = 1;
     c.method[0].ordering = CHOLMOD_GIVEN;

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Heat method (Crane, Weischedel, Wardetzky 2013) on the intrinsic Delaunay triangulation.
 //
-// Linear algebra. Both systems are factored once with CHOLMOD (ordering: best of AMD and METIS;
-// supernodal factorization) and then solved by SparseCholesky's own simplicial kernels. Measured
-// on man_6890 with bench/heat_bench (BM_Backend*, one heat-system solve pair, 2-core AMD EPYC,
-// Release): Eigen SimplicialLDLT and CHOLMOD's supernodal cholmod_solve (netlib BLAS) are both
-// slower per right-hand side than the simplicial kernel, for one column and for 16; and only the
-// simplicial kernel treats each column of a block exactly like a lone column, which the
-// bit-identity of solve_many() and solve() requires.
+// Linear algebra. Both systems are factored once with CHOLMOD (AMD ordering, or METIS when it
+// fills less; supernodal numeric factorization) and then solved by SparseCholesky's simplicial
+// kernels. Measured with bench/heat_bench (BM_Backend*, one solve of man_6890's heat system per
+// right-hand side, 2-core AMD EPYC 2.1 GHz, Release, shared machine): Eigen SimplicialLDLT
+// 0.19 ms (1 column) and 0.23 ms/column (16); CHOLMOD supernodal cholmod_solve with Debian's
+// netlib BLAS 0.28 and 0.23 ms; SparseCholesky 0.12 and 0.053 ms. It is also the only one of the
+// three that treats every column of a block exactly like a lone column, which the bit-identity
+// of solve_many() and solve() requires.
 //
 // Regularization. L is singular (constants per component). The Poisson system pins one vertex
 // per connected component: its row and column become diagonal with φ = 0 there, which turns L

@@ -22,7 +22,7 @@ using RowMajorBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eige
 class SparseCholesky {
  public:
   /// Factors the n×n matrix A (only its lower triangle is read). With `permutation` empty,
-  /// CHOLMOD picks the fill-reducing ordering (the better of AMD and nested dissection); otherwise
+  /// CHOLMOD picks the fill-reducing ordering (AMD, or METIS nested dissection when that fills less); otherwise
   /// new index i is old index permutation[i] (reuse one ordering for matrices of equal pattern).
   /// Throws InvalidArgument when A is not square, or not positive definite (naming the column).
   explicit SparseCholesky(const Eigen::SparseMatrix<double>& A, std::span<const int> permutation = {});
