@@ -83,7 +83,13 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 void BM_HeatPrecompute(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);
-  for (auto _ : state) benchmark::DoNotOptimize(gics::HeatSolver(c.mesh));
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(gics::HeatSolver(c.mesh));
+    ms = ms_since(start);
+  }
+  timings()[name + "/ours_precompute"] = ms;
   state.counters["vertices"] = c.mesh.n_vertices();
   state.counters["flips"] = static_cast<double>(gics::HeatSolver(c.mesh).intrinsic_flips());
 }
@@ -120,10 +126,14 @@ void BM_HeatSolveMany(benchmark::State& state, const std::string& name) {
 
 void BM_CgalHeatPrecompute(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);
+  double ms = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     CgalHeat heat(c.surface);
     benchmark::DoNotOptimize(heat);
+    ms = ms_since(start);
   }
+  timings()[name + "/cgal_precompute"] = ms;
 }
 
 void BM_CgalHeatSolve(benchmark::State& state, const std::string& name) {
@@ -154,6 +164,7 @@ void BM_Ratio(benchmark::State& state, const std::string& name) {
   const double cgal = t[name + "/cgal_solve"];
   state.counters["cgal_over_solve"] = cgal / t[name + "/ours_solve"];
   state.counters["cgal_over_many2"] = cgal / t[name + "/ours_many2"];
+  state.counters["cgal_over_precompute"] = t[name + "/cgal_precompute"] / t[name + "/ours_precompute"];
 }
 
 /// Mean relative error over all vertices but the source's one-ring, for a few sources.

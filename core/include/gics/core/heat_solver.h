@@ -24,7 +24,7 @@ struct HeatOptions {
   int batch_size = 16;              ///< sources per multi-right-hand-side solve in solve_many (1–64)
 };
 
-/// Prefactors (M + tL) and L once per mesh (sparse Cholesky); solve() then costs two
+/// Prefactors (M + tL) and L once per mesh (sparse Cholesky); solve() then costs two pairs of
 /// triangular solves plus a gradient and a divergence.
 ///
 /// Steps: u = (M + tL)⁻¹ δ_Ω; X = −∇u/|∇u| per face; L φ = ∇·X; φ shifted per connected
