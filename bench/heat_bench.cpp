@@ -87,9 +87,11 @@ void BM_HeatPrecompute(benchmark::State& state, const std::string& name) {
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(gics::HeatSolver(c.mesh));
-    ms = ms_since(start);
+    ms += ms_since(start);
   }
+  ms /= static_cast<double>(state.iterations());
   timings()[name + "/ours_precompute"] = ms;
+  state.counters["ms"] = ms;
   state.counters["vertices"] = c.mesh.n_vertices();
   state.counters["flips"] = static_cast<double>(gics::HeatSolver(c.mesh).intrinsic_flips());
 }
@@ -101,9 +103,11 @@ void BM_HeatSolve(benchmark::State& state, const std::string& name) {
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     for (const gics::Source& s : c.sources) benchmark::DoNotOptimize(solver.solve(s));
-    ms = ms_since(start) / static_cast<double>(c.sources.size());
-    state.SetIterationTime(ms * 1e-3 * static_cast<double>(c.sources.size()));
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(c.sources.size());
   }
+  ms /= static_cast<double>(state.iterations());
   timings()[name + "/ours_solve"] = ms;
   state.counters["ms_per_source"] = ms;
 }
@@ -117,9 +121,11 @@ void BM_HeatSolveMany(benchmark::State& state, const std::string& name) {
     const auto start = std::chrono::steady_clock::now();
     solver.solve_many(c.sources, [](std::size_t, gics::DistanceField&& f) { benchmark::DoNotOptimize(f); },
                       {.threads = threads});
-    ms = ms_since(start) / static_cast<double>(c.sources.size());
-    state.SetIterationTime(ms * 1e-3 * static_cast<double>(c.sources.size()));
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(c.sources.size());
   }
+  ms /= static_cast<double>(state.iterations());
   timings()[name + "/ours_many" + std::to_string(threads)] = ms;
   state.counters["ms_per_source"] = ms;
 }
@@ -131,9 +137,11 @@ void BM_CgalHeatPrecompute(benchmark::State& state, const std::string& name) {
     const auto start = std::chrono::steady_clock::now();
     CgalHeat heat(c.surface);
     benchmark::DoNotOptimize(heat);
-    ms = ms_since(start);
+    ms += ms_since(start);
   }
+  ms /= static_cast<double>(state.iterations());
   timings()[name + "/cgal_precompute"] = ms;
+  state.counters["ms"] = ms;
 }
 
 void BM_CgalHeatSolve(benchmark::State& state, const std::string& name) {
@@ -149,10 +157,12 @@ void BM_CgalHeatSolve(benchmark::State& state, const std::string& name) {
       heat.estimate_geodesic_distances(distance);
       heat.remove_source(v);
     }
-    ms = ms_since(start) / static_cast<double>(c.sources.size());
-    state.SetIterationTime(ms * 1e-3 * static_cast<double>(c.sources.size()));
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(c.sources.size());
   }
   c.surface.remove_property_map(distance);
+  ms /= static_cast<double>(state.iterations());
   timings()[name + "/cgal_solve"] = ms;
   state.counters["ms_per_source"] = ms;
 }
@@ -259,9 +269,9 @@ void time_backend(benchmark::State& state, const Solve& solve) {
     solve();
     const double elapsed = ms_since(start);
     state.SetIterationTime(elapsed * 1e-3);
-    ms = elapsed / k;
+    ms += elapsed / k;
   }
-  state.counters["ms_per_rhs"] = ms;
+  state.counters["ms_per_rhs"] = ms / static_cast<double>(state.iterations());
 }
 
 void BM_BackendEigenLDLT(benchmark::State& state) {
