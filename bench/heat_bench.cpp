@@ -83,7 +83,15 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 void BM_HeatPrecompute(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);
-  for (auto _ : state) benchmark::DoNotOptimize(gics::HeatSolver(c.mesh));
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(gics::HeatSolver(c.mesh));
+    ms += ms_since(start);
+  }
+  ms /= static_cast<double>(state.iterations());
+  timings()[name + "/ours_precompute"] = ms;
+  state.counters["ms"] = ms;
   state.counters["vertices"] = c.mesh.n_vertices();
   state.counters["flips"] = static_cast<double>(gics::HeatSolver(c.mesh).intrinsic_flips());
 }
@@ -95,9 +103,11 @@ void BM_HeatSolve(benchmark::State& state, const std::string& name) {
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     for (const gics::Source& s : c.sources) benchmark::DoNotOptimize(solver.solve(s));
-    ms = ms_since(start) / static_cast<double>(c.sources.size());
-    state.SetIterationTime(ms * 1e-3 * static_cast<double>(c.sources.size()));
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(c.sources.size());
   }
+  ms /= static_cast<double>(state.iterations());
   timings()[name + "/ours_solve"] = ms;
   state.counters["ms_per_source"] = ms;
 }
@@ -111,19 +121,27 @@ void BM_HeatSolveMany(benchmark::State& state, const std::string& name) {
     const auto start = std::chrono::steady_clock::now();
     solver.solve_many(c.sources, [](std::size_t, gics::DistanceField&& f) { benchmark::DoNotOptimize(f); },
                       {.threads = threads});
-    ms = ms_since(start) / static_cast<double>(c.sources.size());
-    state.SetIterationTime(ms * 1e-3 * static_cast<double>(c.sources.size()));
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(c.sources.size());
   }
+  ms /= static_cast<double>(state.iterations());
   timings()[name + "/ours_many" + std::to_string(threads)] = ms;
   state.counters["ms_per_source"] = ms;
 }
 
 void BM_CgalHeatPrecompute(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);
+  double ms = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     CgalHeat heat(c.surface);
     benchmark::DoNotOptimize(heat);
+    ms += ms_since(start);
   }
+  ms /= static_cast<double>(state.iterations());
+  timings()[name + "/cgal_precompute"] = ms;
+  state.counters["ms"] = ms;
 }
 
 void BM_CgalHeatSolve(benchmark::State& state, const std::string& name) {
@@ -139,10 +157,12 @@ void BM_CgalHeatSolve(benchmark::State& state, const std::string& name) {
       heat.estimate_geodesic_distances(distance);
       heat.remove_source(v);
     }
-    ms = ms_since(start) / static_cast<double>(c.sources.size());
-    state.SetIterationTime(ms * 1e-3 * static_cast<double>(c.sources.size()));
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(c.sources.size());
   }
   c.surface.remove_property_map(distance);
+  ms /= static_cast<double>(state.iterations());
   timings()[name + "/cgal_solve"] = ms;
   state.counters["ms_per_source"] = ms;
 }
@@ -154,6 +174,7 @@ void BM_Ratio(benchmark::State& state, const std::string& name) {
   const double cgal = t[name + "/cgal_solve"];
   state.counters["cgal_over_solve"] = cgal / t[name + "/ours_solve"];
   state.counters["cgal_over_many2"] = cgal / t[name + "/ours_many2"];
+  state.counters["cgal_over_precompute"] = t[name + "/cgal_precompute"] / t[name + "/ours_precompute"];
 }
 
 /// Mean relative error over all vertices but the source's one-ring, for a few sources.
@@ -238,33 +259,46 @@ BackendSystem& backend_system() {
   return s;
 }
 
+/// Times `solve` (k right-hand sides at once) and reports ms per right-hand side.
+template <class Solve>
+void time_backend(benchmark::State& state, const Solve& solve) {
+  const auto k = static_cast<double>(state.range(0));
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    solve();
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / k;
+  }
+  state.counters["ms_per_rhs"] = ms / static_cast<double>(state.iterations());
+}
+
 void BM_BackendEigenLDLT(benchmark::State& state) {
   const BackendSystem& s = backend_system();
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(s.A);
   const Eigen::MatrixXd B = s.B.leftCols(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(Eigen::MatrixXd(ldlt.solve(B)));
-  state.counters["ms_per_rhs"] = benchmark::Counter(1e3 / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  time_backend(state, [&] { benchmark::DoNotOptimize(Eigen::MatrixXd(ldlt.solve(B))); });
 }
 
 void BM_BackendCholmodSupernodal(benchmark::State& state) {
   const BackendSystem& s = backend_system();
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(s.A);
   const Eigen::MatrixXd B = s.B.leftCols(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(Eigen::MatrixXd(llt.solve(B)));
-  state.counters["ms_per_rhs"] = benchmark::Counter(1e3 / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  time_backend(state, [&] { benchmark::DoNotOptimize(Eigen::MatrixXd(llt.solve(B))); });
 }
 
 void BM_BackendGicsSimplicial(benchmark::State& state) {
   const BackendSystem& s = backend_system();
   const gics::SparseCholesky chol(s.A);
   const auto k = static_cast<int>(state.range(0));
-  gics::RowMajorBlock X = s.Bt.leftCols(k);
-  for (auto _ : state) {
-    gics::RowMajorBlock Y = X;  // permuted-order solve, as HeatSolver uses it
+  const gics::RowMajorBlock X = s.Bt.leftCols(k);
+  gics::RowMajorBlock Y = X;
+  time_backend(state, [&] {
+    Y = X;  // permuted-order solve, as HeatSolver uses it
     chol.solve_permuted(Y.data(), k, k);
     benchmark::DoNotOptimize(Y.data());
-  }
-  state.counters["ms_per_rhs"] = benchmark::Counter(1e3 / static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  });
   state.counters["factor_nnz"] = static_cast<double>(chol.factor_nonzeros());
 }
 
@@ -281,7 +315,7 @@ const int registered = [] {
   for (const auto bm : {benchmark::RegisterBenchmark("BackendEigenLDLT/man_6890", BM_BackendEigenLDLT),
                         benchmark::RegisterBenchmark("BackendCholmodSupernodal/man_6890", BM_BackendCholmodSupernodal),
                         benchmark::RegisterBenchmark("BackendGicsSimplicial/man_6890", BM_BackendGicsSimplicial)})
-    bm->Arg(1)->Arg(16)->Unit(benchmark::kMicrosecond);
+    bm->Arg(1)->Arg(16)->UseManualTime()->Unit(benchmark::kMicrosecond);
   return 0;
 }();
 

@@ -25,6 +25,7 @@ endfunction()
 
 # core/
 gics_add_test(array_io_test SOURCES core/array_io_test.cpp)
+gics_add_test(cholesky_test SOURCES core/cholesky_test.cpp)
 gics_add_test(descriptor_io_test SOURCES core/descriptor_io_test.cpp)
 gics_add_test(descriptors_test SOURCES core/descriptors_test.cpp)
 gics_add_test(dijkstra_solver_test SOURCES core/dijkstra_solver_test.cpp)
