@@ -10,6 +10,7 @@
 #include "gics/core/laplacian.h"
 #include "gics/core/mesh_io.h"
 #include "gics/core/procedural.h"
+#include "peak_memory.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
@@ -94,6 +95,7 @@ void BM_HeatPrecompute(benchmark::State& state, const std::string& name) {
   state.counters["ms"] = ms;
   state.counters["vertices"] = c.mesh.n_vertices();
   state.counters["flips"] = static_cast<double>(gics::HeatSolver(c.mesh).intrinsic_flips());
+  state.counters["peak_rss_MiB"] = gics::bench::peak_rss_mib();
 }
 
 void BM_HeatSolve(benchmark::State& state, const std::string& name) {

@@ -35,13 +35,20 @@ class FaceLevels {
   /// Corners of face f in ascending field order, as local indices 0..2; false when a value is
   /// not finite.
   bool sorted_corners(int f, std::array<int, 3>& local) const {
-    const auto vertex = [&](int k) { return mesh_.F()(f, k); };
-    for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(d_[vertex(k)])) return false;
+    const double a = d_[mesh_.F()(f, 0)], b = d_[mesh_.F()(f, 1)], c = d_[mesh_.F()(f, 2)];
+    if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) return false;
+    // A three-element sorting network; ties keep local order, so the result is deterministic.
     local = {0, 1, 2};
-    std::sort(local.begin(), local.end(), [&](int x, int y) {
-      return d_[vertex(x)] < d_[vertex(y)] || (d_[vertex(x)] == d_[vertex(y)] && x < y);
-    });
+    double x[3] = {a, b, c};
+    const auto order = [&](int i, int j) {
+      if (x[j] < x[i]) {
+        std::swap(x[i], x[j]);
+        std::swap(local[i], local[j]);
+      }
+    };
+    order(0, 1);
+    order(1, 2);
+    order(0, 1);
     face_ = f;
     return true;
   }
@@ -73,6 +80,38 @@ class FaceLevels {
   const Mesh& mesh_;
   const Eigen::VectorXd& d_;
   mutable int face_ = -1;
+};
+
+/// upper_bound over sorted radii in O(1) on average: a table of buckets over [0, r_max]
+/// gives a starting index, refined by a short forward scan.
+class RadiusIndex {
+ public:
+  explicit RadiusIndex(std::span<const double> radii) : radii_(radii) {
+    const double top = radii.empty() ? 0.0 : radii.back();
+    if (!(top > 0)) return;
+    scale_ = static_cast<double>(kBuckets) / top;
+    table_.resize(kBuckets + 1);
+    size_t i = 0;
+    for (int b = 0; b <= kBuckets; ++b) {
+      const double edge = b / scale_;
+      while (i < radii.size() && radii[i] <= edge) ++i;
+      table_[b] = i;
+    }
+  }
+  /// The first index whose radius exceeds x.
+  size_t upper(double x) const {
+    if (table_.empty() || x < 0) return static_cast<size_t>(std::upper_bound(radii_.begin(), radii_.end(), x) - radii_.begin());
+    if (x >= radii_.back()) return radii_.size();
+    size_t i = table_[static_cast<size_t>(x * scale_)];
+    while (i < radii_.size() && radii_[i] <= x) ++i;
+    return i;
+  }
+
+ private:
+  static constexpr int kBuckets = 2048;
+  std::span<const double> radii_;
+  double scale_ = 0.0;
+  std::vector<size_t> table_;
 };
 
 struct UnionFind {
@@ -181,34 +220,65 @@ LevelSetMeasures level_set_measures(const Mesh& mesh, const Eigen::VectorXd& fie
   const int n = static_cast<int>(radii.size());
   LevelSetMeasures out;
   out.lengths = Eigen::VectorXd::Zero(n);
-  std::vector<std::pair<int, std::pair<int, int>>> links;  // (radius index, (key a, key b))
+  // Per radius, the crossing keys each of its segments joins (for the component count).
+  std::vector<std::vector<std::array<int, 2>>> links(count_components ? static_cast<size_t>(n) : 0);
+  const RadiusIndex index(radii);
+  // The hot loop reads the columns of F and V and the field through raw pointers.
+  const int* corner[3] = {mesh.F().col(0).data(), mesh.F().col(1).data(), mesh.F().col(2).data()};
+  const double* packed = mesh.V_packed().data();  // x, y, z of a vertex side by side
+  const double* d = field.data();
   std::array<int, 3> v{};
   for (int f = 0; f < mesh.n_faces(); ++f) {
-    if (!levels.sorted_corners(f, v)) continue;
-    // Radii with d[v0] < r <= d[v2].
-    const auto first = std::upper_bound(radii.begin(), radii.end(), levels.value(v[0]));
-    const auto last = std::upper_bound(first, radii.end(), levels.value(v[2]));
-    for (auto it = first; it != last; ++it) {
+    const double a = d[corner[0][f]], b = d[corner[1][f]], c = d[corner[2][f]];
+    // Radii with min < r <= max cross the face; most faces are crossed by none.
+    const size_t first = index.upper(std::min({a, b, c})), last = index.upper(std::max({a, b, c}));
+    if (first == last || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) continue;
+    // Sort the corners by value (a three-element network; ties keep local order).
+    v = {0, 1, 2};
+    double x[3] = {a, b, c};
+    const auto order = [&](int i, int j) {
+      if (x[j] < x[i]) {
+        std::swap(x[i], x[j]);
+        std::swap(v[i], v[j]);
+      }
+    };
+    order(0, 1);
+    order(1, 2);
+    order(0, 1);
+    const double d0 = x[0], d1 = x[1], d2 = x[2];
+    // The field is linear in the face, so its level segments are parallel and their length is
+    // linear in r on (d0, d1] and on (d1, d2], peaking at the chord through the middle corner.
+    const auto point = [&](int local) {
+      const double* p = packed + 3 * static_cast<size_t>(corner[local][f]);
+      return Eigen::Vector3d(p[0], p[1], p[2]);
+    };
+    const Eigen::Vector3d p0 = point(v[0]), p1 = point(v[1]), p2 = point(v[2]);
+    const double chord = (p1 - (p0 + ((d1 - d0) / (d2 - d0)) * (p2 - p0))).norm();
+    double* lengths = out.lengths.data();
+    const size_t middle = std::clamp(index.upper(d1), first, last);  // radii <= d1 come first
+    if (middle > first) {
+      const double slope = chord / (d1 - d0);
+      for (size_t k = first; k < middle; ++k) lengths[k] += (radii[k] - d0) * slope;
+    }
+    if (last > middle) {
+      const double slope = chord / (d2 - d1);
+      for (size_t k = middle; k < last; ++k) lengths[k] += (d2 - radii[k]) * slope;
+    }
+    if (!count_components) continue;
+    levels.sorted_corners(f, v);  // sets the face for segment(); same order as above
+    for (size_t k = first; k != last; ++k) {
       Segment s;
-      if (!levels.segment(v, *it, s)) continue;
-      const int i = static_cast<int>(it - radii.begin());
-      out.lengths[i] += (s.a.point - s.b.point).norm();
-      if (count_components) links.push_back({i, {s.a.key, s.b.key}});
+      if (levels.segment(v, radii[k], s)) links[k].push_back({s.a.key, s.b.key});
     }
   }
   if (!count_components) return out;
 
   // Per radius, union the crossing keys its segments join; components = groups of keys.
   out.components = Eigen::VectorXi::Zero(n);
-  std::stable_sort(links.begin(), links.end(),
-                   [](const auto& x, const auto& y) { return x.first < y.first; });
-  const int key_count = mesh.n_edges() + mesh.n_vertices();
-  std::vector<int> slot(static_cast<size_t>(key_count), -1);
+  std::vector<int> slot(static_cast<size_t>(mesh.n_edges() + mesh.n_vertices()), -1);
   UnionFind groups;
   std::vector<int> touched;
-  for (size_t begin = 0; begin < links.size();) {
-    size_t end = begin;
-    while (end < links.size() && links[end].first == links[begin].first) ++end;
+  for (int i = 0; i < n; ++i) {
     groups.parent.clear();
     touched.clear();
     const auto id = [&](int key) {
@@ -219,13 +289,11 @@ LevelSetMeasures level_set_measures(const Mesh& mesh, const Eigen::VectorXd& fie
       }
       return slot[key];
     };
-    for (size_t k = begin; k < end; ++k)
-      groups.unite(id(links[k].second.first), id(links[k].second.second));
+    for (const auto& [a, b] : links[i]) groups.unite(id(a), id(b));
     int roots = 0;
     for (int g = 0; g < static_cast<int>(groups.parent.size()); ++g) roots += groups.find(g) == g;
-    out.components[links[begin].first] = roots;
+    out.components[i] = roots;
     for (const int key : touched) slot[key] = -1;
-    begin = end;
   }
   return out;
 }

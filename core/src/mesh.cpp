@@ -25,6 +25,9 @@ Mesh::Mesh(TriMesh mesh) : mesh_(std::move(mesh)) {
     V_.row(vh.idx()) << p[0], p[1], p[2];
   }
 
+  V_packed_.resize(3 * nv);
+  for (Eigen::Index i = 0; i < nv; ++i) V_packed_.segment<3>(3 * i) = V_.row(i).transpose();
+
   F_.resize(nf, 3);
   face_areas_.resize(nf);
   vertex_areas_ = Eigen::VectorXd::Zero(nv);

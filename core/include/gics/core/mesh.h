@@ -46,6 +46,9 @@ class Mesh {
 
   /// #V×3 vertex positions.
   const Eigen::MatrixX3d& V() const { return V_; }
+  /// The positions of V() packed vertex by vertex (x0 y0 z0 x1 ...), 3·#V values: for loops
+  /// that gather the corners of faces.
+  const Eigen::VectorXd& V_packed() const { return V_packed_; }
   /// #F×3 vertex indices of each face, all faces oriented consistently (per component, the
   /// orientation of the majority of the input faces).
   const Eigen::MatrixX3i& F() const { return F_; }
@@ -73,6 +76,7 @@ class Mesh {
  private:
   TriMesh mesh_;
   Eigen::MatrixX3d V_;
+  Eigen::VectorXd V_packed_;
   Eigen::MatrixX3i F_;
   Eigen::MatrixX2i E_;
   Eigen::MatrixX3i FE_;
