@@ -24,7 +24,8 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using ShortestPath = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, CgalMesh>>;
+using ShortestPath =
+    CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, CgalMesh>>;
 
 constexpr int kSources = 5;
 
@@ -43,7 +44,8 @@ const Reference* reference() {
     auto r = std::make_unique<Reference>(Reference{gics::load_mesh(path).mesh, {}, {}, 0.0});
     const gics::Mesh& m = r->mesh;
     CgalMesh cgal;
-    for (int v = 0; v < m.n_vertices(); ++v) cgal.add_vertex(Kernel::Point_3(m.V()(v, 0), m.V()(v, 1), m.V()(v, 2)));
+    for (int v = 0; v < m.n_vertices(); ++v)
+      cgal.add_vertex(Kernel::Point_3(m.V()(v, 0), m.V()(v, 1), m.V()(v, 2)));
     for (int f = 0; f < m.n_faces(); ++f)
       cgal.add_face(CgalMesh::Vertex_index(static_cast<CgalMesh::size_type>(m.F()(f, 0))),
                     CgalMesh::Vertex_index(static_cast<CgalMesh::size_type>(m.F()(f, 1))),
@@ -56,23 +58,29 @@ const Reference* reference() {
       paths.build_sequence_tree();
       Eigen::VectorXd d(m.n_vertices());
       for (int v = 0; v < m.n_vertices(); ++v)
-        d[v] = paths.shortest_distance_to_source_points(CgalMesh::Vertex_index(static_cast<CgalMesh::size_type>(v))).first;
+        d[v] = paths
+                   .shortest_distance_to_source_points(
+                       CgalMesh::Vertex_index(static_cast<CgalMesh::size_type>(v)))
+                   .first;
       r->sources.push_back(s);
       r->exact.push_back(std::move(d));
     }
     r->cgal_ms_per_source =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kSources;
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count() /
+        kSources;
     return r;
   }();
   return ref.get();
 }
 
 /// Mean and max of |d - exact| / exact over the vertices outside the source's one-ring.
-std::pair<double, double> relative_error(const gics::Mesh& mesh, int source, const Eigen::VectorXd& d,
-                                         const Eigen::VectorXd& exact) {
+std::pair<double, double> relative_error(const gics::Mesh& mesh, int source,
+                                         const Eigen::VectorXd& d, const Eigen::VectorXd& exact) {
   std::vector<char> skip(static_cast<std::size_t>(mesh.n_vertices()), 0);
   skip[source] = 1;
-  for (const auto vh : mesh.halfedges().vv_range(gics::TriMesh::VertexHandle(source))) skip[vh.idx()] = 1;
+  for (const auto vh : mesh.halfedges().vv_range(gics::TriMesh::VertexHandle(source)))
+    skip[vh.idx()] = 1;
   double sum = 0.0, worst = 0.0;
   int n = 0;
   for (int v = 0; v < mesh.n_vertices(); ++v) {
@@ -87,7 +95,9 @@ std::pair<double, double> relative_error(const gics::Mesh& mesh, int source, con
 
 using MakeSolver = std::unique_ptr<gics::GeodesicSolver> (*)(const gics::Mesh&);
 
-std::unique_ptr<gics::GeodesicSolver> make_fmm(const gics::Mesh& m) { return std::make_unique<gics::FmmSolver>(m); }
+std::unique_ptr<gics::GeodesicSolver> make_fmm(const gics::Mesh& m) {
+  return std::make_unique<gics::FmmSolver>(m);
+}
 std::unique_ptr<gics::GeodesicSolver> make_fmm_without_unfolding(const gics::Mesh& m) {
   return std::make_unique<gics::FmmSolver>(m, gics::FmmOptions{.unfolding_depth = 0});
 }
@@ -110,13 +120,15 @@ void BM_VersusExact(benchmark::State& state, MakeSolver make) {
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     gics::DistanceField field = solver.solve(sources[i % sources.size()]);
-    elapsed_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    elapsed_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     benchmark::DoNotOptimize(field.values.data());
     ++i;
   }
   double mean = 0.0, worst = 0.0;
   for (std::size_t k = 0; k < sources.size(); ++k) {
-    const auto [m, w] = relative_error(ref->mesh, ref->sources[k], solver.solve(sources[k]).values, ref->exact[k]);
+    const auto [m, w] =
+        relative_error(ref->mesh, ref->sources[k], solver.solve(sources[k]).values, ref->exact[k]);
     mean += m / static_cast<double>(sources.size());
     worst = std::max(worst, w);
   }

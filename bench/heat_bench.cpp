@@ -16,9 +16,9 @@
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
+#include <benchmark/benchmark.h>
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
-#include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <filesystem>
@@ -32,8 +32,11 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using VertexIndex = SurfaceMesh::Vertex_index;
-using CgalHeat = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh, CGAL::Heat_method_3::Intrinsic_Delaunay>;
-using ShortestPath = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>>;
+using CgalHeat =
+    CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh,
+                                                           CGAL::Heat_method_3::Intrinsic_Delaunay>;
+using ShortestPath =
+    CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>>;
 
 struct Case {
   gics::Mesh mesh;
@@ -43,11 +46,14 @@ struct Case {
 
 SurfaceMesh to_surface_mesh(const gics::Mesh& mesh) {
   SurfaceMesh sm;
-  for (int v = 0; v < mesh.n_vertices(); ++v) sm.add_vertex(Kernel::Point_3(mesh.V()(v, 0), mesh.V()(v, 1), mesh.V()(v, 2)));
+  for (int v = 0; v < mesh.n_vertices(); ++v)
+    sm.add_vertex(Kernel::Point_3(mesh.V()(v, 0), mesh.V()(v, 1), mesh.V()(v, 2)));
   for (int f = 0; f < mesh.n_faces(); ++f) {
-    const auto face = sm.add_face(VertexIndex(static_cast<unsigned>(mesh.F()(f, 0))), VertexIndex(static_cast<unsigned>(mesh.F()(f, 1))),
+    const auto face = sm.add_face(VertexIndex(static_cast<unsigned>(mesh.F()(f, 0))),
+                                  VertexIndex(static_cast<unsigned>(mesh.F()(f, 1))),
                                   VertexIndex(static_cast<unsigned>(mesh.F()(f, 2))));
-    if (face == SurfaceMesh::null_face()) throw std::runtime_error("CGAL rejected face " + std::to_string(f));
+    if (face == SurfaceMesh::null_face())
+      throw std::runtime_error("CGAL rejected face " + std::to_string(f));
   }
   return sm;
 }
@@ -66,7 +72,8 @@ Case& get_case(const std::string& name) {
     const int count = mesh.n_vertices() > 50000 ? 16 : 64;
     std::vector<gics::Source> sources;
     for (int i = 0; i < count; ++i)
-      sources.push_back(gics::Source::vertex(static_cast<int>(static_cast<long long>(i) * mesh.n_vertices() / count)));
+      sources.push_back(gics::Source::vertex(
+          static_cast<int>(static_cast<long long>(i) * mesh.n_vertices() / count)));
     slot = std::make_unique<Case>(Case{std::move(mesh), std::move(surface), std::move(sources)});
   }
   return *slot;
@@ -79,7 +86,8 @@ std::map<std::string, double>& timings() {
 }
 
 double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 void BM_HeatPrecompute(benchmark::State& state, const std::string& name) {
@@ -121,7 +129,8 @@ void BM_HeatSolveMany(benchmark::State& state, const std::string& name) {
   double ms = 0.0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    solver.solve_many(c.sources, [](std::size_t, gics::DistanceField&& f) { benchmark::DoNotOptimize(f); },
+    solver.solve_many(c.sources,
+                      [](std::size_t, gics::DistanceField&& f) { benchmark::DoNotOptimize(f); },
                       {.threads = threads});
     const double elapsed = ms_since(start);
     state.SetIterationTime(elapsed * 1e-3);
@@ -176,11 +185,13 @@ void BM_Ratio(benchmark::State& state, const std::string& name) {
   const double cgal = t[name + "/cgal_solve"];
   state.counters["cgal_over_solve"] = cgal / t[name + "/ours_solve"];
   state.counters["cgal_over_many2"] = cgal / t[name + "/ours_many2"];
-  state.counters["cgal_over_precompute"] = t[name + "/cgal_precompute"] / t[name + "/ours_precompute"];
+  state.counters["cgal_over_precompute"] =
+      t[name + "/cgal_precompute"] / t[name + "/ours_precompute"];
 }
 
 /// Mean relative error over all vertices but the source's one-ring, for a few sources.
-double mean_relative_error(const gics::Mesh& mesh, int source, const std::vector<double>& d, const std::vector<double>& exact) {
+double mean_relative_error(const gics::Mesh& mesh, int source, const std::vector<double>& d,
+                           const std::vector<double>& exact) {
   std::vector<char> skip(static_cast<size_t>(mesh.n_vertices()), 0);
   skip[static_cast<size_t>(source)] = 1;
   for (int e = 0; e < mesh.n_edges(); ++e) {
@@ -191,7 +202,8 @@ double mean_relative_error(const gics::Mesh& mesh, int source, const std::vector
   int count = 0;
   for (int v = 0; v < mesh.n_vertices(); ++v) {
     if (skip[static_cast<size_t>(v)] || !(exact[static_cast<size_t>(v)] > 0.0)) continue;
-    sum += std::abs(d[static_cast<size_t>(v)] - exact[static_cast<size_t>(v)]) / exact[static_cast<size_t>(v)];
+    sum += std::abs(d[static_cast<size_t>(v)] - exact[static_cast<size_t>(v)]) /
+           exact[static_cast<size_t>(v)];
     ++count;
   }
   return sum / count;
@@ -206,7 +218,9 @@ void BM_Accuracy(benchmark::State& state, const std::string& name) {
     sp.add_source_point(VertexIndex(static_cast<unsigned>(s)));
     sp.build_sequence_tree();
     std::vector<double> d(static_cast<size_t>(c.mesh.n_vertices()));
-    for (int v = 0; v < c.mesh.n_vertices(); ++v) d[static_cast<size_t>(v)] = sp.shortest_distance_to_source_points(VertexIndex(static_cast<unsigned>(v))).first;
+    for (int v = 0; v < c.mesh.n_vertices(); ++v)
+      d[static_cast<size_t>(v)] =
+          sp.shortest_distance_to_source_points(VertexIndex(static_cast<unsigned>(v))).first;
     exact.push_back(std::move(d));
   }
   const gics::HeatSolver ours(c.mesh);
@@ -220,15 +234,18 @@ void BM_Accuracy(benchmark::State& state, const std::string& name) {
     e_ours = e_extrinsic = e_cgal = 0.0;
     for (size_t i = 0; i < sources.size(); ++i) {
       const Eigen::VectorXd d = ours.solve(gics::Source::vertex(sources[i])).values;
-      e_ours += mean_relative_error(c.mesh, sources[i], std::vector<double>(d.begin(), d.end()), exact[i]);
+      e_ours += mean_relative_error(c.mesh, sources[i], std::vector<double>(d.begin(), d.end()),
+                                    exact[i]);
       const Eigen::VectorXd dx = ours_extrinsic.solve(gics::Source::vertex(sources[i])).values;
-      e_extrinsic += mean_relative_error(c.mesh, sources[i], std::vector<double>(dx.begin(), dx.end()), exact[i]);
+      e_extrinsic += mean_relative_error(c.mesh, sources[i],
+                                         std::vector<double>(dx.begin(), dx.end()), exact[i]);
       const VertexIndex v(static_cast<unsigned>(sources[i]));
       cgal.add_source(v);
       cgal.estimate_geodesic_distances(distance);
       cgal.remove_source(v);
       std::vector<double> dc(static_cast<size_t>(c.mesh.n_vertices()));
-      for (int u = 0; u < c.mesh.n_vertices(); ++u) dc[static_cast<size_t>(u)] = distance[VertexIndex(static_cast<unsigned>(u))];
+      for (int u = 0; u < c.mesh.n_vertices(); ++u)
+        dc[static_cast<size_t>(u)] = distance[VertexIndex(static_cast<unsigned>(u))];
       e_cgal += mean_relative_error(c.mesh, sources[i], dc, exact[i]);
     }
   }
@@ -306,17 +323,32 @@ void BM_BackendGicsSimplicial(benchmark::State& state) {
 
 const int registered = [] {
   for (const std::string name : {"man_6890", "refined_elephant", "icosphere7"}) {
-    benchmark::RegisterBenchmark(("HeatPrecompute/" + name).c_str(), BM_HeatPrecompute, name)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatSolve/" + name).c_str(), BM_HeatSolve, name)->UseManualTime()->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("HeatSolveMany/" + name).c_str(), BM_HeatSolveMany, name)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("CgalHeatPrecompute/" + name).c_str(), BM_CgalHeatPrecompute, name)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("CgalHeatSolve/" + name).c_str(), BM_CgalHeatSolve, name)->UseManualTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatPrecompute/" + name).c_str(), BM_HeatPrecompute, name)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatSolve/" + name).c_str(), BM_HeatSolve, name)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("HeatSolveMany/" + name).c_str(), BM_HeatSolveMany, name)
+        ->Arg(1)
+        ->Arg(2)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("CgalHeatPrecompute/" + name).c_str(), BM_CgalHeatPrecompute,
+                                 name)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("CgalHeatSolve/" + name).c_str(), BM_CgalHeatSolve, name)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Ratio/" + name).c_str(), BM_Ratio, name)->Iterations(1);
   }
-  benchmark::RegisterBenchmark("Accuracy/man_6890", BM_Accuracy, std::string("man_6890"))->Iterations(1)->Unit(benchmark::kMillisecond);
-  for (const auto bm : {benchmark::RegisterBenchmark("BackendEigenLDLT/man_6890", BM_BackendEigenLDLT),
-                        benchmark::RegisterBenchmark("BackendCholmodSupernodal/man_6890", BM_BackendCholmodSupernodal),
-                        benchmark::RegisterBenchmark("BackendGicsSimplicial/man_6890", BM_BackendGicsSimplicial)})
+  benchmark::RegisterBenchmark("Accuracy/man_6890", BM_Accuracy, std::string("man_6890"))
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
+  for (const auto bm :
+       {benchmark::RegisterBenchmark("BackendEigenLDLT/man_6890", BM_BackendEigenLDLT),
+        benchmark::RegisterBenchmark("BackendCholmodSupernodal/man_6890",
+                                     BM_BackendCholmodSupernodal),
+        benchmark::RegisterBenchmark("BackendGicsSimplicial/man_6890", BM_BackendGicsSimplicial)})
     bm->Arg(1)->Arg(16)->UseManualTime()->Unit(benchmark::kMicrosecond);
   return 0;
 }();

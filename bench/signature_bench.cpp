@@ -31,7 +31,8 @@ const gics::HeatSolver& heat() {
 void BM_DescriptorsAllVertices(benchmark::State& state, gics::Method method) {
   std::unique_ptr<gics::GeodesicSolver> solver = gics::make_solver(man(), method);
   for (auto _ : state) {
-    const auto d = gics::compute_descriptors(*solver, {}, {.threads = static_cast<int>(state.range(0))});
+    const auto d =
+        gics::compute_descriptors(*solver, {}, {.threads = static_cast<int>(state.range(0))});
     benchmark::DoNotOptimize(d.lengths.data());
   }
   state.counters["vertices"] = man().n_vertices();
@@ -58,7 +59,8 @@ void BM_LevelSetMeasures(benchmark::State& state) {
   size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(gics::level_set_measures(
-        man(), fields[k], {radii[k].data(), static_cast<size_t>(radii[k].size())}, state.range(0) != 0));
+        man(), fields[k], {radii[k].data(), static_cast<size_t>(radii[k].size())},
+        state.range(0) != 0));
     k = (k + 1) % fields.size();
   }
 }

@@ -70,7 +70,9 @@ void write_file_atomically(const std::filesystem::path& path,
   TemporaryGuard guard(temporary);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path.string() + ": cannot write " + temporary.string() + ": " + std::strerror(errno));
+    if (!out)
+      throw IoError(path.string() + ": cannot write " + temporary.string() + ": " +
+                    std::strerror(errno));
     try {
       write(out);
     } catch (const IoError& e) {
@@ -79,11 +81,14 @@ void write_file_atomically(const std::filesystem::path& path,
     out.flush();
     if (!out) throw IoError(path.string() + ": write error: " + std::strerror(errno));
     out.close();
-    if (out.fail()) throw IoError(path.string() + ": write error on close: " + std::strerror(errno));
+    if (out.fail())
+      throw IoError(path.string() + ": write error on close: " + std::strerror(errno));
   }
   std::error_code ec;
   std::filesystem::rename(temporary, path, ec);
-  if (ec) throw IoError(path.string() + ": cannot rename the finished temporary into place: " + ec.message());
+  if (ec)
+    throw IoError(path.string() +
+                  ": cannot rename the finished temporary into place: " + ec.message());
   guard.release();
 }
 

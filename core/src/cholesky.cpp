@@ -23,7 +23,8 @@ struct CholmodSession {
 /// Kernels on blocks of K columns (k at run time when K == 0; at most max_block). Each column
 /// sees the same operations in the same order whatever K is:
 ///   forward  (L y = x):  for j ascending: y_j *= 1/L_jj; then y_i -= L_ij·y_j for i > j ascending;
-///   backward (Lᵀ z = y): for j descending: z_j = (… (y_j − L_{i1 j} z_{i1}) − … − L_{im j} z_{im}) / L_jj
+///   backward (Lᵀ z = y): for j descending: z_j = (… (y_j − L_{i1 j} z_{i1}) − … − L_{im j} z_{im})
+///   / L_jj
 ///                        with i1 > … > im the rows below the diagonal, largest first.
 /// (A scattering backward pass over the rows of L was tried for single columns: it gives the
 /// same sequence, but its scattered writes made it 2.4× slower on refined_elephant.)
@@ -75,7 +76,8 @@ void solve_block(const SparseCholesky::Csc& L, double* X, int k, int stride) {
 
 }  // namespace
 
-SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A, std::span<const int> permutation) {
+SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A,
+                               std::span<const int> permutation) {
   if (A.rows() != A.cols())
     throw InvalidArgument("Cholesky: matrix is " + std::to_string(A.rows()) + "x" +
                           std::to_string(A.cols()) + ", not square");
@@ -172,13 +174,27 @@ void SparseCholesky::solve_permuted(double* X, int k, int stride) const {
   GICS_CHECK(stride >= k, "Cholesky solve: row stride smaller than the block width");
   GICS_CHECK(k <= max_block, "Cholesky solve: block wider than 64 columns");
   switch (k) {
-    case 1: solve_block<1>(L_, X, k, stride); break;
-    case 2: solve_block<2>(L_, X, k, stride); break;
-    case 4: solve_block<4>(L_, X, k, stride); break;
-    case 8: solve_block<8>(L_, X, k, stride); break;
-    case 16: solve_block<16>(L_, X, k, stride); break;
-    case 32: solve_block<32>(L_, X, k, stride); break;
-    default: solve_block<0>(L_, X, k, stride); break;
+    case 1:
+      solve_block<1>(L_, X, k, stride);
+      break;
+    case 2:
+      solve_block<2>(L_, X, k, stride);
+      break;
+    case 4:
+      solve_block<4>(L_, X, k, stride);
+      break;
+    case 8:
+      solve_block<8>(L_, X, k, stride);
+      break;
+    case 16:
+      solve_block<16>(L_, X, k, stride);
+      break;
+    case 32:
+      solve_block<32>(L_, X, k, stride);
+      break;
+    default:
+      solve_block<0>(L_, X, k, stride);
+      break;
   }
 }
 

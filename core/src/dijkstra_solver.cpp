@@ -17,7 +17,8 @@ struct DijkstraSolver::Impl {
   std::vector<double> length;
 };
 
-DijkstraSolver::DijkstraSolver(const Mesh& mesh) : GeodesicSolver(mesh), impl_(std::make_unique<Impl>()) {
+DijkstraSolver::DijkstraSolver(const Mesh& mesh)
+    : GeodesicSolver(mesh), impl_(std::make_unique<Impl>()) {
   const auto& E = mesh.E();
   const auto& lengths = mesh.edge_lengths();
   const int nv = mesh.n_vertices();

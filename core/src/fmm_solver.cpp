@@ -26,7 +26,9 @@ struct UpdateTriangle {
 /// An in-cone test margin: a virtual vertex must make angles below 90° − ~0.06° with both sides.
 constexpr double kConeMargin = 1e-3;
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 /// Position of the apex of a triangle over the edge e0 → e1 with sides |apex e0| = l0 and
 /// |apex e1| = l1, on the side of the edge line away from the origin.
@@ -98,7 +100,7 @@ Unfolding unfold_corner(const Mesh& mesh, const Faces& faces, int f, int w, int 
   Unfolding out;
   const Eigen::Vector2d pd = p2.normalized(), qd = q2.normalized();
   const Eigen::Vector2d mid = (pd + qd).normalized();  // the cone's axis
-  int e0 = p, e1 = q, face = f;                        // e0 clockwise of the axis, e1 counter-clockwise
+  int e0 = p, e1 = q, face = f;  // e0 clockwise of the axis, e1 counter-clockwise
   Eigen::Vector2d x0 = p2, x1 = q2;
   // Directions from w that cross every edge of the strip so far lie strictly between lo and hi.
   Eigen::Vector2d lo = p2, hi = q2;
@@ -130,7 +132,8 @@ Unfolding unfold_corner(const Mesh& mesh, const Faces& faces, int f, int w, int 
   return out;
 }
 
-/// Lists indexed by vertex in compressed sparse rows: the items of v are items[offset[v] .. offset[v+1]).
+/// Lists indexed by vertex in compressed sparse rows: the items of v are items[offset[v] ..
+/// offset[v+1]).
 template <class T>
 struct PerVertex {
   std::vector<int> offset;
@@ -183,7 +186,8 @@ FmmSolver::FmmSolver(const Mesh& mesh, FmmOptions options)
       if (cos_w < 0.0 && options.unfolding_depth > 0) {
         const double sin_w = std::sqrt(std::max(0.0, 1.0 - cos_w * cos_w));
         const Eigen::Vector2d p2(lp, 0.0), q2(lq * cos_w, lq * sin_w);
-        const Unfolding unfolded = unfold_corner(mesh, faces, f, w, p, q, p2, q2, options.unfolding_depth);
+        const Unfolding unfolded =
+            unfold_corner(mesh, faces, f, w, p, q, p2, q2, options.unfolding_depth);
         for (const auto& [r, length] : unfolded.shortcuts) shortcuts.push_back({r, w, length});
         if (unfolded.split) {
           const auto& [s, x] = *unfolded.split;
@@ -203,10 +207,10 @@ FmmSolver::FmmSolver(const Mesh& mesh, FmmOptions options)
     corner_of.emplace_back(triangles[i].q, i);
   }
   const int nv = mesh.n_vertices();
-  impl_->triangles_of = group_by_vertex<int>(nv, corner_of, [](const auto& c) { return c.first; },
-                                             [](const auto& c) { return c.second; });
-  impl_->shortcuts_of = group_by_vertex<Shortcut>(nv, shortcuts, [](const Shortcut& c) { return c.from; },
-                                                  [](const Shortcut& c) { return c; });
+  impl_->triangles_of = group_by_vertex<int>(
+      nv, corner_of, [](const auto& c) { return c.first; }, [](const auto& c) { return c.second; });
+  impl_->shortcuts_of = group_by_vertex<Shortcut>(
+      nv, shortcuts, [](const Shortcut& c) { return c.from; }, [](const Shortcut& c) { return c; });
 }
 
 FmmSolver::~FmmSolver() = default;
@@ -215,7 +219,8 @@ DistanceField FmmSolver::solve(const Source& source) const {
   validate(source, mesh());
   DistanceField field;
   field.method = Method::fmm;
-  field.values = Eigen::VectorXd::Constant(mesh().n_vertices(), std::numeric_limits<double>::infinity());
+  field.values =
+      Eigen::VectorXd::Constant(mesh().n_vertices(), std::numeric_limits<double>::infinity());
   Eigen::VectorXd& d = field.values;
 
   using Entry = std::pair<double, int>;  // (tentative distance, vertex); stale entries skipped

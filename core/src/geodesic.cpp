@@ -15,10 +15,14 @@ namespace gics {
 
 std::string_view to_string(Method method) {
   switch (method) {
-    case Method::exact: return "exact";
-    case Method::heat: return "heat";
-    case Method::fmm: return "fmm";
-    case Method::dijkstra: return "dijkstra";
+    case Method::exact:
+      return "exact";
+    case Method::heat:
+      return "heat";
+    case Method::fmm:
+      return "fmm";
+    case Method::dijkstra:
+      return "dijkstra";
   }
   return "unknown";
 }

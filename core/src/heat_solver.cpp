@@ -58,9 +58,11 @@ FaceOperator face_operator(const Eigen::Vector3d& l, const std::array<int, 3>& v
   // Corner 0 at the origin, corner 1 on the x axis, corner 2 above it.
   const std::array<Eigen::Vector2d, 3> p = {
       Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(l[2], 0.0),
-      Eigen::Vector2d((l[1] * l[1] + l[2] * l[2] - l[0] * l[0]) / (2.0 * l[2]), 2.0 * op.area / l[2])};
+      Eigen::Vector2d((l[1] * l[1] + l[2] * l[2] - l[0] * l[0]) / (2.0 * l[2]),
+                      2.0 * op.area / l[2])};
   for (int c = 0; c < 3; ++c) {
-    const Eigen::Vector2d e = p[static_cast<size_t>((c + 2) % 3)] - p[static_cast<size_t>((c + 1) % 3)];
+    const Eigen::Vector2d e =
+        p[static_cast<size_t>((c + 2) % 3)] - p[static_cast<size_t>((c + 1) % 3)];
     op.gx[static_cast<size_t>(c)] = -e.y() / (2.0 * op.area);
     op.gy[static_cast<size_t>(c)] = e.x() / (2.0 * op.area);
   }
@@ -73,7 +75,8 @@ std::vector<int> vertex_components(const EdgeLengthMesh& mesh, int& count) {
   std::iota(parent.begin(), parent.end(), 0);
   const auto find = [&](int x) {
     while (parent[static_cast<size_t>(x)] != x)
-      x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+      x = parent[static_cast<size_t>(x)] =
+          parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
     return x;
   };
   std::vector<char> used(static_cast<size_t>(mesh.n_vertices), 0);
@@ -137,12 +140,12 @@ struct HeatSolver::Impl {
   int n = 0;
   double h = 0.0;
   long long flips = 0;
-  std::vector<int> perm, inv_perm;       // perm[i]: original id of permuted vertex i
-  std::vector<FaceOperator> faces;       // corners in permuted ids
-  std::vector<int> component;            // per permuted vertex, -1 when unused
+  std::vector<int> perm, inv_perm;  // perm[i]: original id of permuted vertex i
+  std::vector<FaceOperator> faces;  // corners in permuted ids
+  std::vector<int> component;       // per permuted vertex, -1 when unused
   int n_components = 0;
-  std::vector<int> pinned;               // permuted vertex fixed to 0 in each component's Poisson system
-  std::vector<int> boundary;             // permuted boundary vertices (averaged boundary only)
+  std::vector<int> pinned;    // permuted vertex fixed to 0 in each component's Poisson system
+  std::vector<int> boundary;  // permuted boundary vertices (averaged boundary only)
   std::unique_ptr<SparseCholesky> heat, heat_dirichlet, poisson;
 
   Stencil stencil(const Mesh& mesh, const Source& source) const;
@@ -161,8 +164,8 @@ Stencil HeatSolver::Impl::stencil(const Mesh& mesh, const Source& source) const 
       pb += seg.b_bary[c] * mesh.V().row(mesh.F()(seg.face, c)).transpose();
     }
     const double length = (pb - pa).norm();
-    const Eigen::Vector3d w = length > 0.0 ? Eigen::Vector3d((length / h) * 0.5 * (seg.a_bary + seg.b_bary))
-                                           : seg.a_bary;
+    const Eigen::Vector3d w =
+        length > 0.0 ? Eigen::Vector3d((length / h) * 0.5 * (seg.a_bary + seg.b_bary)) : seg.a_bary;
     for (int c = 0; c < 3; ++c)
       if (w[c] != 0.0) s.mass.emplace_back(v[static_cast<size_t>(c)], w[c]);
     s.samples.push_back({v, seg.a_bary});
@@ -175,7 +178,8 @@ void HeatSolver::Impl::solve_batch(const Stencil* stencils, int k, Workspace& ws
                                    DistanceField* out) const {
   const auto nk = static_cast<size_t>(n) * static_cast<size_t>(k);
   const bool dirichlet = heat_dirichlet != nullptr;
-  ws.reserve(static_cast<size_t>(n), static_cast<size_t>(k), static_cast<size_t>(n_components), dirichlet);
+  ws.reserve(static_cast<size_t>(n), static_cast<size_t>(k), static_cast<size_t>(n_components),
+             dirichlet);
   double* u = ws.u.data();
   double* b = ws.b.data();
   std::fill_n(u, nk, 0.0);
@@ -277,7 +281,8 @@ HeatSolver::HeatSolver(const Mesh& mesh, HeatOptions options)
       continue;
     }
     heat_diag.emplace_back(v, v, mass[v]);
-    if (!seen[static_cast<size_t>(c)]) seen[static_cast<size_t>(c)] = pinned[static_cast<size_t>(v)] = 1;
+    if (!seen[static_cast<size_t>(c)])
+      seen[static_cast<size_t>(c)] = pinned[static_cast<size_t>(v)] = 1;
   }
   Eigen::SparseMatrix<double> D(s.n, s.n), U(s.n, s.n);
   D.setFromTriplets(heat_diag.begin(), heat_diag.end());
@@ -298,9 +303,11 @@ HeatSolver::HeatSolver(const Mesh& mesh, HeatOptions options)
     for (const auto vh : mesh.halfedges().vertices())
       if (mesh.halfedges().is_boundary(vh)) on_boundary[static_cast<size_t>(vh.idx())] = 1;
     for (int v = 0; v < s.n; ++v)
-      if (on_boundary[static_cast<size_t>(v)]) s.boundary.push_back(s.inv_perm[static_cast<size_t>(v)]);
+      if (on_boundary[static_cast<size_t>(v)])
+        s.boundary.push_back(s.inv_perm[static_cast<size_t>(v)]);
     if (!s.boundary.empty())
-      s.heat_dirichlet = std::make_unique<SparseCholesky>(fix_rows(heat_matrix, on_boundary, 1.0), s.perm);
+      s.heat_dirichlet =
+          std::make_unique<SparseCholesky>(fix_rows(heat_matrix, on_boundary, 1.0), s.perm);
   }
 
   s.component.resize(n);
@@ -310,22 +317,27 @@ HeatSolver::HeatSolver(const Mesh& mesh, HeatOptions options)
   }
   s.faces.reserve(static_cast<size_t>(tri.F.rows()));
   for (Eigen::Index f = 0; f < tri.F.rows(); ++f)
-    s.faces.push_back(face_operator(tri.lengths.row(f).transpose(),
-                                    {s.inv_perm[static_cast<size_t>(tri.F(f, 0))],
-                                     s.inv_perm[static_cast<size_t>(tri.F(f, 1))],
-                                     s.inv_perm[static_cast<size_t>(tri.F(f, 2))]}));
+    s.faces.push_back(face_operator(
+        tri.lengths.row(f).transpose(),
+        {s.inv_perm[static_cast<size_t>(tri.F(f, 0))], s.inv_perm[static_cast<size_t>(tri.F(f, 1))],
+         s.inv_perm[static_cast<size_t>(tri.F(f, 2))]}));
   // Faces in order of their first permuted corner: the gradient pass then walks u and b
   // roughly in memory order.
-  std::stable_sort(s.faces.begin(), s.faces.end(), [](const FaceOperator& a, const FaceOperator& b) {
-    return std::min({a.v[0], a.v[1], a.v[2]}) < std::min({b.v[0], b.v[1], b.v[2]});
-  });
+  std::stable_sort(s.faces.begin(), s.faces.end(),
+                   [](const FaceOperator& a, const FaceOperator& b) {
+                     return std::min({a.v[0], a.v[1], a.v[2]}) < std::min({b.v[0], b.v[1], b.v[2]});
+                   });
 }
 
 HeatSolver::~HeatSolver() = default;
 
-const HeatOptions& HeatSolver::options() const { return impl_->options; }
+const HeatOptions& HeatSolver::options() const {
+  return impl_->options;
+}
 
-long long HeatSolver::intrinsic_flips() const { return impl_->flips; }
+long long HeatSolver::intrinsic_flips() const {
+  return impl_->flips;
+}
 
 DistanceField HeatSolver::solve(const Source& source) const {
   validate(source, mesh());
@@ -344,8 +356,10 @@ void HeatSolver::solve_many(std::span<const Source> sources, const FieldSink& si
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   // Batches no wider than the option, and enough of them to keep every thread busy. The batch
   // width does not change any result.
-  const size_t per_thread = (count + static_cast<size_t>(threads) - 1) / static_cast<size_t>(threads);
-  const size_t batch = std::clamp<size_t>(per_thread, 1, static_cast<size_t>(impl_->options.batch_size));
+  const size_t per_thread =
+      (count + static_cast<size_t>(threads) - 1) / static_cast<size_t>(threads);
+  const size_t batch =
+      std::clamp<size_t>(per_thread, 1, static_cast<size_t>(impl_->options.batch_size));
   const size_t n_batches = (count + batch - 1) / batch;
 
   std::mutex mutex;  // serializes sink and progress
@@ -363,7 +377,8 @@ void HeatSolver::solve_many(std::span<const Source> sources, const FieldSink& si
             const size_t k = std::min(batch, count - first);
             std::vector<Stencil> stencils;
             stencils.reserve(k);
-            for (size_t i = 0; i < k; ++i) stencils.push_back(impl_->stencil(mesh(), sources[first + i]));
+            for (size_t i = 0; i < k; ++i)
+              stencils.push_back(impl_->stencil(mesh(), sources[first + i]));
             std::vector<DistanceField> fields(k);
             impl_->solve_batch(stencils.data(), static_cast<int>(k), workspace, fields.data());
             const std::lock_guard lock(mutex);

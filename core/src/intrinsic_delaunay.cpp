@@ -14,11 +14,11 @@ namespace {
 /// Face-major halfedges: halfedge 3f+k runs from corner k of face f to corner k+1. Nothing
 /// assumes that an edge's endpoints are distinct or that a vertex pair has a single edge.
 struct Halfedges {
-  std::vector<int> tail;         // corner vertex where the halfedge starts
-  std::vector<int> edge;         // edge id
-  std::vector<int> twin;         // opposite halfedge, -1 on the boundary
-  std::vector<double> length;    // per edge
-  std::vector<int> edge_half;    // one halfedge of each edge
+  std::vector<int> tail;       // corner vertex where the halfedge starts
+  std::vector<int> edge;       // edge id
+  std::vector<int> twin;       // opposite halfedge, -1 on the boundary
+  std::vector<double> length;  // per edge
+  std::vector<int> edge_half;  // one halfedge of each edge
 
   static int face_of(int h) { return h / 3; }
   static int next(int h) { return 3 * (h / 3) + (h % 3 + 1) % 3; }
@@ -152,8 +152,10 @@ IntrinsicTriangulation collect(const Halfedges& he, const Mesh& mesh, long long 
 
 }  // namespace
 
-IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh, const IntrinsicDelaunayOptions& options) {
-  if (!(options.tolerance >= 0.0)) throw InvalidArgument("intrinsic Delaunay: tolerance must be >= 0");
+IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh,
+                                          const IntrinsicDelaunayOptions& options) {
+  if (!(options.tolerance >= 0.0))
+    throw InvalidArgument("intrinsic Delaunay: tolerance must be >= 0");
   for (int f = 0; f < mesh.n_faces(); ++f)
     if (!(mesh.face_areas()[f] > 0.0))
       throw MeshError("face " + std::to_string(f) + " is degenerate (zero area)");
@@ -177,8 +179,8 @@ IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh, const IntrinsicDelau
     if (edge_weight(he, e) >= -options.tolerance) continue;
     const double length = flipped_length(he, h, t);
     if (!std::isfinite(length) || !(length > 0.0)) continue;
-    for (const int side : {Halfedges::next(h), Halfedges::prev(h), Halfedges::next(t),
-                           Halfedges::prev(t)}) {
+    for (const int side :
+         {Halfedges::next(h), Halfedges::prev(h), Halfedges::next(t), Halfedges::prev(t)}) {
       const int s = he.edge[static_cast<size_t>(side)];
       if (!queued[static_cast<size_t>(s)]) {
         queued[static_cast<size_t>(s)] = 1;

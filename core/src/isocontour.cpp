@@ -100,7 +100,9 @@ class RadiusIndex {
   }
   /// The first index whose radius exceeds x.
   size_t upper(double x) const {
-    if (table_.empty() || x < 0) return static_cast<size_t>(std::upper_bound(radii_.begin(), radii_.end(), x) - radii_.begin());
+    if (table_.empty() || x < 0)
+      return static_cast<size_t>(std::upper_bound(radii_.begin(), radii_.end(), x) -
+                                 radii_.begin());
     if (x >= radii_.back()) return radii_.size();
     size_t i = table_[static_cast<size_t>(x * scale_)];
     while (i < radii_.size() && radii_[i] <= x) ++i;

@@ -50,7 +50,8 @@ TriMesh to_openmesh(const detail::TriangleSoup& soup, const std::string& prefix)
   mesh.reserve(soup.points.size(), soup.triangles.size() * 3 / 2 + 3, soup.triangles.size());
   std::vector<TriMesh::VertexHandle> handles;
   handles.reserve(soup.points.size());
-  for (const auto& p : soup.points) handles.push_back(mesh.add_vertex(TriMesh::Point(p[0], p[1], p[2])));
+  for (const auto& p : soup.points)
+    handles.push_back(mesh.add_vertex(TriMesh::Point(p[0], p[1], p[2])));
   for (size_t t = 0; t < soup.triangles.size(); ++t) {
     const auto& tri = soup.triangles[t];
     const auto fh = mesh.add_face(handles[tri[0]], handles[tri[1]], handles[tri[2]]);
@@ -63,9 +64,12 @@ TriMesh to_openmesh(const detail::TriangleSoup& soup, const std::string& prefix)
 
 std::string_view to_string(ProblemKind kind) {
   switch (kind) {
-    case ProblemKind::unreferenced_vertices: return "unreferenced vertices";
-    case ProblemKind::duplicate_vertices: return "duplicate vertices";
-    case ProblemKind::inconsistent_orientation: return "inconsistently oriented edges";
+    case ProblemKind::unreferenced_vertices:
+      return "unreferenced vertices";
+    case ProblemKind::duplicate_vertices:
+      return "duplicate vertices";
+    case ProblemKind::inconsistent_orientation:
+      return "inconsistently oriented edges";
   }
   return "unknown problem";
 }

@@ -43,7 +43,8 @@ std::optional<std::string> point_problem(const Mesh& mesh, const SurfacePoint& p
     return "face " + std::to_string(p.face) + " out of range (mesh has " +
            std::to_string(mesh.n_faces()) + " faces)";
   const Eigen::Vector3d& b = p.bary;
-  const std::string what = "barycentric coordinates " + bary_text(b) + " on face " + std::to_string(p.face);
+  const std::string what =
+      "barycentric coordinates " + bary_text(b) + " on face " + std::to_string(p.face);
   if (!b.allFinite()) return what + " are not finite";
   if (b.minCoeff() < -kNegativeTolerance) return what + " are negative";
   if (std::abs(b.sum() - 1.0) > kSumTolerance) return what + " sum to " + num(b.sum()) + ", not 1";
@@ -74,8 +75,8 @@ std::vector<int> touching_faces(const Mesh& mesh, const SurfacePoint& p) {
     if (corners.size() == 2)
       for (const auto heh : m.fh_range(TriMesh::FaceHandle(p.face))) {
         const int from = m.from_vertex_handle(heh).idx(), to = m.to_vertex_handle(heh).idx();
-        const bool on_edge = (from == corners[0] && to == corners[1]) ||
-                             (from == corners[1] && to == corners[0]);
+        const bool on_edge =
+            (from == corners[0] && to == corners[1]) || (from == corners[1] && to == corners[0]);
         const auto other = m.opposite_face_handle(heh);
         if (on_edge && other.is_valid()) faces.push_back(other.idx());
       }
@@ -102,7 +103,9 @@ Eigen::Vector3d bary_in_face(const Mesh& mesh, const SurfacePoint& p, int face) 
 /// A face containing both points (preferring p's own face, then q's), or -1.
 int common_face(const Mesh& mesh, const SurfacePoint& p, const SurfacePoint& q) {
   const std::vector<int> fp = touching_faces(mesh, p), fq = touching_faces(mesh, q);
-  const auto has = [](const std::vector<int>& v, int f) { return std::binary_search(v.begin(), v.end(), f); };
+  const auto has = [](const std::vector<int>& v, int f) {
+    return std::binary_search(v.begin(), v.end(), f);
+  };
   if (has(fq, p.face)) return p.face;
   if (has(fp, q.face)) return q.face;
   for (const int f : fp)
@@ -151,7 +154,8 @@ std::string joined(const std::vector<std::string_view>& tokens) {
 
 SurfacePolyline read_polyline(const std::string& path, const Mesh& mesh) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, not a polyline file");
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError(path + ": is a directory, not a polyline file");
   const std::string text = detail::read_file(path);
   detail::TextLines lines(text);
   SurfacePolyline line;
@@ -180,15 +184,16 @@ SurfacePolyline read_polyline(const std::string& path, const Mesh& mesh) {
     line.points.push_back(p);
   }
   if (line.points.size() < 2)
-    throw InvalidArgument(path + ": polyline has " + std::to_string(line.points.size()) +
-                          " point" + (line.points.size() == 1 ? "" : "s") + " (at least 2 needed)");
+    throw InvalidArgument(path + ": polyline has " + std::to_string(line.points.size()) + " point" +
+                          (line.points.size() == 1 ? "" : "s") + " (at least 2 needed)");
   return line;
 }
 
 }  // namespace
 
 void validate(const Source& source, const Mesh& mesh) {
-  if (source.elements.empty()) throw InvalidArgument("source is empty (no vertex, point or polyline)");
+  if (source.elements.empty())
+    throw InvalidArgument("source is empty (no vertex, point or polyline)");
   for (std::size_t i = 0; i < source.elements.size(); ++i)
     if (auto problem = element_problem(mesh, source.elements[i]))
       throw InvalidArgument("source element " + std::to_string(i) + ": " + *problem);
@@ -227,7 +232,8 @@ std::vector<SourceSegment> source_segments(const Mesh& mesh, const Source& sourc
       for (std::size_t i = 0; i + 1 < points.size(); ++i) {
         const int face = common_face(mesh, points[i], points[i + 1]);
         GICS_CHECK(face >= 0, "source_segments: polyline not validated");
-        pieces.push_back({face, bary_in_face(mesh, points[i], face), bary_in_face(mesh, points[i + 1], face)});
+        pieces.push_back(
+            {face, bary_in_face(mesh, points[i], face), bary_in_face(mesh, points[i + 1], face)});
       }
     }
   }

@@ -45,7 +45,8 @@ Eigen::VectorXd read_npy(const std::string& bytes, std::string& header) {
   EXPECT_EQ(bytes.substr(0, 6), "\x93NUMPY");
   EXPECT_EQ(bytes[6], '\x01');
   EXPECT_EQ(bytes[7], '\x00');
-  const std::size_t length = static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
+  const std::size_t length =
+      static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
   header = bytes.substr(10, length);
   EXPECT_EQ((10 + length) % 64, 0u) << "data must start 64-byte aligned";
   EXPECT_EQ(header.back(), '\n');
@@ -54,7 +55,8 @@ Eigen::VectorXd read_npy(const std::string& bytes, std::string& header) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t bits = 0;
-    for (int b = 7; b >= 0; --b) bits = (bits << 8) | static_cast<unsigned char>(bytes[10 + length + 8 * i + b]);
+    for (int b = 7; b >= 0; --b)
+      bits = (bits << 8) | static_cast<unsigned char>(bytes[10 + length + 8 * i + b]);
     v[static_cast<Eigen::Index>(i)] = std::bit_cast<double>(bits);
   }
   return v;
@@ -65,8 +67,10 @@ TEST(ArrayIo, NpyReadsBack) {
   write_vector(path, sample());
   std::string header;
   const Eigen::VectorXd back = read_npy(slurp(path), header);
-  EXPECT_EQ(header.rfind("{'descr': '<f8', 'fortran_order': False, 'shape': (5,), }", 0), 0u) << header;
-  EXPECT_EQ(header.find_first_not_of(' ', header.find('}') + 1), header.size() - 1) << "spaces, then newline";
+  EXPECT_EQ(header.rfind("{'descr': '<f8', 'fortran_order': False, 'shape': (5,), }", 0), 0u)
+      << header;
+  EXPECT_EQ(header.find_first_not_of(' ', header.find('}') + 1), header.size() - 1)
+      << "spaces, then newline";
   ASSERT_EQ(back.size(), 5);
   EXPECT_EQ(back, sample());  // bit for bit, infinity included
 }
@@ -139,7 +143,8 @@ TEST(AtomicFile, ReplacesAnExistingFile) {
 TEST(AtomicFile, RenameOntoAFolderFails) {
   const auto dir = test::temp_dir();
   std::filesystem::create_directories(dir / "taken" / "inside");
-  EXPECT_THROW(write_file_atomically(dir / "taken", [](std::ostream& out) { out << "x"; }), IoError);
+  EXPECT_THROW(write_file_atomically(dir / "taken", [](std::ostream& out) { out << "x"; }),
+               IoError);
   EXPECT_TRUE(std::filesystem::is_directory(dir / "taken" / "inside"));
   EXPECT_EQ(other_files(dir, "taken"), 0);
 }

@@ -29,7 +29,8 @@ TEST(SparseCholesky, SolvesToRoundOff) {
   const RowMajorBlock B = RowMajorBlock::Random(A.rows(), 3);
   const RowMajorBlock X = chol.solve(B);
   const Eigen::MatrixXd residual = A * Eigen::MatrixXd(X) - Eigen::MatrixXd(B);
-  EXPECT_LE(residual.cwiseAbs().maxCoeff(), 1e-12 * B.cwiseAbs().maxCoeff() * A.diagonal().maxCoeff() / A.diagonal().minCoeff());
+  EXPECT_LE(residual.cwiseAbs().maxCoeff(),
+            1e-12 * B.cwiseAbs().maxCoeff() * A.diagonal().maxCoeff() / A.diagonal().minCoeff());
 }
 
 TEST(SparseCholesky, EveryColumnIsSolvedAsIfAlone) {
@@ -46,10 +47,13 @@ TEST(SparseCholesky, EveryColumnIsSolvedAsIfAlone) {
   }
   // A block embedded in a wider buffer (row stride > k).
   RowMajorBlock padded = RowMajorBlock::Zero(A.rows(), 9);
-  for (int i = 0; i < chol.size(); ++i) padded.row(i).head(4) = B.row(chol.permutation()[static_cast<size_t>(i)]).head(4);
+  for (int i = 0; i < chol.size(); ++i)
+    padded.row(i).head(4) = B.row(chol.permutation()[static_cast<size_t>(i)]).head(4);
   chol.solve_permuted(padded.data(), 4, 9);
   for (int i = 0; i < chol.size(); ++i)
-    EXPECT_TRUE((padded.row(i).head(4).array() == all.row(chol.permutation()[static_cast<size_t>(i)]).head(4).array()).all());
+    EXPECT_TRUE((padded.row(i).head(4).array() ==
+                 all.row(chol.permutation()[static_cast<size_t>(i)]).head(4).array())
+                    .all());
 }
 
 TEST(SparseCholesky, KeepsAGivenPermutation) {
@@ -58,7 +62,8 @@ TEST(SparseCholesky, KeepsAGivenPermutation) {
   const SparseCholesky second(2.0 * A, first.permutation());
   EXPECT_EQ(second.permutation(), first.permutation());
   const RowMajorBlock B = RowMajorBlock::Random(A.rows(), 2);
-  EXPECT_LE((2.0 * second.solve(B) - first.solve(B)).cwiseAbs().maxCoeff(), 1e-12 * first.solve(B).cwiseAbs().maxCoeff());
+  EXPECT_LE((2.0 * second.solve(B) - first.solve(B)).cwiseAbs().maxCoeff(),
+            1e-12 * first.solve(B).cwiseAbs().maxCoeff());
 }
 
 TEST(SparseCholesky, RejectsBadInput) {

@@ -14,14 +14,16 @@
 namespace gics {
 namespace {
 
-constexpr int kN = 12;           // cells per side
-constexpr double kH = 0.25;      // cell size
+constexpr int kN = 12;       // cells per side
+constexpr double kH = 0.25;  // cell size
 // plane_patch cuts cell (i, j) along the diagonal from (i, j) to (i+1, j+1).
 const Mesh& grid() {
   static const Mesh mesh = procedural::plane_patch(kN * kH, kN * kH, kN, kN);
   return mesh;
 }
-int vid(int i, int j) { return j * (kN + 1) + i; }
+int vid(int i, int j) {
+  return j * (kN + 1) + i;
+}
 
 /// The shortest path in a grid whose cells have one diagonal, in the (+,+) direction: steps
 /// along the diagonal where both offsets have the same sign, axis steps for the rest.
@@ -31,7 +33,9 @@ double graph_distance(int di, int dj) {
   return kH * (std::max(a, b) - std::min(a, b)) + kH * std::sqrt(2.0) * std::min(a, b);
 }
 
-TEST(DijkstraSolver, FixtureSizes) { ASSERT_EQ(grid().n_vertices(), (kN + 1) * (kN + 1)); }
+TEST(DijkstraSolver, FixtureSizes) {
+  ASSERT_EQ(grid().n_vertices(), (kN + 1) * (kN + 1));
+}
 
 TEST(DijkstraSolver, EqualsTheGraphDistanceOnAGrid) {
   const DijkstraSolver solver(grid());
@@ -57,7 +61,8 @@ TEST(DijkstraSolver, PointSourceStartsFromExactSeeds) {
   const Eigen::VectorXd d = solver.solve(s).values;
   const Eigen::Vector3d x = position(grid(), {10, {0.2, 0.3, 0.5}});
   EXPECT_GE(d.minCoeff(), 0.0);
-  for (int v = 0; v < grid().n_vertices(); ++v) EXPECT_GE(d[v], (grid().V().row(v).transpose() - x).norm() - 1e-12);
+  for (int v = 0; v < grid().n_vertices(); ++v)
+    EXPECT_GE(d[v], (grid().V().row(v).transpose() - x).norm() - 1e-12);
   for (const auto& [v, seed] : seed_distances(grid(), s)) EXPECT_EQ(d[v], seed);
 }
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Fast marching against analytic distances. FMM is first order: every bound below is a small
 // multiple of the mean edge length h of the mesh it is checked on.
+#include "gics/core/fmm_solver.h"
 #include "gics/core/dijkstra_solver.h"
 #include "gics/core/error.h"
-#include "gics/core/fmm_solver.h"
 #include "gics/core/mesh_build.h"
 #include "gics/core/mesh_io.h"
 #include "gics/core/procedural.h"
@@ -44,7 +44,9 @@ Errors plane_errors(const Mesh& mesh, int source, FmmOptions options = {}) {
   return errors(d, [&](int v) { return (mesh.V().row(v) - x).norm(); });
 }
 
-int centre_vertex(int n) { return (n / 2) * (n + 1) + n / 2; }
+int centre_vertex(int n) {
+  return (n / 2) * (n + 1) + n / 2;
+}
 
 TEST(FmmSolver, ZeroAtSourceNonNegativeAndBelowDijkstra) {
   const Mesh mesh = procedural::plane_patch(1.0, 1.0, 20, 20, 0.3);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "gics/core/error.h"
 #include "gics/core/heat_solver.h"
+#include "gics/core/error.h"
 #include "gics/core/mesh_build.h"
 #include "gics/core/mesh_io.h"
 #include "gics/core/procedural.h"
@@ -62,7 +62,8 @@ TEST(HeatSolver, PlaneGivesEuclideanDistance) {
   EXPECT_EQ(field.values[s], 0.0);
   EXPECT_GE(field.values.minCoeff(), 0.0);
   // t = h² smooths the distance by O(h) near the source; far away the error is a few percent.
-  EXPECT_LT(mean_relative_error(mesh, field.values, [&](const Eigen::Vector3d& q) { return (q - p).norm(); }),
+  EXPECT_LT(mean_relative_error(mesh, field.values,
+                                [&](const Eigen::Vector3d& q) { return (q - p).norm(); }),
             0.05);
 }
 
@@ -117,7 +118,8 @@ TEST(HeatSolver, SurfacePointAndSegmentSources) {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (int c = 0; c < 3; ++c) p += point.bary[c] * mesh.V().row(mesh.F()(f, c)).transpose();
   const DistanceField from_point = solver.solve(Source::point(point));
-  EXPECT_LT(mean_relative_error(mesh, from_point.values, [&](const Eigen::Vector3d& q) { return (q - p).norm(); }),
+  EXPECT_LT(mean_relative_error(mesh, from_point.values,
+                                [&](const Eigen::Vector3d& q) { return (q - p).norm(); }),
             0.05);
 }
 
@@ -131,7 +133,8 @@ TEST(HeatSolver, SegmentSourceConvergesToDistanceFromTheSegment) {
   for (const int n : {40, 80}) {
     const Mesh mesh = procedural::plane_patch(2.0, 2.0, n, n);
     SurfacePolyline line;
-    for (int i = n / 4; i <= 3 * n / 4; ++i) line.points.push_back(vertex_point(mesh, (n / 2) * (n + 1) + i));
+    for (int i = n / 4; i <= 3 * n / 4; ++i)
+      line.points.push_back(vertex_point(mesh, (n / 2) * (n + 1) + i));
     const DistanceField field = HeatSolver(mesh).solve(Source::polyline(line));
     const double error = mean_relative_error(mesh, field.values, exact);
     EXPECT_LT(error, 0.1);
@@ -162,7 +165,8 @@ TEST(HeatSolver, IntrinsicDelaunayHelpsOnASkewedMesh) {
 TEST(HeatSolver, OtherComponentsAndUnusedVerticesAreUnreachable) {
   const Mesh a = procedural::icosphere(1.0, 2);
   Eigen::MatrixX3d V(2 * a.n_vertices() + 1, 3);
-  V << a.V(), a.V().rowwise() + Eigen::RowVector3d(5.0, 0.0, 0.0), Eigen::RowVector3d(9.0, 9.0, 9.0);
+  V << a.V(), a.V().rowwise() + Eigen::RowVector3d(5.0, 0.0, 0.0),
+      Eigen::RowVector3d(9.0, 9.0, 9.0);
   Eigen::MatrixX3i F(2 * a.n_faces(), 3);
   F << a.F(), a.F().array() + a.n_vertices();
   const Mesh mesh = make_mesh(V, F, "two spheres");
@@ -175,7 +179,9 @@ TEST(HeatSolver, OtherComponentsAndUnusedVerticesAreUnreachable) {
     EXPECT_EQ(d[s], 0.0);
     EXPECT_TRUE(d.segment(own, a.n_vertices()).allFinite());
     EXPECT_LE((d.segment(own, a.n_vertices()) - single).cwiseAbs().maxCoeff(), 1e-9);
-    EXPECT_TRUE((d.segment(other, a.n_vertices()).array() == std::numeric_limits<double>::infinity()).all());
+    EXPECT_TRUE(
+        (d.segment(other, a.n_vertices()).array() == std::numeric_limits<double>::infinity())
+            .all());
     EXPECT_EQ(d[mesh.n_vertices() - 1], std::numeric_limits<double>::infinity());
   }
   // A source on both spheres: each is shifted to zero on its own part.
@@ -189,7 +195,8 @@ std::vector<Source> some_sources(const Mesh& mesh, int count) {
   std::vector<Source> sources;
   for (int i = 0; i < count; ++i) {
     if (i % 5 == 4)
-      sources.push_back(Source::point({(i * 37) % mesh.n_faces(), Eigen::Vector3d(0.5, 0.25, 0.25)}));
+      sources.push_back(
+          Source::point({(i * 37) % mesh.n_faces(), Eigen::Vector3d(0.5, 0.25, 0.25)}));
     else
       sources.push_back(Source::vertex((i * 97) % mesh.n_vertices()));
   }
@@ -210,7 +217,8 @@ TEST(HeatSolver, SolveManyIsBitIdenticalToSolveForAnyThreadsAndBatch) {
       const std::vector<DistanceField> many = solver.solve_many(sources, {.threads = threads});
       ASSERT_EQ(many.size(), sources.size());
       for (size_t i = 0; i < sources.size(); ++i)
-        EXPECT_TRUE((many[i].values.array() == single[i].array()).all()) << "source " << i << ", threads " << threads;
+        EXPECT_TRUE((many[i].values.array() == single[i].array()).all())
+            << "source " << i << ", threads " << threads;
     }
   }
 }
@@ -220,14 +228,16 @@ TEST(HeatSolver, ProgressReachesOneAndCancellationThrows) {
   const HeatSolver solver(mesh);
   const std::vector<Source> sources = some_sources(mesh, 40);
   std::vector<double> reported;
-  solver.solve_many(sources, {.threads = 2, .progress = [&](double f) { reported.push_back(f); return true; }});
+  solver.solve_many(sources, {.threads = 2, .progress = [&](double f) {
+                                reported.push_back(f);
+                                return true;
+                              }});
   ASSERT_FALSE(reported.empty());
   EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
   EXPECT_DOUBLE_EQ(reported.back(), 1.0);
   size_t received = 0;
-  EXPECT_THROW(solver.solve_many(
-                   sources, [&](std::size_t, DistanceField&&) { ++received; },
-                   {.threads = 2, .progress = [](double) { return false; }}),
+  EXPECT_THROW(solver.solve_many(sources, [&](std::size_t, DistanceField&&) { ++received; },
+                                 {.threads = 2, .progress = [](double) { return false; }}),
                Cancelled);
   EXPECT_LT(received, sources.size());
 }
@@ -238,10 +248,12 @@ TEST(HeatSolver, RejectsInvalidSourcesAndOptions) {
   EXPECT_THROW(solver.solve(Source::vertex(-1)), InvalidArgument);
   EXPECT_THROW(solver.solve(Source::vertex(mesh.n_vertices())), InvalidArgument);
   EXPECT_THROW(solver.solve(Source{}), InvalidArgument);
-  EXPECT_THROW(solver.solve(Source::point({mesh.n_faces(), Eigen::Vector3d(1, 0, 0)})), InvalidArgument);
+  EXPECT_THROW(solver.solve(Source::point({mesh.n_faces(), Eigen::Vector3d(1, 0, 0)})),
+               InvalidArgument);
   const std::vector<Source> sources = {Source::vertex(0), Source::vertex(-5)};
   size_t received = 0;
-  EXPECT_THROW(solver.solve_many(sources, [&](std::size_t, DistanceField&&) { ++received; }), InvalidArgument);
+  EXPECT_THROW(solver.solve_many(sources, [&](std::size_t, DistanceField&&) { ++received; }),
+               InvalidArgument);
   EXPECT_EQ(received, 0U);
   EXPECT_THROW(HeatSolver(mesh, {.t_factor = 0.0}), InvalidArgument);
   EXPECT_THROW(HeatSolver(mesh, {.batch_size = 0}), InvalidArgument);
@@ -253,7 +265,8 @@ TEST(HeatSolver, RealMeshFieldIsSaneAndSymmetric) {
   ASSERT_EQ(mesh.n_vertices(), 6889);
   const HeatSolver solver(mesh);
   const int a = 100, b = 5000;
-  const Eigen::VectorXd da = solver.solve(Source::vertex(a)).values, db = solver.solve(Source::vertex(b)).values;
+  const Eigen::VectorXd da = solver.solve(Source::vertex(a)).values,
+                        db = solver.solve(Source::vertex(b)).values;
   EXPECT_TRUE(da.allFinite());
   EXPECT_EQ(da[a], 0.0);
   EXPECT_GE(da.minCoeff(), 0.0);

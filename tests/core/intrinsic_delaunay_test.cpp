@@ -45,7 +45,8 @@ TEST(IntrinsicDelaunay, PreservesCountsBoundaryAndArea) {
   EXPECT_EQ(idt.triangles.n_vertices, mesh.n_vertices());
   // Boundary edges never flip: same endpoints and length as the input edge of that id.
   for (int e = 0; e < mesh.n_edges(); ++e) {
-    const bool on_boundary = mesh.halfedges().is_boundary(mesh.halfedges().edge_handle(static_cast<unsigned>(e)));
+    const bool on_boundary =
+        mesh.halfedges().is_boundary(mesh.halfedges().edge_handle(static_cast<unsigned>(e)));
     ASSERT_EQ(idt.boundary[e], on_boundary);
     if (on_boundary) {
       EXPECT_DOUBLE_EQ(idt.edge_lengths[e], mesh.edge_lengths()[e]);
@@ -71,14 +72,15 @@ TEST(IntrinsicDelaunay, LaplacianOfTheFlatMetricStillReproducesLinearFunctions) 
   // rows of interior vertices.
   for (int k = 0; k < L.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(L, k); it; ++it)
-      if (it.row() != it.col() &&
-          !mesh.halfedges().is_boundary(mesh.halfedges().vertex_handle(static_cast<unsigned>(it.row())))) {
+      if (it.row() != it.col() && !mesh.halfedges().is_boundary(mesh.halfedges().vertex_handle(
+                                      static_cast<unsigned>(it.row())))) {
         EXPECT_LE(it.value(), tolerance * L.diagonal().maxCoeff());
       }
 }
 
 TEST(IntrinsicDelaunay, LeavesADelaunayMeshAlone) {
-  for (const Mesh& mesh : {procedural::plane_patch(1.0, 1.0, 8, 8), procedural::icosphere(1.0, 2)}) {
+  for (const Mesh& mesh :
+       {procedural::plane_patch(1.0, 1.0, 8, 8), procedural::icosphere(1.0, 2)}) {
     ASSERT_GE(edge_cotan_weights(mesh).minCoeff(), -tolerance);
     const IntrinsicTriangulation idt = intrinsic_delaunay(mesh);
     EXPECT_EQ(idt.flips, 0);
@@ -97,7 +99,8 @@ TEST(IntrinsicDelaunay, EdgesJoinTheCornersOfTheirFaces) {
       const int a = idt.triangles.F(f, (k + 1) % 3), b = idt.triangles.F(f, (k + 2) % 3);
       bool found = false;
       for (Eigen::Index e = 0; e < idt.edges.rows() && !found; ++e)
-        found = ((idt.edges(e, 0) == a && idt.edges(e, 1) == b) || (idt.edges(e, 0) == b && idt.edges(e, 1) == a)) &&
+        found = ((idt.edges(e, 0) == a && idt.edges(e, 1) == b) ||
+                 (idt.edges(e, 0) == b && idt.edges(e, 1) == a)) &&
                 idt.edge_lengths[e] == idt.triangles.lengths(f, k);
       EXPECT_TRUE(found) << "face " << f << " side " << k;
     }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "gics/core/error.h"
 #include "gics/core/laplacian.h"
+#include "gics/core/error.h"
 #include "gics/core/mesh_build.h"
 #include "gics/core/procedural.h"
 
@@ -16,7 +16,8 @@ namespace {
 double scale(const Eigen::SparseMatrix<double>& L) {
   double m = 0.0;
   for (int k = 0; k < L.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, k); it; ++it) m = std::max(m, std::abs(it.value()));
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, k); it; ++it)
+      m = std::max(m, std::abs(it.value()));
   return m;
 }
 
@@ -40,7 +41,8 @@ TEST(Laplacian, ReproducesLinearFunctionsInsideAFlatPatch) {
   const int n = 10;
   const Mesh mesh = procedural::plane_patch(3.0, 2.0, n, n, 0.2, 3);
   const Eigen::SparseMatrix<double> L = cotan_laplacian(edge_length_mesh(mesh));
-  const Eigen::VectorXd f = 0.7 * mesh.V().col(0) - 1.3 * mesh.V().col(1) + Eigen::VectorXd::Constant(mesh.n_vertices(), 2.0);
+  const Eigen::VectorXd f = 0.7 * mesh.V().col(0) - 1.3 * mesh.V().col(1) +
+                            Eigen::VectorXd::Constant(mesh.n_vertices(), 2.0);
   const Eigen::VectorXd Lf = L * f;
   for (int j = 1; j < n; ++j)
     for (int i = 1; i < n; ++i) EXPECT_NEAR(Lf[j * (n + 1) + i], 0.0, 1e-12 * scale(L) * 3.0);
@@ -57,7 +59,8 @@ TEST(Laplacian, MassSumsToTotalAreaAndMatchesVertexAreas) {
   for (const Mesh& mesh : {procedural::icosphere(2.0, 3), procedural::cylinder(1.0, 3.0, 24, 10)}) {
     const Eigen::VectorXd mass = lumped_mass(edge_length_mesh(mesh));
     EXPECT_NEAR(mass.sum(), mesh.total_area(), 1e-12 * mesh.total_area());
-    EXPECT_LE((mass - mesh.vertex_areas()).cwiseAbs().maxCoeff(), 1e-12 * mesh.vertex_areas().maxCoeff());
+    EXPECT_LE((mass - mesh.vertex_areas()).cwiseAbs().maxCoeff(),
+              1e-12 * mesh.vertex_areas().maxCoeff());
   }
 }
 
@@ -72,7 +75,7 @@ TEST(Laplacian, CornerCotangents) {
   const Eigen::Vector3d equilateral = corner_cotangents(Eigen::Vector3d(1.0, 1.0, 1.0));
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(equilateral[k], 1.0 / std::sqrt(3.0), 1e-15);
   const Eigen::Vector3d right = corner_cotangents(Eigen::Vector3d(3.0, 4.0, 5.0));
-  EXPECT_NEAR(right[2], 0.0, 1e-15);       // right angle opposite the hypotenuse
+  EXPECT_NEAR(right[2], 0.0, 1e-15);        // right angle opposite the hypotenuse
   EXPECT_NEAR(right[0], 4.0 / 3.0, 1e-14);  // angle opposite side 3
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
+#include "gics/core/source.h"
 #include "gics/core/error.h"
 #include "gics/core/procedural.h"
-#include "gics/core/source.h"
 
 #include "test_paths.h"
 
@@ -23,7 +23,9 @@ const Mesh& grid() {
   return mesh;
 }
 
-int vid(int i, int j) { return j * 5 + i; }
+int vid(int i, int j) {
+  return j * 5 + i;
+}
 
 /// A face containing all the given vertices.
 int face_with(const Mesh& mesh, std::initializer_list<int> vertices) {
@@ -39,7 +41,8 @@ int face_with(const Mesh& mesh, std::initializer_list<int> vertices) {
 SurfacePoint point_on(const Mesh& mesh, int f, std::map<int, double> weights) {
   SurfacePoint p;
   p.face = f;
-  for (int k = 0; k < 3; ++k) p.bary[k] = weights.count(mesh.F()(f, k)) ? weights[mesh.F()(f, k)] : 0.0;
+  for (int k = 0; k < 3; ++k)
+    p.bary[k] = weights.count(mesh.F()(f, k)) ? weights[mesh.F()(f, k)] : 0.0;
   return p;
 }
 
@@ -80,7 +83,8 @@ TEST(Source, ParsesVertexAndFacePoint) {
 }
 
 TEST(Source, BadSyntaxQuotesTheSpec) {
-  for (const std::string spec : {"x:1", "v:", "v:1.5", "v:abc", "f:3", "f:3:0.2", "f:3:0.2;0.3", "poly:", ""}) {
+  for (const std::string spec :
+       {"x:1", "v:", "v:1.5", "v:abc", "f:3", "f:3:0.2", "f:3:0.2;0.3", "poly:", ""}) {
     const std::string msg = parse_error(spec);
     EXPECT_NE(msg.find("'" + spec + "'"), std::string::npos) << msg;
     EXPECT_NE(msg.find("v:VERTEX, f:FACE:B0,B1 or poly:FILE"), std::string::npos) << msg;
@@ -88,9 +92,11 @@ TEST(Source, BadSyntaxQuotesTheSpec) {
 }
 
 TEST(Source, OutOfRangeIds) {
-  EXPECT_EQ(parse_error("v:9000"), "source 'v:9000': vertex 9000 out of range (mesh has 25 vertices)");
+  EXPECT_EQ(parse_error("v:9000"),
+            "source 'v:9000': vertex 9000 out of range (mesh has 25 vertices)");
   EXPECT_EQ(parse_error("v:-1"), "source 'v:-1': vertex -1 out of range (mesh has 25 vertices)");
-  EXPECT_EQ(parse_error("f:32:0.2,0.3"), "source 'f:32:0.2,0.3': face 32 out of range (mesh has 32 faces)");
+  EXPECT_EQ(parse_error("f:32:0.2,0.3"),
+            "source 'f:32:0.2,0.3': face 32 out of range (mesh has 32 faces)");
   Source s{{SourceElement(3), SourceElement(4), SourceElement(9000)}};
   EXPECT_EQ(error_of(s), "source element 2: vertex 9000 out of range (mesh has 25 vertices)");
   EXPECT_EQ(error_of(Source::point({40, {1, 0, 0}})),
@@ -99,10 +105,12 @@ TEST(Source, OutOfRangeIds) {
 
 TEST(Source, BadBarycentrics) {
   EXPECT_NE(parse_error("f:3:0.7,0.6").find("are negative"), std::string::npos);
-  EXPECT_NE(error_of(Source::point({3, {0.5, 0.5, 0.5}})).find("sum to 1.5, not 1"), std::string::npos);
+  EXPECT_NE(error_of(Source::point({3, {0.5, 0.5, 0.5}})).find("sum to 1.5, not 1"),
+            std::string::npos);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(error_of(Source::point({3, {nan, 0.5, 0.5}})).find("not finite"), std::string::npos);
-  EXPECT_NE(error_of(Source::point({3, {-0.1, 0.6, 0.5}})).find("source element 0: "), std::string::npos);
+  EXPECT_NE(error_of(Source::point({3, {-0.1, 0.6, 0.5}})).find("source element 0: "),
+            std::string::npos);
   // Within the stated tolerance of 1e-6 a sum is accepted.
   EXPECT_EQ(error_of(Source::point({3, {0.2, 0.3, 0.5 + 5e-7}})), "");
   EXPECT_EQ(error_of(Source{}), "source is empty (no vertex, point or polyline)");
@@ -114,30 +122,34 @@ TEST(Source, PolylineValidation) {
   EXPECT_NE(error_of(Source::polyline(one)).find("at least 2"), std::string::npos);
 
   SurfacePolyline apart;
-  for (const int v : {vid(0, 0), vid(1, 0), vid(3, 3)}) apart.points.push_back(vertex_point(grid(), v));
+  for (const int v : {vid(0, 0), vid(1, 0), vid(3, 3)})
+    apart.points.push_back(vertex_point(grid(), v));
   EXPECT_EQ(error_of(Source::polyline(apart)),
-            "source element 0: polyline point 1 and 2 share no face: the segment would leave the surface");
+            "source element 0: polyline point 1 and 2 share no face: the segment would leave the "
+            "surface");
 
   // Two points on the same interior edge, given in the two different faces of that edge.
   const int a = vid(1, 1), b = vid(2, 1);
   std::vector<int> sides;
   for (int f = 0; f < grid().n_faces(); ++f)
-    if ((grid().F().row(f).array() == a).any() && (grid().F().row(f).array() == b).any()) sides.push_back(f);
+    if ((grid().F().row(f).array() == a).any() && (grid().F().row(f).array() == b).any())
+      sides.push_back(f);
   ASSERT_EQ(sides.size(), 2u);
   const int f1 = sides[0], f2 = sides[1];
   SurfacePolyline edge;
-  edge.points = {point_on(grid(), f1, {{a, 0.9}, {b, 0.1}}), point_on(grid(), f2, {{a, 0.2}, {b, 0.8}})};
+  edge.points = {point_on(grid(), f1, {{a, 0.9}, {b, 0.1}}),
+                 point_on(grid(), f2, {{a, 0.2}, {b, 0.8}})};
   EXPECT_EQ(error_of(Source::polyline(edge)), "");
 }
 
 TEST(Source, PolylineFile) {
-  const auto path = test::write_temp_file("line.txt",
-                                          "# a feature line\n"
-                                          "v:0\n"
-                                          "\n"
-                                          "v:1   # along the bottom edge\n" +
-                                              std::to_string(face_with(grid(), {vid(1, 0), vid(2, 1)})) +
-                                              " 0.3 0.3\n");
+  const auto path = test::write_temp_file(
+      "line.txt",
+      "# a feature line\n"
+      "v:0\n"
+      "\n"
+      "v:1   # along the bottom edge\n" +
+          std::to_string(face_with(grid(), {vid(1, 0), vid(2, 1)})) + " 0.3 0.3\n");
   const Source s = parse_source("poly:" + path.string(), grid());
   EXPECT_EQ(std::get<SurfacePolyline>(s.elements[0]).points.size(), 3u);
 
@@ -149,7 +161,8 @@ TEST(Source, PolylineFile) {
             range.string() + ":3: vertex 77 out of range (mesh has 25 vertices)");
   const auto jump = test::write_temp_file("jump.txt", "v:0\nv:24\n");
   EXPECT_EQ(parse_error("poly:" + jump.string()),
-            jump.string() + ":2: polyline point 0 and 1 share no face: the segment would leave the surface");
+            jump.string() +
+                ":2: polyline point 0 and 1 share no face: the segment would leave the surface");
   const auto single = test::write_temp_file("single.txt", "# only\nv:3\n");
   EXPECT_NE(parse_error("poly:" + single.string()).find("at least 2"), std::string::npos);
 
@@ -175,7 +188,8 @@ TEST(Source, SegmentsCutPerFace) {
   Source s;
   s.elements.emplace_back(vid(2, 2));
   SurfacePolyline line;
-  for (const int v : {vid(0, 0), vid(1, 1), vid(2, 1)}) line.points.push_back(vertex_point(grid(), v));
+  for (const int v : {vid(0, 0), vid(1, 1), vid(2, 1)})
+    line.points.push_back(vertex_point(grid(), v));
   s.elements.emplace_back(line);
   const auto pieces = source_segments(grid(), s);
   ASSERT_EQ(pieces.size(), 3u);
@@ -212,7 +226,8 @@ TEST(Source, SeedsOfAPointAreEuclidean) {
   const Eigen::Vector3d x = position(grid(), p);
   const auto seeds = seeds_of(Source::point(p));
   ASSERT_EQ(seeds.size(), 3u);
-  for (const auto& [v, d] : seeds) EXPECT_NEAR(d, (grid().V().row(v).transpose() - x).norm(), 1e-14);
+  for (const auto& [v, d] : seeds)
+    EXPECT_NEAR(d, (grid().V().row(v).transpose() - x).norm(), 1e-14);
 }
 
 TEST(Source, SeedsOfASegmentAreDistancesToIt) {

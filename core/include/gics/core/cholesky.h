@@ -22,10 +22,12 @@ using RowMajorBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eige
 class SparseCholesky {
  public:
   /// Factors the n×n matrix A (only its lower triangle is read). With `permutation` empty,
-  /// CHOLMOD picks the fill-reducing ordering (AMD, or METIS nested dissection when that fills less); otherwise
-  /// new index i is old index permutation[i] (reuse one ordering for matrices of equal pattern).
-  /// Throws InvalidArgument when A is not square, or not positive definite (naming the column).
-  explicit SparseCholesky(const Eigen::SparseMatrix<double>& A, std::span<const int> permutation = {});
+  /// CHOLMOD picks the fill-reducing ordering (AMD, or METIS nested dissection when that fills
+  /// less); otherwise new index i is old index permutation[i] (reuse one ordering for matrices of
+  /// equal pattern). Throws InvalidArgument when A is not square, or not positive definite (naming
+  /// the column).
+  explicit SparseCholesky(const Eigen::SparseMatrix<double>& A,
+                          std::span<const int> permutation = {});
 
   int size() const { return static_cast<int>(perm_.size()); }
   /// #n fill-reducing permutation: permuted index i is original index permutation()[i].

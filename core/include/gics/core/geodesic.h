@@ -34,8 +34,8 @@ struct DistanceField {
 
 /// Options of solve_many().
 struct SolveManyOptions {
-  int threads = 0;            ///< worker threads; 0 = one per core
-  Progress progress = {};     ///< fraction of sources done; returning false cancels
+  int threads = 0;         ///< worker threads; 0 = one per core
+  Progress progress = {};  ///< fraction of sources done; returning false cancels
 };
 
 /// Receives the field of sources[index]; called in any order, never concurrently.

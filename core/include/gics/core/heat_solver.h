@@ -19,9 +19,9 @@ struct HeatOptions {
   /// t = t_factor · h², h the mean edge length of the triangulation the operators are built on
   /// (the intrinsic Delaunay one when intrinsic_delaunay is on, whose flipped edges are shorter).
   double t_factor = 1.0;
-  bool intrinsic_delaunay = true;   ///< Laplacian of the intrinsic Delaunay triangulation
+  bool intrinsic_delaunay = true;  ///< Laplacian of the intrinsic Delaunay triangulation
   HeatBoundary boundary = HeatBoundary::neumann;  ///< heat-step boundary condition
-  int batch_size = 16;              ///< sources per multi-right-hand-side solve in solve_many (1–64)
+  int batch_size = 16;  ///< sources per multi-right-hand-side solve in solve_many (1–64)
 };
 
 /// Prefactors (M + tL) and L once per mesh (sparse Cholesky); solve() then costs two pairs of

@@ -22,18 +22,20 @@ struct IntrinsicDelaunayOptions {
 /// The result of intrinsic_delaunay(). Face f of `triangles` keeps index f of the mesh's face
 /// list only when no flip touched it; vertex ids are the mesh's.
 struct IntrinsicTriangulation {
-  EdgeLengthMesh triangles;       ///< #F faces with their intrinsic edge lengths
-  Eigen::MatrixX2i edges;         ///< #E×2 endpoints of each intrinsic edge (may repeat a pair)
-  Eigen::VectorXd edge_lengths;   ///< #E intrinsic lengths
-  Eigen::VectorXd edge_weights;   ///< #E cotangent weights ½(cot α + cot β) (one term on the boundary)
+  EdgeLengthMesh triangles;      ///< #F faces with their intrinsic edge lengths
+  Eigen::MatrixX2i edges;        ///< #E×2 endpoints of each intrinsic edge (may repeat a pair)
+  Eigen::VectorXd edge_lengths;  ///< #E intrinsic lengths
+  Eigen::VectorXd
+      edge_weights;  ///< #E cotangent weights ½(cot α + cot β) (one term on the boundary)
   Eigen::Matrix<bool, Eigen::Dynamic, 1> boundary;  ///< #E: the edge lies on the mesh boundary
-  long long flips = 0;            ///< edge flips performed
+  long long flips = 0;                              ///< edge flips performed
 };
 
 /// Flips interior edges of `mesh`'s triangulation, using edge lengths only, until every interior
 /// edge satisfies the Delaunay condition α + β ≤ π. Vertex, face and edge counts are preserved;
 /// boundary edges never flip. Throws MeshError when a face of the mesh is degenerate and
 /// InternalError if flipping fails to terminate (it provably terminates).
-IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh, const IntrinsicDelaunayOptions& options = {});
+IntrinsicTriangulation intrinsic_delaunay(const Mesh& mesh,
+                                          const IntrinsicDelaunayOptions& options = {});
 
 }  // namespace gics
