@@ -4,14 +4,6 @@
 #include "text_lines.h"
 
 namespace gics::detail {
-namespace {
-
-std::string at(const std::string& path, long long line) {
-  return path + ":" + std::to_string(line) + ": ";
-}
-
-}  // namespace
-
 PolygonSoup read_obj(const std::string& path, const std::string& text) {
   TextLines lines(text);
   PolygonSoup soup;

@@ -46,6 +46,14 @@ bool parse_integer(std::string_view token, long long& value) {
   return ec == std::errc() && ptr == token.data() + token.size();
 }
 
+std::string at(const std::string& path, long long line) {
+  std::string prefix = path;
+  prefix += ':';
+  prefix += std::to_string(line);
+  prefix += ": ";
+  return prefix;
+}
+
 std::string read_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))

@@ -32,6 +32,9 @@ class TextLines {
 bool parse_double(std::string_view token, double& value);
 bool parse_integer(std::string_view token, long long& value);
 
+/// The "path:line: " prefix of a message about one line of a file.
+std::string at(const std::string& path, long long line);
+
 /// Reads a whole file; throws IoError naming the path when it cannot.
 std::string read_file(const std::string& path);
 
