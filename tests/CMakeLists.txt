@@ -50,3 +50,7 @@ gics_add_test(cli_info_test SOURCES app/cli_info_test.cpp)
 add_dependencies(cli_info_test gics)
 gics_add_test(cli_signature_test SOURCES app/cli_signature_test.cpp)
 add_dependencies(cli_signature_test gics)
+
+# Style: the tree keeps .clang-format's layout (STYLE.md §7).
+add_test(NAME clang_format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format)
+set_tests_properties(clang_format PROPERTIES LABELS style SKIP_RETURN_CODE 77)

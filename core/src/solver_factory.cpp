@@ -10,12 +10,17 @@ namespace gics {
 
 std::unique_ptr<GeodesicSolver> make_solver(const Mesh& mesh, Method method) {
   switch (method) {
-    case Method::heat: return std::make_unique<HeatSolver>(mesh);
-    case Method::fmm: return std::make_unique<FmmSolver>(mesh);
-    case Method::dijkstra: return std::make_unique<DijkstraSolver>(mesh);
-    case Method::exact: break;
+    case Method::heat:
+      return std::make_unique<HeatSolver>(mesh);
+    case Method::fmm:
+      return std::make_unique<FmmSolver>(mesh);
+    case Method::dijkstra:
+      return std::make_unique<DijkstraSolver>(mesh);
+    case Method::exact:
+      break;
   }
-  throw InvalidArgument("geodesic method 'exact' is not available in this version; use heat, fmm or dijkstra");
+  throw InvalidArgument(
+      "geodesic method 'exact' is not available in this version; use heat, fmm or dijkstra");
 }
 
 DistanceField geodesic_distance(const Mesh& mesh, const Source& source, Method method) {

@@ -36,7 +36,9 @@ std::filesystem::path grid_off() {
   return test::write_temp_file("grid.off", off.str());
 }
 
-std::string gics_geodesic(const std::string& args) { return test::cli_path().string() + " geodesic " + args; }
+std::string gics_geodesic(const std::string& args) {
+  return test::cli_path().string() + " geodesic " + args;
+}
 
 std::vector<double> parse_lines(const std::string& text) {
   std::vector<double> values;
@@ -55,14 +57,18 @@ std::string slurp(const std::filesystem::path& path) {
 
 void expect_equal(const std::vector<double>& got, const Eigen::VectorXd& want) {
   ASSERT_EQ(static_cast<Eigen::Index>(got.size()), want.size());
-  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], want[static_cast<Eigen::Index>(i)]) << i;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_EQ(got[i], want[static_cast<Eigen::Index>(i)]) << i;
 }
 
-int lines_of(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+int lines_of(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
 
 TEST(CliGeodesic, PrintsOneDistanceAVertex) {
   const auto mesh_path = grid_off();
-  const auto r = test::run_command(gics_geodesic(mesh_path.string() + " --source v:10 --method dijkstra"));
+  const auto r =
+      test::run_command(gics_geodesic(mesh_path.string() + " --source v:10 --method dijkstra"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Mesh mesh = load_mesh(mesh_path).mesh;
   expect_equal(parse_lines(r.out), DijkstraSolver(mesh).solve(Source::vertex(10)).values);
@@ -71,13 +77,15 @@ TEST(CliGeodesic, PrintsOneDistanceAVertex) {
 TEST(CliGeodesic, WritesNpy) {
   const auto mesh_path = grid_off();
   const auto out = test::temp_dir() / "d.npy";
-  const auto r = test::run_command(gics_geodesic(mesh_path.string() + " -s f:7:0.2,0.3 -m fmm --out " + out.string()));
+  const auto r = test::run_command(
+      gics_geodesic(mesh_path.string() + " -s f:7:0.2,0.3 -m fmm --out " + out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "");
   const std::string bytes = slurp(out);
   ASSERT_GT(bytes.size(), 10u);
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
-  const std::size_t length = static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
+  const std::size_t length =
+      static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
   const std::string header = bytes.substr(10, length);
   EXPECT_NE(header.find("'descr': '<f8'"), std::string::npos);
   EXPECT_NE(header.find("'fortran_order': False"), std::string::npos);
@@ -86,7 +94,8 @@ TEST(CliGeodesic, WritesNpy) {
   std::vector<double> values;
   for (int i = 0; i < kVertices; ++i) {
     std::uint64_t bits = 0;
-    for (int b = 7; b >= 0; --b) bits = (bits << 8) | static_cast<unsigned char>(bytes[10 + length + 8 * i + b]);
+    for (int b = 7; b >= 0; --b)
+      bits = (bits << 8) | static_cast<unsigned char>(bytes[10 + length + 8 * i + b]);
     values.push_back(std::bit_cast<double>(bits));
   }
   const Mesh mesh = load_mesh(mesh_path).mesh;
@@ -96,12 +105,13 @@ TEST(CliGeodesic, WritesNpy) {
 TEST(CliGeodesic, WritesCsvForASetSource) {
   const auto mesh_path = grid_off();
   const auto out = test::temp_dir() / "d.csv";
-  const auto r = test::run_command(
-      gics_geodesic("--source v:0 --source v:80 " + mesh_path.string() + " -m dijkstra -o " + out.string()));
+  const auto r = test::run_command(gics_geodesic(
+      "--source v:0 --source v:80 " + mesh_path.string() + " -m dijkstra -o " + out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Mesh mesh = load_mesh(mesh_path).mesh;
   const DijkstraSolver solver(mesh);
-  const Eigen::VectorXd both = solver.solve(Source::vertex(0)).values.cwiseMin(solver.solve(Source::vertex(80)).values);
+  const Eigen::VectorXd both =
+      solver.solve(Source::vertex(0)).values.cwiseMin(solver.solve(Source::vertex(80)).values);
   expect_equal(parse_lines(slurp(out)), both);
 }
 
@@ -123,7 +133,8 @@ TEST(CliGeodesic, BadSourceIsOneLine) {
 }
 
 TEST(CliGeodesic, BadMethodFails) {
-  const auto r = test::run_command(gics_geodesic(grid_off().string() + " --source v:1 --method magic"));
+  const auto r =
+      test::run_command(gics_geodesic(grid_off().string() + " --source v:1 --method magic"));
   EXPECT_NE(r.exit_code, 0);
   EXPECT_EQ(lines_of(r.err), 1);
   EXPECT_NE(r.err.find("magic"), std::string::npos) << r.err;
@@ -132,11 +143,12 @@ TEST(CliGeodesic, BadMethodFails) {
 TEST(CliGeodesic, BadOutputLeavesNothing) {
   const auto dir = test::temp_dir() / "outputs";
   std::filesystem::create_directories(dir);
-  const auto r = test::run_command(gics_geodesic(grid_off().string() + " -s v:1 -m fmm -o " + (dir / "d.txt").string()));
+  const auto r = test::run_command(
+      gics_geodesic(grid_off().string() + " -s v:1 -m fmm -o " + (dir / "d.txt").string()));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(lines_of(r.err), 1);
-  const auto missing = test::run_command(
-      gics_geodesic(grid_off().string() + " -s v:1 -m fmm -o " + (dir / "none" / "d.npy").string()));
+  const auto missing = test::run_command(gics_geodesic(grid_off().string() + " -s v:1 -m fmm -o " +
+                                                       (dir / "none" / "d.npy").string()));
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
