@@ -232,9 +232,7 @@ LevelSetMeasures level_set_measures(const Mesh& mesh, const Eigen::VectorXd& fie
   std::array<int, 3> v{};
   for (int f = 0; f < mesh.n_faces(); ++f) {
     const double a = d[corner[0][f]], b = d[corner[1][f]], c = d[corner[2][f]];
-    // Radii with min < r <= max cross the face; most faces are crossed by none.
-    const size_t first = index.upper(std::min({a, b, c})), last = index.upper(std::max({a, b, c}));
-    if (first == last || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) continue;
+    if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) continue;
     // Sort the corners by value (a three-element network; ties keep local order).
     v = {0, 1, 2};
     double x[3] = {a, b, c};
@@ -248,16 +246,24 @@ LevelSetMeasures level_set_measures(const Mesh& mesh, const Eigen::VectorXd& fie
     order(1, 2);
     order(0, 1);
     const double d0 = x[0], d1 = x[1], d2 = x[2];
+    // Radii with d0 < r <= d2 cross the face; most faces are crossed by none.
+    const size_t first = index.upper(d0), last = index.upper(d2);
+    if (first == last) continue;
     // The field is linear in the face, so its level segments are parallel and their length is
     // linear in r on (d0, d1] and on (d1, d2], peaking at the chord through the middle corner.
-    const auto point = [&](int local) {
-      const double* p = packed + 3 * static_cast<size_t>(corner[local][f]);
-      return Eigen::Vector3d(p[0], p[1], p[2]);
-    };
-    const Eigen::Vector3d p0 = point(v[0]), p1 = point(v[1]), p2 = point(v[2]);
-    const double chord = (p1 - (p0 + ((d1 - d0) / (d2 - d0)) * (p2 - p0))).norm();
+    const double* q0 = packed + 3 * static_cast<size_t>(corner[v[0]][f]);
+    const double* q1 = packed + 3 * static_cast<size_t>(corner[v[1]][f]);
+    const double* q2 = packed + 3 * static_cast<size_t>(corner[v[2]][f]);
+    const double t = (d1 - d0) / (d2 - d0);
+    double chord2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double e = q1[k] - (q0[k] + t * (q2[k] - q0[k]));
+      chord2 += e * e;
+    }
+    const double chord = std::sqrt(chord2);
     double* lengths = out.lengths.data();
-    const size_t middle = std::clamp(index.upper(d1), first, last);  // radii <= d1 come first
+    size_t middle = first;  // radii <= d1 come first; a face spans few radii
+    while (middle < last && radii[middle] <= d1) ++middle;
     if (middle > first) {
       const double slope = chord / (d1 - d0);
       for (size_t k = first; k < middle; ++k) lengths[k] += (radii[k] - d0) * slope;
