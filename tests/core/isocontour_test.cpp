@@ -114,6 +114,23 @@ TEST(Isocontours, UnreachedVerticesContributeNothing) {
   EXPECT_NEAR(c.length, pi * 0.5, 0.03 * pi * 0.5);  // about half the circle survives
 }
 
+TEST(Isocontours, NanValuesAreTreatedLikeUnreachedOnes) {
+  // A NaN once reached the float-to-index cast of the radius lookup (undefined behaviour).
+  const Mesh m = centred_patch(20);
+  Eigen::VectorXd inf_field = distance_to(m, Eigen::Vector3d::Zero());
+  Eigen::VectorXd nan_field = inf_field;
+  for (int i = 0; i < m.n_vertices(); i += 7) {
+    inf_field[i] = std::numeric_limits<double>::infinity();
+    nan_field[i] = std::numeric_limits<double>::quiet_NaN();
+  }
+  const std::vector<double> radii = {0.1, 0.4, 0.8};
+  const LevelSetMeasures a = level_set_measures(m, inf_field, radii, true);
+  const LevelSetMeasures b = level_set_measures(m, nan_field, radii, true);
+  EXPECT_EQ(a.lengths, b.lengths);
+  EXPECT_EQ(a.components, b.components);
+  EXPECT_TRUE(b.lengths.allFinite());
+}
+
 TEST(Isocontours, ManyRadiiInOnePassAgreeWithSingleLevels) {
   const Mesh m = procedural::torus(2.0, 0.7, 60, 30);
   const Eigen::VectorXd d = distance_to(m, m.V().row(0).transpose());
