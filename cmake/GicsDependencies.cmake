@@ -3,6 +3,7 @@
 #   libeigen3-dev      Eigen 3.4         numerics: dense and sparse matrices
 #   libopenmesh-dev    OpenMesh 9        halfedge meshes, PLY/STL readers
 #   libsuitesparse-dev CHOLMOD           supernodal sparse Cholesky (heat method)
+#   libspectra-dev     Spectra 1.0       shift-invert Lanczos: Laplace–Beltrami eigenpairs (WKS, HKS)
 #   libtbb-dev         oneTBB            parallel loops over sources
 #   libcli11-dev       CLI11 2           command-line parsing of `gics`
 #   nlohmann-json3-dev nlohmann_json 3   JSON output
@@ -26,6 +27,13 @@ add_library(gics_cholmod INTERFACE)
 target_include_directories(gics_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(gics_cholmod INTERFACE ${CHOLMOD_LIBRARY})
 add_library(SuiteSparse::CHOLMOD ALIAS gics_cholmod)
+
+# Spectra is header-only and Debian ships no CMake package for it: find its headers.
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h REQUIRED)
+add_library(gics_spectra INTERFACE)
+target_include_directories(gics_spectra SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
+target_link_libraries(gics_spectra INTERFACE Eigen3::Eigen)
+add_library(Spectra::Spectra ALIAS gics_spectra)
 
 if(GICS_BUILD_TESTS)
   find_package(GTest REQUIRED)

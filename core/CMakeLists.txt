@@ -7,8 +7,11 @@ add_library(gics_core STATIC
   src/descriptors.cpp
   src/dijkstra_solver.cpp
   src/error.cpp
+  src/evaluation.cpp
   src/fmm_solver.cpp
+  src/geodesic_descriptors.cpp
   src/geodesic.cpp
+  src/ground_truth.cpp
   src/heat_solver.cpp
   src/intrinsic_delaunay.cpp
   src/isocontour.cpp
@@ -19,12 +22,15 @@ add_library(gics_core STATIC
   src/obj_reader.cpp
   src/off_reader.cpp
   src/openmesh_readers.cpp
+  src/point_descriptor.cpp
   src/procedural.cpp
   src/signature.cpp
   src/solver_factory.cpp
   src/soup_checks.cpp
   src/soup_importer.cpp
   src/source.cpp
+  src/spectral_descriptors.cpp
+  src/spectrum.cpp
   src/text_lines.cpp
   src/topology.cpp
 )
@@ -32,7 +38,7 @@ add_library(gics::core ALIAS gics_core)
 target_include_directories(gics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore TBB::tbb
-                                PRIVATE SuiteSparse::CHOLMOD nlohmann_json::nlohmann_json)
+                                PRIVATE SuiteSparse::CHOLMOD Spectra::Spectra nlohmann_json::nlohmann_json)
 # OpenMesh's headers need _USE_MATH_DEFINES on some platforms; harmless elsewhere.
 target_compile_definitions(gics_core PUBLIC _USE_MATH_DEFINES)
 gics_target_options(gics_core)
