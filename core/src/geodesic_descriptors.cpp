@@ -65,8 +65,9 @@ class Hog final : public Descriptor {
 class Tevs final : public Descriptor {
  public:
   explicit Tevs(TevsOptions options) : options_(options) {
-    if (options_.radii < 1 || !(options_.radius_fraction > 0))
-      throw InvalidArgument("tevs: needs at least 1 radius and a positive radius fraction");
+    if (options_.radii < 1 || !(options_.radius_fraction > 0) || !(options_.radius >= 0) ||
+        !std::isfinite(options_.radius))
+      throw InvalidArgument("tevs: needs at least 1 radius, a positive radius fraction and R >= 0");
   }
   std::string name() const override { return "tevs"; }
   int dimensions() const override { return options_.radii; }
@@ -76,7 +77,9 @@ class Tevs final : public Descriptor {
     const std::vector<int> rows = detail::described_vertices(mesh, vertices);
     std::unique_ptr<GeodesicSolver> owned;
     const GeodesicSolver& solver = detail::descriptor_solver(mesh, o, owned);
-    const double R = options_.radius_fraction * mesh.bounding_box().extent().maxCoeff();
+    const double R = options_.radius > 0
+                         ? options_.radius
+                         : options_.radius_fraction * mesh.bounding_box().extent().maxCoeff();
     std::vector<double> radii(static_cast<size_t>(options_.radii));
     for (int j = 1; j <= options_.radii; ++j)
       radii[static_cast<size_t>(j - 1)] = j * R / options_.radii;

@@ -6,6 +6,7 @@
 #include "gics/core/evaluation.h"
 #include "gics/core/dijkstra_solver.h"
 #include "gics/core/error.h"
+#include "gics/core/ground_truth.h"
 #include "gics/core/heat_solver.h"
 #include "gics/core/mesh_io.h"
 #include "gics/core/procedural.h"
@@ -117,6 +118,7 @@ TEST(Evaluation, MirrorInvariantFeaturesArePerfectOnlyWhenSymmetric) {
   // The argmin is the smaller id of each mirrored pair: y* itself for i <= nx/2.
   EXPECT_NEAR(r.plain.princeton.c0, (nx / 2 + 1.0) / (nx + 1), 1e-12);
   EXPECT_GT(r.plain.princeton.mean_error, 0.0);
+  for (Eigen::Index k = 0; k < 100; ++k) EXPECT_GE(r.symmetric.cmc[k], r.plain.cmc[k]);
 }
 
 TEST(Evaluation, SameResultsForOneAndTwoThreads) {
@@ -184,12 +186,14 @@ TEST(Evaluation, ToscaWolvesGicsAgainstWks) {
   const Correspondence c =
       subsample(identity_correspondence(wolf0.n_vertices(), wolf1.n_vertices()), 200);
   const double chance = 100.0 / wolf1.n_vertices();
-  // The paper's comparison by default; every descriptor with GICS_EVAL_ALL_DESCRIPTORS=1.
+  // The paper's comparison by default; every descriptor with GICS_EVAL_ALL_DESCRIPTORS=1, plus
+  // Tevs with the reference's R on both shapes ("tevs:R0") instead of each mesh's own.
   std::vector<std::string> names = {"gics:x4", "wks", "hog"};
   if (std::getenv("GICS_EVAL_ALL_DESCRIPTORS"))
-    names = {"gics:x4", "gics:x2", "gics:x", "tevs", "wks", "hks", "hog"};
+    names = {"gics:x4", "gics:x2", "gics:x", "tevs", "tevs:R0", "wks", "hks", "hog"};
   for (const std::string& name : names) {
-    const auto d = make_descriptor(name);
+    const double reference_R = 0.05 * wolf0.bounding_box().extent().maxCoeff();
+    const auto d = name == "tevs:R0" ? make_tevs({.radius = reference_R}) : make_descriptor(name);
     const EvaluationResult r = evaluate(*d, s0, s1, c);
     std::printf(
         "%-8s CMC@1 %.3f CMC@10 %.3f CMC@100 %.3f EER %.3f TPR@1%% %.3f TPR@0.1%% %.3f "
@@ -206,6 +210,33 @@ TEST(Evaluation, ToscaWolvesGicsAgainstWks) {
       EXPECT_LT(r.plain.roc.eer, 0.5) << name;
     }
   }
+}
+
+/// Symmetric protocols on the sampled BCICP ground truth of the same wolves (.vts and .sym.vts):
+/// the symmetric variant can only be better, whatever the descriptor.
+TEST(Evaluation, ToscaWolvesSymmetricGroundTruth) {
+  GICS_REQUIRE_DATA();
+  const auto dir = test::data_dir() / "tosca_5k_bcicp" / "vtx_5k";
+  const Mesh wolf0 = load_mesh(dir / "wolf0.off").mesh;
+  const Mesh wolf1 = load_mesh(dir / "wolf1.off").mesh;
+  const Correspondence c =
+      subsample(read_vts_correspondence(dir / "corres" / "wolf0.vts", wolf0.n_vertices(),
+                                        dir / "corres" / "wolf1.vts", wolf1.n_vertices(),
+                                        dir / "corres" / "wolf1.sym.vts"),
+                200);
+  ASSERT_TRUE(c.has_symmetry());
+  const HeatSolver s0(wolf0), s1(wolf1);
+  const EvaluationResult r = evaluate(*make_descriptor("gics:x4"), s0, s1, c);
+  for (const auto* p : {&r.plain, &r.symmetric})
+    std::printf(
+        "gics:x4 %-9s CMC@1 %.3f CMC@10 %.3f CMC@100 %.3f EER %.3f Princeton C(0) %.3f "
+        "C(0.05) %.3f C(0.25) %.3f mean %.4f\n",
+        p == &r.plain ? "plain" : "symmetric", p->cmc[0], p->cmc[9], p->cmc[99], p->roc.eer,
+        p->princeton.c0, p->princeton.c005, p->princeton.c025, p->princeton.mean_error);
+  for (Eigen::Index k = 0; k < 100; ++k) EXPECT_GE(r.symmetric.cmc[k], r.plain.cmc[k]);
+  for (Eigen::Index i = 0; i < r.plain.princeton.fraction.size(); ++i)
+    EXPECT_GE(r.symmetric.princeton.fraction[i], r.plain.princeton.fraction[i]);
+  EXPECT_LE(r.symmetric.princeton.mean_error, r.plain.princeton.mean_error);
 }
 
 }  // namespace

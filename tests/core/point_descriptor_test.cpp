@@ -123,6 +123,19 @@ TEST(TevsDescriptor, LengthsOnAPlaneAreCircumferences) {
   }
 }
 
+TEST(TevsDescriptor, AFixedRadiusOverridesTheBoundingBox) {
+  const Mesh m = procedural::plane_patch(2.0, 2.0, 160, 160);
+  const EuclideanSolver solver(m);
+  const int centre = 80 * 161 + 80;
+  const auto tevs = make_tevs({.radius = 0.5});
+  const FeatureMatrix f = tevs->compute(m, std::vector<int>{centre}, {.solver = &solver});
+  for (int j = 1; j <= 16; ++j) {
+    const double r = j * 0.5 / 16;
+    EXPECT_NEAR(f(0, j - 1) / (2 * std::numbers::pi * r), 1.0, 0.02) << "radius " << r;
+  }
+  EXPECT_THROW(make_tevs({.radius = -1.0}), InvalidArgument);
+}
+
 TEST(TevsDescriptor, DistanceIsZeroOnEqualRowsAndSymmetric) {
   const Mesh m = procedural::icosphere(1.0, 3);
   const DijkstraSolver solver(m);

@@ -79,11 +79,15 @@ struct HogOptions {
 std::unique_ptr<Descriptor> make_hog(HogOptions options = {});
 
 /// Tevs et al. 2011: isocontour lengths (level_set_measures(), as GICS) at r_j = j·R/radii,
-/// j = 1..radii, R = radius_fraction × the longest bounding-box edge of each mesh.
-/// Distance Σ |a−b|/|a+b|, 0/0 terms skipped (GICS's per-sample term).
+/// j = 1..radii, R = radius_fraction × the longest bounding-box edge of each mesh (METHOD.md),
+/// or the fixed `radius` when set. Distance Σ |a−b|/|a+b|, 0/0 terms skipped (GICS's term).
+/// The bounding box changes with the pose (TOSCA wolf0 and wolf1: longest edges 172 and 151),
+/// so per-mesh radii differ between near-isometric shapes; a fixed radius (for instance the
+/// reference's) compares equal radii.
 struct TevsOptions {
   int radii = 16;
   double radius_fraction = 0.05;
+  double radius = 0.0;  ///< R in mesh units; when > 0 it overrides radius_fraction
 };
 std::unique_ptr<Descriptor> make_tevs(TevsOptions options = {});
 
