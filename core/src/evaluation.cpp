@@ -55,9 +55,11 @@ std::vector<double> sample_negatives(const std::vector<int>& eligible,
   return out;
 }
 
-/// 1 + #{y ≠ y*: D(x,y) ≤ D(x,y*)}: ties count against the true match.
+/// 1 + #{y ≠ y*: D(x,y) ≤ D(x,y*)}: ties count against the true match (a NaN distance to the
+/// true match ranks last).
 int rank_of(const Eigen::VectorXd& distances, int truth) {
   const double d = distances[truth];
+  if (std::isnan(d)) return static_cast<int>(distances.size());
   int rank = 1;
   for (Eigen::Index y = 0; y < distances.size(); ++y)
     if (y != truth && distances[y] <= d) ++rank;
@@ -67,6 +69,7 @@ int rank_of(const Eigen::VectorXd& distances, int truth) {
 /// Symmetric rank: 1 + #{y ∉ {y*, s(y*)}: D(x,y) ≤ min(D(x,y*), D(x,s(y*)))}.
 int symmetric_rank_of(const Eigen::VectorXd& distances, int truth, int mirror) {
   const double d = std::min(distances[truth], distances[mirror]);
+  if (std::isnan(d)) return static_cast<int>(distances.size());
   int rank = 1;
   for (Eigen::Index y = 0; y < distances.size(); ++y)
     if (y != truth && y != mirror && distances[y] <= d) ++rank;
@@ -89,6 +92,14 @@ void check_inputs(const Descriptor& descriptor, const FeatureMatrix& reference_r
     if (c.target[k] < 0 || c.target[k] >= n_target ||
         (c.has_symmetry() && (c.symmetric[k] < 0 || c.symmetric[k] >= n_target)))
       fail("a true match is not a target vertex (pair " + std::to_string(k) + ")");
+}
+
+/// The first vertex of smallest distance (NaN distances never win).
+Eigen::Index argmin_of(const Eigen::VectorXd& distances) {
+  Eigen::Index best = 0;
+  for (Eigen::Index y = 1; y < distances.size(); ++y)
+    if (distances[y] < distances[best] || std::isnan(distances[best])) best = y;
+  return best;
 }
 
 Progress sub_progress(const Progress& progress, double from, double to) {
@@ -241,8 +252,7 @@ EvaluationResult evaluate(const Descriptor& descriptor, const FeatureMatrix& ref
                 distances[y] = descriptor.distance(
                     row(reference_rows, static_cast<Eigen::Index>(q)), row(target_rows, y));
               QueryResult& r = results[q];
-              Eigen::Index argmin = 0;
-              distances.minCoeff(&argmin);  // first (smallest id) among equal minima
+              const Eigen::Index argmin = argmin_of(distances);
               r.rank = rank_of(distances, c.target[q]);
               r.positive = distances[c.target[q]];
               r.error = from_truth[argmin] / sqrt_area;

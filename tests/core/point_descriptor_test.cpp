@@ -67,6 +67,19 @@ TEST_F(SpectralInvarianceTest, HksUnderRigidMotionAndScaling) {
   expect_invariant(*make_hks());
 }
 
+TEST(SpectralDescriptors, AreaWeightedSumsFollowFromOrthonormality) {
+  // Σ_x A(x) φ_k(x)² = 1 on the unit-area mesh, so Σ_x A(x) WKS(x, e) = 1 for every energy
+  // (the weights of each energy sum to 1) and Σ_x A(x) HKS(x, t) = 1 − 1/Σ_k exp(−λ_k t) < 1.
+  const Mesh m = procedural::plane_patch(1.0, 1.37, 16, 18, 0.3, 9);
+  const Eigen::VectorXd a = m.vertex_areas() / m.total_area();
+  const Eigen::RowVectorXd wks = a.transpose() * make_wks()->compute(m).cast<double>();
+  EXPECT_LT((wks.array() - 1.0).abs().maxCoeff(), 1e-5);
+  const Eigen::RowVectorXd hks = a.transpose() * make_hks()->compute(m).cast<double>();
+  EXPECT_LT(hks.maxCoeff(), 1.0);
+  EXPECT_GT(hks.minCoeff(), 0.0);
+  for (Eigen::Index j = 1; j < hks.size(); ++j) EXPECT_LT(hks[j], hks[j - 1]);  // t ascends
+}
+
 TEST(SpectralDescriptors, WksRowsArePositiveAndDistancesBehave) {
   const Mesh m = procedural::plane_patch(1.0, 1.37, 12, 14, 0.3, 5);
   for (const auto& d : {make_wks(), make_hks()}) {

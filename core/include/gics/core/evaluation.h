@@ -41,7 +41,8 @@ struct RocCurve {
   long long positives = 0, negatives = 0;
 };
 
-/// Princeton: fraction of queries whose error e = d_geo(ŷ, y*)/√area is ≤ r.
+/// Princeton: fraction of queries whose error e = d_geo(ŷ, y*)/√area is ≤ r (e is +inf when
+/// the target solver does not reach ŷ from y*, e.g. on another component).
 struct PrincetonCurve {
   Eigen::VectorXd radii;                       ///< 0, step, ..., max
   Eigen::VectorXd fraction;                    ///< one per radius, non-decreasing
