@@ -35,7 +35,8 @@ class EuclideanSolver final : public GeodesicSolver {
 };
 
 /// An irregular planar patch (no symmetry, so no repeated eigenvalues) and a rotated,
-/// translated, 3.5× scaled copy.
+/// translated, 3.5× scaled copy. Rotation invariance also guards against edge lengths from
+/// one coordinate only (the bug of Aubry's published script).
 class SpectralInvarianceTest : public ::testing::Test {
  protected:
   Mesh a_ = procedural::plane_patch(1.0, 1.37, 20, 24, 0.3, 7);

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace gics {
 namespace {
@@ -82,6 +83,16 @@ TEST(SpectrumTest, CountIsClampedToTheVertexCount) {
   const Mesh m = procedural::plane_patch(1.0, 1.0, 2, 2);
   const Spectrum s = laplacian_spectrum(m, {.count = 300});
   EXPECT_EQ(s.eigenvalues.size(), m.n_vertices() - 1);
+}
+
+TEST(SpectrumTest, NonConvergenceIsAnError) {
+  const Mesh m = procedural::icosphere(1.0, 3);
+  try {
+    laplacian_spectrum(m, {.count = 150, .max_iterations = 1, .tolerance = 1e-15});
+    ADD_FAILURE() << "expected a convergence error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SpectrumTest, RejectsBadOptions) {
