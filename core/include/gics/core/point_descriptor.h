@@ -61,6 +61,8 @@ struct WksOptions {
   int energies = 100;     ///< N
   double variance = 6.0;  ///< σ in units of the energy step
 };
+/// Throws InvalidArgument on K < 2, N < 2 or variance ≤ 0; compute() throws Error when the
+/// eigensolver does not converge (spectrum.h).
 std::unique_ptr<Descriptor> make_wks(WksOptions options = {});
 
 /// Scaled HKS: Σ_{k≥2} exp(−λ_k t) φ_k(x)² / Σ_k exp(−λ_k t) (the heat trace over all K),
@@ -69,6 +71,7 @@ struct HksOptions {
   int eigenpairs = 300;  ///< K
   int times = 100;       ///< N
 };
+/// Throws InvalidArgument on K < 2 or N < 2; compute() as for WKS.
 std::unique_ptr<Descriptor> make_hks(HksOptions options = {});
 
 /// HOG: the histogram of d_x over [0, d_max(x)] in equal bins, each vertex weighted by its
@@ -76,6 +79,7 @@ std::unique_ptr<Descriptor> make_hks(HksOptions options = {});
 struct HogOptions {
   int bins = 100;
 };
+/// Throws InvalidArgument on bins < 1.
 std::unique_ptr<Descriptor> make_hog(HogOptions options = {});
 
 /// Tevs et al. 2011: isocontour lengths (level_set_measures(), as GICS) at r_j = j·R/radii,
@@ -89,10 +93,12 @@ struct TevsOptions {
   double radius_fraction = 0.05;
   double radius = 0.0;  ///< R in mesh units; when > 0 it overrides radius_fraction
 };
+/// Throws InvalidArgument on radii < 1, radius_fraction ≤ 0 or radius < 0.
 std::unique_ptr<Descriptor> make_tevs(TevsOptions options = {});
 
 /// GICS through compute_descriptors() (descriptors.h): a row is the n lengths followed by
-/// d_max, and the distance is signature_distance() of the two rebuilt signatures.
+/// d_max, and the distance is signature_distance() of the two rebuilt signatures (absolute
+/// radius matching, METHOD.md). Throws InvalidArgument on options signature_radii() refuses.
 std::unique_ptr<Descriptor> make_gics(SignatureOptions options = {});
 
 /// A descriptor by CLI name with default options: "wks", "hks", "hog", "tevs", "gics" (= x4),
