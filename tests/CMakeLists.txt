@@ -52,6 +52,8 @@ gics_add_test(cli_geodesic_test SOURCES app/cli_geodesic_test.cpp)
 add_dependencies(cli_geodesic_test gics)
 gics_add_test(cli_info_test SOURCES app/cli_info_test.cpp)
 add_dependencies(cli_info_test gics)
+gics_add_test(cli_info_manifest_test SOURCES app/cli_info_manifest_test.cpp LABELS slow)
+add_dependencies(cli_info_manifest_test gics)
 gics_add_test(cli_signature_test SOURCES app/cli_signature_test.cpp)
 add_dependencies(cli_signature_test gics)
 
