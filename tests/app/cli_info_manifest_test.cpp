@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// `gics info --json` on every mesh of the shared corpus agrees with MANIFEST.tsv (labelled slow:
-// one process per mesh; the library-level manifest_test covers the same facts in the fast run).
+// `gics info --json` on every mesh of the shared corpus agrees with MANIFEST.tsv (about 10 s:
+// one process per mesh; manifest_test checks the same facts through the library).
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
