@@ -15,3 +15,6 @@ gics_add_bench(heat_bench heat_bench.cpp)
 target_link_libraries(heat_bench PRIVATE CGAL::CGAL SuiteSparse::CHOLMOD)
 target_compile_definitions(heat_bench PRIVATE CGAL_EIGEN3_ENABLED)
 gics_add_bench(signature_bench signature_bench.cpp)
+
+gics_add_bench(exact_bench exact_bench.cpp)
+target_link_libraries(exact_bench PRIVATE CGAL::CGAL)

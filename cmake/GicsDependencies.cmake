@@ -8,7 +8,8 @@
 #   nlohmann-json3-dev nlohmann_json 3   JSON output
 #   libgtest-dev       GoogleTest        tests (GICS_BUILD_TESTS)
 #   libbenchmark-dev   Google Benchmark  benchmarks (GICS_BUILD_BENCH)
-#   libcgal-dev        CGAL 5.5          the peer the benchmarks race (GICS_BUILD_BENCH only)
+#   libcgal-dev        CGAL 5.5          the peer the benchmarks race; the exact solver's tests
+#                                        check against its Surface_mesh_shortest_path
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
@@ -30,7 +31,9 @@ add_library(SuiteSparse::CHOLMOD ALIAS gics_cholmod)
 if(GICS_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+if(GICS_BUILD_TESTS OR GICS_BUILD_BENCH)
+  find_package(CGAL REQUIRED)
+endif()
 if(GICS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  find_package(CGAL REQUIRED)
 endif()

@@ -7,6 +7,7 @@ add_library(gics_core STATIC
   src/descriptors.cpp
   src/dijkstra_solver.cpp
   src/error.cpp
+  src/exact_solver.cpp
   src/fmm_solver.cpp
   src/geodesic.cpp
   src/heat_solver.cpp

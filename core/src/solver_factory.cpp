@@ -2,6 +2,7 @@
 // make_solver() lives apart from geodesic.cpp so that linking one solver does not pull in all.
 #include "gics/core/dijkstra_solver.h"
 #include "gics/core/error.h"
+#include "gics/core/exact_solver.h"
 #include "gics/core/fmm_solver.h"
 #include "gics/core/geodesic.h"
 #include "gics/core/heat_solver.h"
@@ -10,12 +11,16 @@ namespace gics {
 
 std::unique_ptr<GeodesicSolver> make_solver(const Mesh& mesh, Method method) {
   switch (method) {
-    case Method::heat: return std::make_unique<HeatSolver>(mesh);
-    case Method::fmm: return std::make_unique<FmmSolver>(mesh);
-    case Method::dijkstra: return std::make_unique<DijkstraSolver>(mesh);
-    case Method::exact: break;
+    case Method::heat:
+      return std::make_unique<HeatSolver>(mesh);
+    case Method::fmm:
+      return std::make_unique<FmmSolver>(mesh);
+    case Method::dijkstra:
+      return std::make_unique<DijkstraSolver>(mesh);
+    case Method::exact:
+      return std::make_unique<ExactSolver>(mesh);
   }
-  throw InvalidArgument("geodesic method 'exact' is not available in this version; use heat, fmm or dijkstra");
+  throw InvalidArgument("unknown geodesic method");
 }
 
 DistanceField geodesic_distance(const Mesh& mesh, const Source& source, Method method) {

@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+// Exact geodesics benchmark: our ExactSolver against CGAL's exact Surface_mesh_shortest_path in
+// the same run, on man_6890 (6,889 vertices) and refined_elephant (44,460): ms per source
+// single-threaded and with solve_many on 2 threads, peak resident memory, the ratio, and the
+// largest disagreement with CGAL on the sources CGAL was timed on. CGAL needs over 1 GB on
+// refined_elephant, so it runs there only with GICS_BENCH_CGAL_LARGE=1. Peak memory is
+// process-wide: run one benchmark per process to read one method's peak.
+//   exact_bench --benchmark_counters_tabular=true
+//   exact_bench --benchmark_filter='ExactSolve/refined_elephant'   (our peak alone)
+#include "gics/core/exact_solver.h"
+#include "gics/core/mesh_io.h"
+#include "peak_memory.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using VertexIndex = SurfaceMesh::Vertex_index;
+using ShortestPath =
+    CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>>;
+
+struct Case {
+  gics::Mesh mesh;
+  std::vector<gics::Source> sources;  ///< evenly spaced vertices, ours
+  std::vector<int> cgal_sources;      ///< the first few of them, CGAL's
+};
+
+Case& get_case(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Case>> cases;
+  auto& slot = cases[name];
+  if (!slot) {
+    gics::Mesh mesh =
+        gics::load_mesh(std::filesystem::path(GICS_DATA) / "single/cgal" / (name + ".off")).mesh;
+    const int count = mesh.n_vertices() > 20000 ? 8 : 32;
+    std::vector<gics::Source> sources;
+    std::vector<int> cgal;
+    for (int i = 0; i < count; ++i) {
+      const int v = static_cast<int>(static_cast<long long>(i) * mesh.n_vertices() / count);
+      sources.push_back(gics::Source::vertex(v));
+      if (i < (mesh.n_vertices() > 20000 ? 1 : 4)) cgal.push_back(v);
+    }
+    slot = std::make_unique<Case>(Case{std::move(mesh), std::move(sources), std::move(cgal)});
+  }
+  return *slot;
+}
+
+std::map<std::string, double>& timings() {
+  static std::map<std::string, double> t;
+  return t;
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+void BM_ExactSolve(benchmark::State& state, const std::string& name) {
+  const Case& c = get_case(name);
+  const gics::ExactSolver solver(c.mesh);
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const gics::Source& s : c.sources) benchmark::DoNotOptimize(solver.solve(s));
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(c.sources.size());
+  }
+  ms /= static_cast<double>(state.iterations());
+  timings()[name + "/ours"] = ms;
+  state.counters["ms_per_source"] = ms;
+  state.counters["vertices"] = c.mesh.n_vertices();
+  state.counters["peak_rss_MiB"] = gics::bench::peak_rss_mib();
+}
+
+void BM_ExactSolveMany(benchmark::State& state, const std::string& name) {
+  const Case& c = get_case(name);
+  const gics::ExactSolver solver(c.mesh);
+  const auto threads = static_cast<int>(state.range(0));
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    solver.solve_many(c.sources,
+                      [](std::size_t, gics::DistanceField&& f) { benchmark::DoNotOptimize(f); },
+                      {.threads = threads});
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(c.sources.size());
+  }
+  state.counters["ms_per_source"] = ms / static_cast<double>(state.iterations());
+  state.counters["peak_rss_MiB"] = gics::bench::peak_rss_mib();
+}
+
+SurfaceMesh to_surface_mesh(const gics::Mesh& mesh) {
+  SurfaceMesh sm;
+  for (int v = 0; v < mesh.n_vertices(); ++v)
+    sm.add_vertex(Kernel::Point_3(mesh.V()(v, 0), mesh.V()(v, 1), mesh.V()(v, 2)));
+  for (int f = 0; f < mesh.n_faces(); ++f) {
+    const auto vi = [&](int k) { return VertexIndex(static_cast<unsigned>(mesh.F()(f, k))); };
+    if (sm.add_face(vi(0), vi(1), vi(2)) == SurfaceMesh::null_face())
+      throw std::runtime_error("CGAL rejected face " + std::to_string(f));
+  }
+  return sm;
+}
+
+/// CGAL per source (tree built from scratch, as a one-source query needs), and the largest
+/// relative disagreement of our distances with CGAL's on those sources.
+void BM_CgalExact(benchmark::State& state, const std::string& name) {
+  const Case& c = get_case(name);
+  if (c.mesh.n_vertices() > 20000 && std::getenv("GICS_BENCH_CGAL_LARGE") == nullptr) {
+    state.SkipWithError("CGAL needs over 1 GB here; set GICS_BENCH_CGAL_LARGE=1 to run it");
+    return;
+  }
+  const SurfaceMesh surface = to_surface_mesh(c.mesh);
+  const gics::ExactSolver ours(c.mesh);
+  const double scale = c.mesh.bounding_box().diagonal();
+  double ms = 0.0, worst = 0.0;
+  for (auto _ : state) {
+    worst = 0.0;
+    double elapsed = 0.0;
+    for (const int s : c.cgal_sources) {
+      const auto start = std::chrono::steady_clock::now();
+      ShortestPath sp(surface);
+      sp.add_source_point(VertexIndex(static_cast<unsigned>(s)));
+      sp.build_sequence_tree();
+      std::vector<double> d(static_cast<std::size_t>(c.mesh.n_vertices()));
+      for (int v = 0; v < c.mesh.n_vertices(); ++v)
+        d[static_cast<std::size_t>(v)] =
+            sp.shortest_distance_to_source_points(VertexIndex(static_cast<unsigned>(v))).first;
+      elapsed += ms_since(start);
+      const Eigen::VectorXd mine = ours.solve(gics::Source::vertex(s)).values;
+      for (int v = 0; v < c.mesh.n_vertices(); ++v)
+        worst = std::max(worst, std::abs(mine[v] - d[static_cast<std::size_t>(v)]) /
+                                    std::max(d[static_cast<std::size_t>(v)], scale));
+    }
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(c.cgal_sources.size());
+  }
+  ms /= static_cast<double>(state.iterations());
+  timings()[name + "/cgal"] = ms;
+  state.counters["ms_per_source"] = ms;
+  state.counters["max_rel_diff"] = worst;
+  state.counters["peak_rss_MiB"] = gics::bench::peak_rss_mib();
+}
+
+void BM_Ratio(benchmark::State& state, const std::string& name) {
+  for (auto _ : state) benchmark::DoNotOptimize(name);
+  auto& t = timings();
+  if (t.count(name + "/cgal") && t.count(name + "/ours"))
+    state.counters["cgal_over_ours"] = t[name + "/cgal"] / t[name + "/ours"];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const std::string name : {"man_6890", "refined_elephant"}) {
+    benchmark::RegisterBenchmark(("ExactSolve/" + name).c_str(), BM_ExactSolve, name)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("ExactSolveMany/" + name).c_str(), BM_ExactSolveMany, name)
+        ->Arg(2)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("CgalExact/" + name).c_str(), BM_CgalExact, name)
+        ->Iterations(1)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Ratio/" + name).c_str(), BM_Ratio, name)->Iterations(1);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

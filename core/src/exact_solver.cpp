@@ -1,0 +1,364 @@
+// SPDX-License-Identifier: MIT
+#include "gics/core/exact_solver.h"
+
+#include "gics/core/error.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <queue>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace gics {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// A vertex is a pseudo-source when its total angle exceeds 2π (π on the boundary) by this many
+/// radians. Below it the shadow a vertex casts is so thin that the paths around it are longer by
+/// less than ~1e-18 of their length.
+constexpr double kAngleSlack = 1e-9;
+/// Windows narrower than this fraction of their edge are rounding debris and are dropped.
+constexpr double kMinWidth = 1e-14;
+/// A barycentric this small puts a point on an edge (as source.cpp reads it).
+constexpr double kZeroBary = 1e-9;
+
+/// |(x, y)| (std::hypot guards against overflow we cannot have, at several times the cost).
+double norm(double x, double y) {
+  return std::sqrt(x * x + y * y);
+}
+
+/// A halfedge and the planar layout of its face seen from it: from = (0, 0), to = (length, 0),
+/// the face (if any) on the side y > 0 with its third corner, the apex, at (cx, cy).
+struct Halfedge {
+  int from = -1, to = -1, next = -1, prev = -1, opposite = -1;
+  int apex = -1;  ///< -1 for a boundary halfedge (no face)
+  double length = 0.0, cx = 0.0, cy = 0.0;
+};
+
+/// A window on halfedge `halfedge` that propagates into that halfedge's face: the interval
+/// [b0, b1] of the edge (measured from its from-vertex) where the distance is
+/// sigma + |(sx, sy) − (p, 0)|, with the pseudo-source (sx, sy) below the edge (sy < 0).
+/// A queue entry with halfedge < 0 is instead the pseudo-source event of vertex −1 − halfedge.
+struct Window {
+  double key = 0.0;  ///< smallest distance on the interval: the queue order
+  double b0 = 0.0, b1 = 0.0, sx = 0.0, sy = 0.0, sigma = 0.0;
+  int halfedge = -1;
+
+  double at(double p) const { return sigma + norm(p - sx, sy); }
+};
+
+struct Later {
+  bool operator()(const Window& a, const Window& b) const { return a.key > b.key; }
+};
+
+double cross(double ax, double ay, double bx, double by) {
+  return ax * by - ay * bx;
+}
+
+/// Whether every point p of the window's interval is reached at least as cheaply along its edge
+/// from one of the edge's ends (d0 + p or d1 + length − p, lengths of real paths). Then no
+/// shortest path crosses the interval into the face (it would have to bend there), so the
+/// window can go. σ + |S − p| − p falls and σ + |S − p| + p rises with p, so checking the
+/// point where the two end bounds meet suffices.
+bool dominated(const Window& w, double length, double d0, double d1) {
+  if (d0 == kInf && d1 == kInf) return false;
+  double split = 0.0;
+  if (d0 == kInf)
+    split = w.b0;
+  else if (d1 == kInf)
+    split = w.b1;
+  else
+    split = std::clamp(0.5 * (d1 + length - d0), w.b0, w.b1);
+  const double value = w.at(split);
+  if (split > w.b0 && value < d0 + split) return false;
+  if (split < w.b1 && value < d1 + (length - split)) return false;
+  return true;
+}
+
+/// What the constructor precomputes.
+struct Layout {
+  ExactOptions options;
+  std::vector<Halfedge> halfedges;
+  std::vector<int> out_offsets, out_halfedges;  ///< outgoing halfedges of each vertex (CSR)
+  std::vector<int> face_halfedge;               ///< one halfedge of each face
+  std::vector<char> pseudo;                     ///< saddle or boundary vertex with angle > π
+};
+
+/// The per-solve state: distances, the queue and the "one angle, one split" records.
+class Propagation {
+ public:
+  Propagation(const Mesh& mesh, const Layout& impl)
+      : mesh_(mesh),
+        impl_(impl),
+        radius_(impl.options.max_radius),
+        d_(static_cast<std::size_t>(mesh.n_vertices()), kInf),
+        emitted_(d_.size(), kInf),
+        best_apex_(impl.halfedges.size(), kInf),
+        best_x_(impl.halfedges.size(), 0.0) {}
+
+  void seed_vertex(int v) {
+    relax(v, 0.0);
+    if (0.0 < emitted_[static_cast<std::size_t>(v)]) {
+      emitted_[static_cast<std::size_t>(v)] = 0.0;
+      emit(v, 0.0);
+    }
+  }
+
+  /// A point with barycentrics b (Mesh::F() order) on face f, not at a vertex.
+  void seed_point(int f, const Eigen::Vector3d& b) {
+    const auto bary_of = [&](int face, int v) {
+      for (int k = 0; k < 3; ++k)
+        if (mesh_.F()(face, k) == v) return b[k];
+      return 0.0;
+    };
+    seed_face(impl_.face_halfedge[static_cast<std::size_t>(f)],
+              [&](int v) { return bary_of(f, v); });
+    // On an edge: the face across it holds the point too.
+    for (int g = impl_.face_halfedge[static_cast<std::size_t>(f)], k = 0; k < 3;
+         ++k, g = he(g).next) {
+      if (bary_of(f, he(g).apex) != 0.0 || he(he(g).opposite).apex < 0) continue;
+      const int from = he(g).from, to = he(g).to;
+      seed_face(he(g).opposite, [&](int v) {
+        return v == from ? bary_of(f, from) : v == to ? bary_of(f, to) : 0.0;
+      });
+    }
+  }
+
+  std::vector<double> run() {
+    while (!queue_.empty()) {
+      const Window w = queue_.top();
+      queue_.pop();
+      if (w.halfedge < 0) {
+        const auto v = static_cast<std::size_t>(-1 - w.halfedge);
+        if (w.key == d_[v] && w.key < emitted_[v]) {
+          emitted_[v] = w.key;
+          emit(static_cast<int>(v), w.key);
+        }
+        continue;
+      }
+      const Halfedge& e = he(w.halfedge);
+      relax(e.from, w.at(w.b0) + w.b0);
+      relax(e.to, w.at(w.b1) + (e.length - w.b1));
+      if (dominated(w, e.length, d(e.from), d(e.to))) continue;
+      propagate(w);
+    }
+    for (double& x : d_)
+      if (x > radius_) x = kInf;
+    return std::move(d_);
+  }
+
+ private:
+  const Halfedge& he(int h) const { return impl_.halfedges[static_cast<std::size_t>(h)]; }
+  double d(int v) const { return d_[static_cast<std::size_t>(v)]; }
+
+  void relax(int v, double value) {
+    double& current = d_[static_cast<std::size_t>(v)];
+    if (!(value < current)) return;
+    current = value;
+    if (impl_.pseudo[static_cast<std::size_t>(v)] && value <= radius_) {
+      Window event;
+      event.key = value;
+      event.halfedge = -1 - v;
+      queue_.push(event);
+    }
+  }
+
+  void push(int h, double b0, double b1, double sx, double sy, double sigma) {
+    const Halfedge& e = he(h);
+    if (e.apex < 0 || !(sy < 0.0) || !(b1 - b0 > kMinWidth * e.length)) return;
+    Window w;
+    w.b0 = b0;
+    w.b1 = b1;
+    w.sx = sx;
+    w.sy = sy;
+    w.sigma = sigma;
+    w.halfedge = h;
+    w.key = sigma + norm(std::clamp(sx, b0, b1) - sx, sy);
+    if (w.key > radius_ || (dominated(w, e.length, d(e.from), d(e.to)))) return;
+    queue_.push(w);
+  }
+
+  /// Pseudo-source v at distance sigma: windows on the far side of every edge opposite v.
+  void emit(int v, double sigma) {
+    const auto begin = static_cast<std::size_t>(impl_.out_offsets[static_cast<std::size_t>(v)]);
+    const auto end = static_cast<std::size_t>(impl_.out_offsets[static_cast<std::size_t>(v) + 1]);
+    for (std::size_t i = begin; i < end; ++i) {
+      const Halfedge& h = he(impl_.out_halfedges[i]);
+      relax(h.to, sigma + h.length);
+      if (h.apex < 0) continue;
+      const Halfedge& g = he(h.next);  // opposite v in h's face; v is its apex
+      push(g.opposite, 0.0, g.length, g.length - g.cx, -g.cy, sigma);
+    }
+  }
+
+  /// A point source inside the face of halfedge g0, with barycentrics bary(vertex).
+  template <class Bary>
+  void seed_face(int g0, const Bary& bary) {
+    for (int g = g0, k = 0; k < 3; ++k, g = he(g).next) {
+      const Halfedge& e = he(g);
+      const double by = bary(e.to), bz = bary(e.apex);
+      const double px = by * e.length + bz * e.cx, py = bz * e.cy;
+      relax(e.from, norm(px, py));
+      if (bz > 0.0) push(e.opposite, 0.0, e.length, e.length - px, -py, 0.0);
+    }
+  }
+
+  /// Window w across its face: the apex it sees, and the child windows on the two far edges.
+  void propagate(const Window& w) {
+    const Halfedge& e = he(w.halfedge);
+    const double L = e.length, cx = e.cx, cy = e.cy, sx = w.sx, sy = w.sy;
+    const double xc = sx + (cx - sx) * (-sy) / (cy - sy);  // the ray S → C crosses the edge here
+    const double straight = w.sigma + norm(cx - sx, cy - sy);
+    const bool visible = xc >= w.b0 && xc <= w.b1;
+    if (visible) {
+      relax(e.apex, straight);
+    } else {
+      const double p = xc < w.b0 ? w.b0 : w.b1;
+      relax(e.apex, w.at(p) + norm(cx - p, cy));
+    }
+    // One angle, one split: a window that reached the apex more cheaply through this edge along
+    // the ray crossing at x1 blocks every ray of w that would cross that ray (the triangle
+    // inequality at the crossing point makes w's path there longer).
+    double lo = w.b0, hi = w.b1;  // the AC child takes rays in [lo, min(xc, ..)], CB in [.., hi]
+    double ac_hi = std::min(xc, hi), cb_lo = std::max(xc, lo);
+    double& best = best_apex_[static_cast<std::size_t>(w.halfedge)];
+    if (visible && straight < best) {
+      best = straight;
+      best_x_[static_cast<std::size_t>(w.halfedge)] = xc;
+    } else if (straight >= best) {
+      const double x1 = best_x_[static_cast<std::size_t>(w.halfedge)];
+      if (x1 < xc) ac_hi = std::min(ac_hi, x1);
+      if (x1 > xc) cb_lo = std::max(cb_lo, x1);
+    }
+    if (ac_hi > lo) {  // child on edge A → C, frame origin A, axis along C
+      const Halfedge& ca = he(e.prev);
+      const double len = norm(cx, cy), ux = cx / len, uy = cy / len;
+      const auto hit =
+          [&](double x) {  // fraction along A → C where the ray through (x, 0) meets it
+            const double dx = x - sx, dy = -sy, den = cross(cx, cy, dx, dy);
+            return den > 0.0 ? std::clamp(cross(sx, sy, dx, dy) / den, 0.0, 1.0) : 1.0;
+          };
+      const double t0 = hit(lo), t1 = ac_hi == xc ? 1.0 : hit(ac_hi);
+      push(ca.opposite, t0 * ca.length, t1 * ca.length, ux * sx + uy * sy, cross(ux, uy, sx, sy),
+           w.sigma);
+    }
+    if (cb_lo < hi) {  // child on edge C → B, frame origin C, axis along B
+      const Halfedge& bc = he(e.next);
+      const double bx = L - cx, by = -cy, len = norm(bx, by), ux = bx / len, uy = by / len;
+      const double qx = sx - cx, qy = sy - cy;  // S relative to C
+      const auto hit =
+          [&](double x) {  // fraction along C → B where the ray through (x, 0) meets it
+            const double dx = x - sx, dy = -sy, den = cross(bx, by, dx, dy);
+            return den > 0.0 ? std::clamp(cross(qx, qy, dx, dy) / den, 0.0, 1.0) : 0.0;
+          };
+      const double s0 = cb_lo == xc ? 0.0 : hit(cb_lo), s1 = hit(hi);
+      push(bc.opposite, s0 * bc.length, s1 * bc.length, ux * qx + uy * qy, cross(ux, uy, qx, qy),
+           w.sigma);
+    }
+  }
+
+  const Mesh& mesh_;
+  const Layout& impl_;
+  double radius_;
+  std::vector<double> d_, emitted_, best_apex_, best_x_;
+  std::priority_queue<Window, std::vector<Window>, Later> queue_;
+};
+
+}  // namespace
+
+struct ExactSolver::Impl : Layout {};
+
+ExactSolver::ExactSolver(const Mesh& mesh, ExactOptions options)
+    : GeodesicSolver(mesh), impl_(std::make_unique<Impl>()) {
+  if (!(options.max_radius > 0.0))
+    throw InvalidArgument("exact: max_radius must be > 0, got " +
+                          std::to_string(options.max_radius));
+  impl_->options = options;
+  const TriMesh& m = mesh.halfedges();
+  const auto n_he = static_cast<std::size_t>(m.n_halfedges());
+  impl_->halfedges.resize(n_he);
+  std::vector<double> angle(static_cast<std::size_t>(mesh.n_vertices()), 0.0);
+  const auto point = [&](int v) { return Eigen::Vector3d(mesh.V().row(v).transpose()); };
+  for (const auto heh : m.halfedges()) {
+    Halfedge& h = impl_->halfedges[static_cast<std::size_t>(heh.idx())];
+    h.from = m.from_vertex_handle(heh).idx();
+    h.to = m.to_vertex_handle(heh).idx();
+    h.next = m.next_halfedge_handle(heh).idx();
+    h.prev = m.prev_halfedge_handle(heh).idx();
+    h.opposite = m.opposite_halfedge_handle(heh).idx();
+    const Eigen::Vector3d a = point(h.from), edge = point(h.to) - a;
+    h.length = edge.norm();
+    if (m.is_boundary(heh)) continue;
+    h.apex = m.to_vertex_handle(m.next_halfedge_handle(heh)).idx();
+    const Eigen::Vector3d u = edge / h.length, c = point(h.apex) - a;
+    h.cx = c.dot(u);
+    h.cy = c.cross(u).norm();
+    // The corner angle at `from` between this edge and the edge to the apex.
+    angle[static_cast<std::size_t>(h.from)] += std::atan2(edge.cross(c).norm(), edge.dot(c));
+  }
+  impl_->pseudo.assign(angle.size(), 0);
+  impl_->out_offsets.assign(angle.size() + 1, 0);
+  for (const auto vh : m.vertices()) {
+    const auto v = static_cast<std::size_t>(vh.idx());
+    const double full = m.is_boundary(vh) ? std::numbers::pi : 2.0 * std::numbers::pi;
+    impl_->pseudo[v] = !m.is_isolated(vh) && angle[v] > full + kAngleSlack;
+  }
+  for (const Halfedge& h : impl_->halfedges)
+    ++impl_->out_offsets[static_cast<std::size_t>(h.from) + 1];
+  for (std::size_t v = 0; v < angle.size(); ++v) impl_->out_offsets[v + 1] += impl_->out_offsets[v];
+  impl_->out_halfedges.resize(n_he);
+  std::vector<int> fill(impl_->out_offsets.begin(), impl_->out_offsets.end() - 1);
+  for (std::size_t i = 0; i < n_he; ++i) {
+    const auto from = static_cast<std::size_t>(impl_->halfedges[i].from);
+    impl_->out_halfedges[static_cast<std::size_t>(fill[from]++)] = static_cast<int>(i);
+  }
+  impl_->face_halfedge.resize(static_cast<std::size_t>(mesh.n_faces()));
+  for (const auto fh : m.faces()) {
+    // Start at the halfedge leaving corner 0 of F(), so corners and halfedges line up.
+    auto heh = m.halfedge_handle(fh);
+    while (m.from_vertex_handle(heh).idx() != mesh.F()(fh.idx(), 0))
+      heh = m.next_halfedge_handle(heh);
+    impl_->face_halfedge[static_cast<std::size_t>(fh.idx())] = heh.idx();
+  }
+}
+
+ExactSolver::~ExactSolver() = default;
+
+const ExactOptions& ExactSolver::options() const {
+  return impl_->options;
+}
+
+DistanceField ExactSolver::solve(const Source& source) const {
+  validate(source, mesh());
+  Propagation propagation(mesh(), *impl_);
+  for (const SourceElement& element : source.elements) {
+    if (const int* v = std::get_if<int>(&element)) {
+      propagation.seed_vertex(*v);
+    } else if (const auto* p = std::get_if<SurfacePoint>(&element)) {
+      Eigen::Vector3d b = p->bary.cwiseMax(0.0);
+      for (int k = 0; k < 3; ++k)
+        if (b[k] <= kZeroBary) b[k] = 0.0;
+      b /= b.sum();
+      int corner = -1;
+      for (int k = 0; k < 3; ++k)
+        if (b[k] == 1.0) corner = k;
+      if (corner >= 0)
+        propagation.seed_vertex(mesh().F()(p->face, corner));
+      else
+        propagation.seed_point(p->face, b);
+    } else {
+      throw InvalidArgument("exact: polyline sources are not supported yet");
+    }
+  }
+  DistanceField field;
+  field.method = Method::exact;
+  const std::vector<double> d = propagation.run();
+  field.values = Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size()));
+  return field;
+}
+
+}  // namespace gics

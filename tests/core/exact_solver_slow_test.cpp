@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// The exact solver on every mesh of the shared corpus (MANIFEST.tsv): one vertex source each,
+// no exception, finite values on single-component meshes, zero at the source, and agreement
+// with CGAL's Surface_mesh_shortest_path on the meshes under 10k vertices. Labelled slow.
+#include "gics/core/exact_solver.h"
+#include "gics/core/mesh_io.h"
+
+#include "cgal_geodesic.h"
+#include "test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace gics {
+namespace {
+
+struct Entry {
+  std::string path;
+  int vertices = 0;
+  int components = 0;
+};
+
+std::vector<Entry> manifest() {
+  std::ifstream in(test::data_dir() / "MANIFEST.tsv");
+  std::vector<Entry> entries;
+  std::string line;
+  std::getline(in, line);  // header: path vertices faces boundary_loops components ...
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    Entry e;
+    int faces = 0, loops = 0;
+    if (fields >> e.path >> e.vertices >> faces >> loops >> e.components) entries.push_back(e);
+  }
+  return entries;
+}
+
+TEST(ExactSolverSlow, EveryCorpusMesh) {
+  GICS_REQUIRE_DATA();
+  const std::vector<Entry> entries = manifest();
+  ASSERT_GT(entries.size(), 100u);
+  for (const Entry& e : entries) {
+    SCOPED_TRACE(e.path);
+    const Mesh mesh = load_mesh(test::data_dir() / e.path).mesh;
+    const ExactSolver solver(mesh);
+    const int source = mesh.n_vertices() / 2;
+    Eigen::VectorXd d;
+    ASSERT_NO_THROW(d = solver.solve(Source::vertex(source)).values);
+    EXPECT_EQ(d[source], 0.0);
+    if (e.components == 1) {
+      EXPECT_TRUE(d.allFinite());
+    }
+    if (e.vertices >= 10000) continue;
+    const Eigen::VectorXd reference = test::CgalGeodesic(mesh).from_vertex(source);
+    const double scale = mesh.bounding_box().diagonal();
+    int bad = 0;
+    for (int v = 0; v < d.size(); ++v) {
+      if (!std::isfinite(reference[v]) && !std::isfinite(d[v])) continue;
+      if (!(std::abs(d[v] - reference[v]) <= 1e-9 * std::max(reference[v], scale)) && ++bad <= 3)
+        ADD_FAILURE() << "vertex " << v << ": " << d[v] << " vs CGAL " << reference[v];
+    }
+    EXPECT_EQ(bad, 0);
+  }
+}
+
+}  // namespace
+}  // namespace gics
