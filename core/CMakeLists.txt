@@ -8,6 +8,7 @@ add_library(gics_core STATIC
   src/dijkstra_solver.cpp
   src/error.cpp
   src/exact_solver.cpp
+  src/exact_windows.cpp
   src/fmm_solver.cpp
   src/geodesic.cpp
   src/heat_solver.cpp

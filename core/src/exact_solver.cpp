@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "gics/core/exact_solver.h"
 
+#include "exact_windows.h"
 #include "gics/core/error.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <queue>
@@ -47,6 +49,7 @@ struct Window {
   double key = 0.0;  ///< smallest distance on the interval: the queue order
   double b0 = 0.0, b1 = 0.0, sx = 0.0, sy = 0.0, sigma = 0.0;
   int halfedge = -1;
+  int stored = -1;  ///< its entry in the per-edge store
 
   double at(double p) const { return sigma + norm(p - sx, sy); }
 };
@@ -98,7 +101,8 @@ class Propagation {
         d_(static_cast<std::size_t>(mesh.n_vertices()), kInf),
         emitted_(d_.size(), kInf),
         best_apex_(impl.halfedges.size(), kInf),
-        best_x_(impl.halfedges.size(), 0.0) {}
+        best_x_(impl.halfedges.size(), 0.0),
+        head_(impl.halfedges.size() / 2, -1) {}
 
   void seed_vertex(int v) {
     relax(v, 0.0);
@@ -143,8 +147,15 @@ class Propagation {
       const Halfedge& e = he(w.halfedge);
       relax(e.from, w.at(w.b0) + w.b0);
       relax(e.to, w.at(w.b1) + (e.length - w.b1));
-      if (dominated(w, e.length, d(e.from), d(e.to))) continue;
-      propagate(w);
+      // Windows queued on this edge after w may be shorter on part of it.
+      trim(w, head_[static_cast<std::size_t>(w.halfedge / 2)], w.stored);
+      std::swap(pieces_, popped_);
+      for (const detail::Interval& piece : popped_) {
+        Window part = w;
+        part.b0 = piece.lo;
+        part.b1 = piece.hi;
+        if (!dominated(part, e.length, d(e.from), d(e.to))) propagate(part);
+      }
     }
     for (double& x : d_)
       if (x > radius_) x = kInf;
@@ -177,9 +188,57 @@ class Propagation {
     w.sy = sy;
     w.sigma = sigma;
     w.halfedge = h;
-    w.key = sigma + norm(std::clamp(sx, b0, b1) - sx, sy);
-    if (w.key > radius_ || (dominated(w, e.length, d(e.from), d(e.to)))) return;
+    trim(w, head_[static_cast<std::size_t>(h / 2)], -1);
+    if (pieces_.size() == 1 && pieces_[0].lo == w.b0 && pieces_[0].hi == w.b1) {
+      queue(w);
+      return;
+    }
+    const std::vector<detail::Interval> pieces = pieces_;
+    for (const detail::Interval& piece : pieces) {
+      if (!(piece.hi - piece.lo > kMinWidth * e.length)) continue;
+      Window part = w;
+      part.b0 = piece.lo;
+      part.b1 = piece.hi;
+      queue(part);
+    }
+  }
+
+  /// Queues w unless it lies beyond the radius or its edge's ends reach all of it more cheaply,
+  /// and stores it as a witness for later windows on its edge.
+  void queue(Window w) {
+    const Halfedge& e = he(w.halfedge);
+    w.key = w.sigma + norm(std::clamp(w.sx, w.b0, w.b1) - w.sx, w.sy);
+    if (w.key > radius_ || dominated(w, e.length, d(e.from), d(e.to))) return;
+    const auto edge = static_cast<std::size_t>(w.halfedge / 2);
+    w.stored = static_cast<int>(store_.size());
+    store_.push_back({even_frame(w), head_[edge]});
+    head_[edge] = w.stored;
     queue_.push(w);
+  }
+
+  /// w in the frame of the even halfedge of its edge.
+  detail::EdgeWindow even_frame(const Window& w) const {
+    const double L = he(w.halfedge).length;
+    if (w.halfedge % 2 == 0) return {w.b0, w.b1, w.sx, w.sy * w.sy, w.sigma};
+    return {L - w.b1, L - w.b0, L - w.sx, w.sy * w.sy, w.sigma};
+  }
+
+  /// pieces_ = the parts of w's interval (in w's frame) where no stored window from `first`
+  /// up to (not including) `last` is at most as long.
+  void trim(const Window& w, int first, int last) {
+    const double L = he(w.halfedge).length;
+    const bool odd = w.halfedge % 2 != 0;
+    const detail::EdgeWindow g = even_frame(w);
+    pieces_.assign(1, {g.b0, g.b1});
+    std::array<detail::Interval, 2> covered;
+    for (int i = first; i >= 0 && i != last && !pieces_.empty();
+         i = store_[static_cast<std::size_t>(i)].next) {
+      const int n = detail::covered_parts(g, store_[static_cast<std::size_t>(i)].geometry, g.b0,
+                                          g.b1, covered);
+      for (int k = 0; k < n; ++k) detail::subtract(pieces_, covered[static_cast<std::size_t>(k)]);
+    }
+    if (odd)
+      for (detail::Interval& p : pieces_) p = {L - p.hi, L - p.lo};
   }
 
   /// Pseudo-source v at distance sigma: windows on the far side of every edge opposite v.
@@ -266,6 +325,15 @@ class Propagation {
   double radius_;
   std::vector<double> d_, emitted_, best_apex_, best_x_;
   std::priority_queue<Window, std::vector<Window>, Later> queue_;
+  /// Every window ever queued, per edge (newest first), in the frame of the edge's even
+  /// halfedge: real paths, so each may trim the windows that come after it.
+  struct Stored {
+    detail::EdgeWindow geometry;
+    int next = -1;
+  };
+  std::vector<Stored> store_;
+  std::vector<int> head_;
+  std::vector<detail::Interval> pieces_, popped_;
 };
 
 }  // namespace

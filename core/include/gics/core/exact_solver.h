@@ -26,15 +26,18 @@ struct ExactOptions {
 /// priority queue by their smallest distance and propagated across the face beyond their edge
 /// into at most two child windows; the vertex they see gets σ + |S − C|. Saddle vertices (total
 /// angle > 2π) and boundary vertices with angle > π become pseudo-sources that emit new windows
-/// once their distance is final. Instead of MMP's pairwise window trimming, which needs a
-/// quadratic solve per overlap and is where MMP implementations lose robustness, a window is
-/// discarded only when it is provably useless: (1) every point of its interval is reached at
-/// least as cheaply through an endpoint of its edge (d(X) + |X p|, a real path), or (2) another
-/// window already reached the opposite vertex C more cheaply through the same edge, which cuts
-/// away the rays crossing that window's ray to C (Xin & Wang's "one angle, one split",
-/// applied only where the triangle inequality proves it). Neither rule drops a ray that carries a
-/// shortest path, so the vertex distances are exact up to rounding (~1e-12 relative); the
-/// tolerances are relative to the edge length.
+/// once their distance is final. Why MMP's windows rather than VTP's triangle-oriented wavefront:
+/// MMP's invariants are local to one edge, so each pruning step below can be proven on its own,
+/// which is what exactness with double precision needs. A window is cut only where it is provably
+/// useless: (1) where another window of the same edge (queued earlier; or, when it is popped,
+/// queued later) is at most as long — MMP's trimming, solved as a quadratic and polished by
+/// Newton steps, and applied only to the newer window at queueing time, so that two equal windows
+/// never erase each other; (2) where an end of its edge reaches every point of it at least as
+/// cheaply (d(X) + |X p|, a real path; Xin & Wang 2009's vertex filter); (3) on the rays that
+/// cross a cheaper window's ray to the opposite vertex (Xin & Wang's "one angle, one split",
+/// applied only where the triangle inequality proves it). A shortest path cannot bend in the
+/// interior of an edge, so none of these drops a ray that carries one, and the vertex distances
+/// are exact up to rounding (~1e-12 relative; tolerances are relative to the edge length).
 ///
 /// Sources: vertices, points inside faces or on edges (windows on the edges of every face that
 /// holds the point, exact distances to its corners), and sets of them. Polyline sources need

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// Window geometry of the exact solver (exact_solver.cpp): where one window of an edge is at least
+// as short as another, so that the longer one can be trimmed there (Surazhsky et al. 2005, §3.2).
+#pragma once
+
+#include <array>
+#include <vector>
+
+namespace gics::detail {
+
+/// A window in the frame of its edge (from-vertex at 0): the distance at p ∈ [b0, b1] is
+/// sigma + √((p − sx)² + sy2), sy2 the squared distance of the pseudo-source from the edge line.
+struct EdgeWindow {
+  double b0 = 0.0, b1 = 0.0, sx = 0.0, sy2 = 0.0, sigma = 0.0;
+
+  double at(double p) const;
+};
+
+/// A closed interval of an edge.
+struct Interval {
+  double lo = 0.0, hi = 0.0;
+};
+
+/// The parts of [lo, hi] (within both windows' intervals) where `s` is at most `w`, written to
+/// `out`; returns how many (≤ 2). The two distance functions cross at most twice (the roots of a
+/// quadratic, polished by Newton steps on the unsquared difference), and between crossings the
+/// sign is read at the midpoint.
+int covered_parts(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi,
+                  std::array<Interval, 2>& out);
+
+/// Removes `cut` from the disjoint intervals `pieces`, splitting one where needed.
+void subtract(std::vector<Interval>& pieces, const Interval& cut);
+
+}  // namespace gics::detail
