@@ -89,6 +89,11 @@ struct Layout {
   std::vector<int> out_offsets, out_halfedges;  ///< outgoing halfedges of each vertex (CSR)
   std::vector<int> face_halfedge;               ///< one halfedge of each face
   std::vector<char> pseudo;                     ///< saddle or boundary vertex with angle > π
+  std::vector<char> boundary;                   ///< vertex on the boundary
+  std::vector<double> total_angle;              ///< sum of the corner angles at each vertex
+  /// Angular position of each halfedge around its from-vertex, counter-clockwise: 0 at the
+  /// first edge after the boundary gap for boundary vertices, at an arbitrary edge otherwise.
+  std::vector<double> position;
 };
 
 /// The per-solve state: distances, the queue and the "one angle, one split" records.
@@ -100,15 +105,16 @@ class Propagation {
         radius_(impl.options.max_radius),
         d_(static_cast<std::size_t>(mesh.n_vertices()), kInf),
         emitted_(d_.size(), kInf),
+        incoming_(d_.size(), 0.0),
         best_apex_(impl.halfedges.size(), kInf),
         best_x_(impl.halfedges.size(), 0.0),
         head_(impl.halfedges.size() / 2, -1) {}
 
   void seed_vertex(int v) {
-    relax(v, 0.0);
+    relax(v, 0.0, [] { return 0.0; });
     if (0.0 < emitted_[static_cast<std::size_t>(v)]) {
       emitted_[static_cast<std::size_t>(v)] = 0.0;
-      emit(v, 0.0);
+      emit(v, 0.0, true);
     }
   }
 
@@ -140,13 +146,11 @@ class Propagation {
         const auto v = static_cast<std::size_t>(-1 - w.halfedge);
         if (w.key == d_[v] && w.key < emitted_[v]) {
           emitted_[v] = w.key;
-          emit(static_cast<int>(v), w.key);
+          emit(static_cast<int>(v), w.key, false);
         }
         continue;
       }
       const Halfedge& e = he(w.halfedge);
-      relax(e.from, w.at(w.b0) + w.b0);
-      relax(e.to, w.at(w.b1) + (e.length - w.b1));
       // Windows queued on this edge after w may be shorter on part of it.
       trim(w, head_[static_cast<std::size_t>(w.halfedge / 2)], w.stored);
       std::swap(pieces_, popped_);
@@ -166,11 +170,17 @@ class Propagation {
   const Halfedge& he(int h) const { return impl_.halfedges[static_cast<std::size_t>(h)]; }
   double d(int v) const { return d_[static_cast<std::size_t>(v)]; }
 
-  void relax(int v, double value) {
+  double position(int h) const { return impl_.position[static_cast<std::size_t>(h)]; }
+
+  /// d(v) = min(d(v), value) for a path whose last piece arrives from the direction at angular
+  /// position direction() around v (Layout::position), recorded for pseudo-sources.
+  template <class Direction>
+  void relax(int v, double value, const Direction& direction) {
     double& current = d_[static_cast<std::size_t>(v)];
     if (!(value < current)) return;
     current = value;
     if (impl_.pseudo[static_cast<std::size_t>(v)] && value <= radius_) {
+      incoming_[static_cast<std::size_t>(v)] = direction();
       Window event;
       event.key = value;
       event.halfedge = -1 - v;
@@ -241,14 +251,32 @@ class Propagation {
       for (detail::Interval& p : pieces_) p = {L - p.hi, L - p.lo};
   }
 
-  /// Pseudo-source v at distance sigma: windows on the far side of every edge opposite v.
-  void emit(int v, double sigma) {
+  /// Whether a geodesic arriving at v from angular position `alpha` may leave through the corner
+  /// [w0, w0 + corner]: only where it makes an angle of at least π on both sides (on the one side
+  /// the surface has, at a boundary vertex). A slack keeps near-ties on the safe side.
+  bool in_shadow(int v, double alpha, double w0, double corner) const {
+    constexpr double slack = 1e-6;
+    const double total = impl_.total_angle[static_cast<std::size_t>(v)], pi = std::numbers::pi;
+    if (impl_.boundary[static_cast<std::size_t>(v)])
+      return w0 <= alpha - pi + slack || w0 + corner >= alpha + pi - slack;
+    const double start = alpha + pi - slack, length = total - 2.0 * pi + 2.0 * slack;
+    double offset = std::fmod(w0 - start, total);
+    if (offset < 0.0) offset += total;
+    return offset <= length || offset + corner >= total;
+  }
+
+  /// Pseudo-source v at distance sigma: windows on the far side of the edges opposite v, all of
+  /// them for a source vertex (`all`), else those in the shadow of the path that reached v.
+  void emit(int v, double sigma, bool all) {
+    const double alpha = incoming_[static_cast<std::size_t>(v)];
     const auto begin = static_cast<std::size_t>(impl_.out_offsets[static_cast<std::size_t>(v)]);
     const auto end = static_cast<std::size_t>(impl_.out_offsets[static_cast<std::size_t>(v) + 1]);
     for (std::size_t i = begin; i < end; ++i) {
       const Halfedge& h = he(impl_.out_halfedges[i]);
-      relax(h.to, sigma + h.length);
+      const int out = impl_.out_halfedges[i];
+      relax(h.to, sigma + h.length, [&] { return position(h.opposite); });
       if (h.apex < 0) continue;
+      if (!all && !in_shadow(v, alpha, position(out), std::atan2(h.cy, h.cx))) continue;
       const Halfedge& g = he(h.next);  // opposite v in h's face; v is its apex
       push(g.opposite, 0.0, g.length, g.length - g.cx, -g.cy, sigma);
     }
@@ -261,7 +289,7 @@ class Propagation {
       const Halfedge& e = he(g);
       const double by = bary(e.to), bz = bary(e.apex);
       const double px = by * e.length + bz * e.cx, py = bz * e.cy;
-      relax(e.from, norm(px, py));
+      relax(e.from, norm(px, py), [&] { return position(g) + std::atan2(py, px); });
       if (bz > 0.0) push(e.opposite, 0.0, e.length, e.length - px, -py, 0.0);
     }
   }
@@ -273,11 +301,16 @@ class Propagation {
     const double xc = sx + (cx - sx) * (-sy) / (cy - sy);  // the ray S → C crosses the edge here
     const double straight = w.sigma + norm(cx - sx, cy - sy);
     const bool visible = xc >= w.b0 && xc <= w.b1;
+    // The direction C → (px, py) as an angular position around C, from C → A.
+    const auto seen_from_apex = [&](double px, double py) {
+      const double ax = -cx, ay = -cy, qx = px - cx, qy = py - cy;
+      return position(e.prev) + std::atan2(std::abs(cross(ax, ay, qx, qy)), ax * qx + ay * qy);
+    };
     if (visible) {
-      relax(e.apex, straight);
+      relax(e.apex, straight, [&] { return seen_from_apex(sx, sy); });
     } else {
       const double p = xc < w.b0 ? w.b0 : w.b1;
-      relax(e.apex, w.at(p) + norm(cx - p, cy));
+      relax(e.apex, w.at(p) + norm(cx - p, cy), [&] { return seen_from_apex(p, 0.0); });
     }
     // One angle, one split: a window that reached the apex more cheaply through this edge along
     // the ray crossing at x1 blocks every ray of w that would cross that ray (the triangle
@@ -323,7 +356,7 @@ class Propagation {
   const Mesh& mesh_;
   const Layout& impl_;
   double radius_;
-  std::vector<double> d_, emitted_, best_apex_, best_x_;
+  std::vector<double> d_, emitted_, incoming_, best_apex_, best_x_;
   std::priority_queue<Window, std::vector<Window>, Later> queue_;
   /// Every window ever queued, per edge (newest first), in the frame of the edge's even
   /// halfedge: real paths, so each may trim the windows that come after it.
@@ -369,6 +402,27 @@ ExactSolver::ExactSolver(const Mesh& mesh, ExactOptions options)
     angle[static_cast<std::size_t>(h.from)] += std::atan2(edge.cross(c).norm(), edge.dot(c));
   }
   impl_->pseudo.assign(angle.size(), 0);
+  impl_->boundary.assign(angle.size(), 0);
+  impl_->position.assign(n_he, 0.0);
+  for (const auto vh : m.vertices()) {
+    if (m.is_isolated(vh)) continue;
+    impl_->boundary[static_cast<std::size_t>(vh.idx())] = m.is_boundary(vh);
+    // Counter-clockwise from the edge after the boundary gap (or any edge), adding corners.
+    auto start = m.halfedge_handle(vh);
+    if (m.is_boundary(vh)) {
+      while (!m.is_boundary(start)) start = m.ccw_rotated_halfedge_handle(start);
+      start = m.ccw_rotated_halfedge_handle(start);
+    }
+    double at = 0.0;
+    for (auto heh = start;;) {
+      impl_->position[static_cast<std::size_t>(heh.idx())] = at;
+      if (m.is_boundary(heh)) break;
+      const Halfedge& h = impl_->halfedges[static_cast<std::size_t>(heh.idx())];
+      at += std::atan2(h.cy, h.cx);
+      heh = m.ccw_rotated_halfedge_handle(heh);
+      if (heh == start) break;
+    }
+  }
   impl_->out_offsets.assign(angle.size() + 1, 0);
   for (const auto vh : m.vertices()) {
     const auto v = static_cast<std::size_t>(vh.idx());
@@ -384,6 +438,7 @@ ExactSolver::ExactSolver(const Mesh& mesh, ExactOptions options)
     const auto from = static_cast<std::size_t>(impl_->halfedges[i].from);
     impl_->out_halfedges[static_cast<std::size_t>(fill[from]++)] = static_cast<int>(i);
   }
+  impl_->total_angle = std::move(angle);
   impl_->face_halfedge.resize(static_cast<std::size_t>(mesh.n_faces()));
   for (const auto fh : m.faces()) {
     // Start at the halfedge leaving corner 0 of F(), so corners and halfedges line up.

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The exact solver on every mesh of the shared corpus (MANIFEST.tsv): one vertex source each,
-// no exception, finite values on single-component meshes, zero at the source, and agreement
-// with CGAL's Surface_mesh_shortest_path on the meshes under 10k vertices. Labelled slow.
+// no exception, finite values on single-component meshes (but at unreferenced vertices), zero at
+// the source, and agreement with CGAL's Surface_mesh_shortest_path on the meshes under 10k
+// vertices. Labelled slow.
 #include "gics/core/exact_solver.h"
 #include "gics/core/mesh_io.h"
 
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -50,8 +52,12 @@ TEST(ExactSolverSlow, EveryCorpusMesh) {
     Eigen::VectorXd d;
     ASSERT_NO_THROW(d = solver.solve(Source::vertex(source)).values);
     EXPECT_EQ(d[source], 0.0);
-    if (e.components == 1) {
-      EXPECT_TRUE(d.allFinite());
+    if (e.components == 1) {  // finite wherever a face uses the vertex
+      int unreached = 0;
+      for (int v = 0; v < d.size(); ++v)
+        if (!std::isfinite(d[v]) && !mesh.halfedges().is_isolated(TriMesh::VertexHandle(v)))
+          ++unreached;
+      EXPECT_EQ(unreached, 0);
     }
     if (e.vertices >= 10000) continue;
     const Eigen::VectorXd reference = test::CgalGeodesic(mesh).from_vertex(source);
