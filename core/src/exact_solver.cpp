@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <numbers>
 #include <queue>
 #include <string>
@@ -150,6 +151,7 @@ class Propagation {
         }
         continue;
       }
+      if (store_[static_cast<std::size_t>(w.stored)].dead) continue;
       const Halfedge& e = he(w.halfedge);
       // Windows queued on this edge after w may be shorter on part of it.
       trim(w, head_[static_cast<std::size_t>(w.halfedge / 2)], w.stored);
@@ -220,8 +222,31 @@ class Propagation {
     w.key = w.sigma + norm(std::clamp(w.sx, w.b0, w.b1) - w.sx, w.sy);
     if (w.key > radius_ || dominated(w, e.length, d(e.from), d(e.to))) return;
     const auto edge = static_cast<std::size_t>(w.halfedge / 2);
+    const detail::EdgeWindow g = even_frame(w);
+    // Older windows of the edge give way where w is at most as long: they shrink at an end, or
+    // go entirely (a queued one is then skipped when popped). The list stays the lower envelope.
+    std::array<detail::Interval, 2> covered;
+    int* link = &head_[edge];
+    while (*link >= 0) {
+      Stored& old = store_[static_cast<std::size_t>(*link)];
+      detail::EdgeWindow& o = old.geometry;
+      const int n = detail::covered_parts(o, g, o.b0, o.b1, covered);
+      if (n == 1 && covered[0].lo <= o.b0 && covered[0].hi >= o.b1) {
+        old.dead = true;
+        *link = old.next;
+        continue;
+      }
+      for (int k = 0; k < n; ++k) {
+        const detail::Interval& c = covered[static_cast<std::size_t>(k)];
+        if (c.lo <= o.b0)
+          o.b0 = std::max(o.b0, c.hi);
+        else if (c.hi >= o.b1)
+          o.b1 = std::min(o.b1, c.lo);
+      }
+      link = &old.next;
+    }
     w.stored = static_cast<int>(store_.size());
-    store_.push_back({even_frame(w), head_[edge]});
+    store_.push_back({g, head_[edge], false});
     head_[edge] = w.stored;
     queue_.push(w);
   }
@@ -363,8 +388,9 @@ class Propagation {
   struct Stored {
     detail::EdgeWindow geometry;
     int next = -1;
+    bool dead = false;  ///< wholly replaced by a newer window; unlinked
   };
-  std::vector<Stored> store_;
+  std::deque<Stored> store_;  // a deque: it grows by blocks, never by copying all of it
   std::vector<int> head_;
   std::vector<detail::Interval> pieces_, popped_;
 };
