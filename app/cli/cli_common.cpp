@@ -43,7 +43,8 @@ void add_signature_flags(CLI::App* cmd, SignatureFlags& flags) {
       "Divide radii and lengths by d_max (scale invariant; the paper uses absolute lengths)");
   cmd->add_option(
          "-m,--method", flags.method,
-         "Geodesic method: heat (Crane et al. 2013), fmm (fast marching), dijkstra (edge graph)")
+         "Geodesic method: heat (Crane et al. 2013), exact (window propagation, vertex and point\n"
+         "sources), fmm (fast marching), dijkstra (edge graph)")
       ->capture_default_str();
 }
 

@@ -51,8 +51,9 @@ void add_geodesic_command(CLI::App& app) {
   cmd->add_option("mesh", options->mesh, "Mesh file (.off, .obj, .ply, .stl)")->required();
   add_source_option(cmd, options->sources);
   cmd->add_option("-m,--method", options->method,
-                  "Geodesic method: heat (Crane et al. 2013, default), fmm (fast marching),\n"
-                  "dijkstra (edge graph, a lower-quality baseline)")
+                  "Geodesic method: heat (Crane et al. 2013, default), exact (polyhedral\n"
+                  "geodesics by window propagation; vertex and point sources), fmm (fast\n"
+                  "marching), dijkstra (edge graph, a lower-quality baseline)")
       ->capture_default_str();
   cmd->add_option("-o,--out", options->out,
                   "Write the distances to FILE.npy (NumPy float64, shape (#V,)) or FILE.csv (one\n"
