@@ -3,7 +3,7 @@
 // the same run, on man_6890 (6,889 vertices) and refined_elephant (44,460): ms per source
 // single-threaded and with solve_many on 2 threads, peak resident memory, the ratio, and the
 // largest disagreement with CGAL on the sources CGAL was timed on. CGAL needs over 1 GB on
-// refined_elephant, so it runs there only with GICS_BENCH_CGAL_LARGE=1. Peak memory is
+// refined_elephant (issue 4), so it runs there only with GICS_BENCH_CGAL_LARGE=1. Peak memory is
 // process-wide: run one benchmark per process to read one method's peak.
 //   exact_bench --benchmark_counters_tabular=true
 //   exact_bench --benchmark_filter='ExactSolve/refined_elephant'   (our peak alone)
