@@ -2,6 +2,7 @@
 // make_solver() lives apart from geodesic.cpp so that linking one solver does not pull in all.
 #include "gics/core/dijkstra_solver.h"
 #include "gics/core/error.h"
+#include "gics/core/exact_solver.h"
 #include "gics/core/fmm_solver.h"
 #include "gics/core/geodesic.h"
 #include "gics/core/heat_solver.h"
@@ -17,10 +18,9 @@ std::unique_ptr<GeodesicSolver> make_solver(const Mesh& mesh, Method method) {
     case Method::dijkstra:
       return std::make_unique<DijkstraSolver>(mesh);
     case Method::exact:
-      break;
+      return std::make_unique<ExactSolver>(mesh);
   }
-  throw InvalidArgument(
-      "geodesic method 'exact' is not available in this version; use heat, fmm or dijkstra");
+  throw InvalidArgument("unknown geodesic method");
 }
 
 DistanceField geodesic_distance(const Mesh& mesh, const Source& source, Method method) {
