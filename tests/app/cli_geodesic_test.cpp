@@ -77,13 +77,16 @@ TEST(CliGeodesic, PrintsOneDistanceAVertex) {
 
 TEST(CliGeodesic, ExactMethodGivesEuclideanDistancesOnThePlane) {
   const auto mesh_path = grid_off();
-  const auto r = test::run_command(gics_geodesic(mesh_path.string() + " --source v:10 --method exact"));
+  const auto r =
+      test::run_command(gics_geodesic(mesh_path.string() + " --source v:10 --method exact"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Mesh mesh = load_mesh(mesh_path).mesh;
   const std::vector<double> got = parse_lines(r.out);
   expect_equal(got, ExactSolver(mesh).solve(Source::vertex(10)).values);
   for (int v = 0; v < kVertices; ++v)
-    EXPECT_NEAR(got[static_cast<std::size_t>(v)], (mesh.V().row(v) - mesh.V().row(10)).norm(), 1e-12) << v;
+    EXPECT_NEAR(got[static_cast<std::size_t>(v)], (mesh.V().row(v) - mesh.V().row(10)).norm(),
+                1e-12)
+        << v;
 }
 
 TEST(CliGeodesic, WritesNpy) {
