@@ -51,20 +51,39 @@ Mesh plane_patch(double width, double height, int nx, int ny, double jitter, uns
   require(width > 0 && height > 0 && nx >= 1 && ny >= 1,
           "plane_patch: sizes and counts must be positive");
   require(jitter >= 0 && jitter < 0.5, "plane_patch: jitter must be in [0, 0.5)");
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> offset(-jitter, jitter);
   const double dx = width / nx, dy = height / ny;
   Points points;
   for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) {
-      Eigen::Vector3d p(i * dx, j * dy, 0.0);
-      if (jitter > 0 && i > 0 && i < nx && j > 0 && j < ny) {
-        p.x() += offset(rng) * dx;
-        p.y() += offset(rng) * dy;
+    for (int i = 0; i <= nx; ++i) points.emplace_back(i * dx, j * dy, 0.0);
+  const Faces faces = grid_faces(nx, ny, false, false);
+  if (jitter == 0.0) return to_mesh(points, faces, "plane_patch");
+
+  // Jitter interior vertices one at a time. Beyond 1/6 of a cell a displacement can fold a
+  // triangle over, so a draw that would leave an incident triangle with less than a tenth of
+  // its grid area (or flipped) is drawn again; after 16 failures the vertex stays put.
+  std::vector<std::vector<int>> incident(points.size());
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+    for (int k = 0; k < 3; ++k) incident[faces[f][k]].push_back(f);
+  const auto signed_area = [&](const Eigen::Vector3i& t) {
+    const Eigen::Vector3d u = points[t[1]] - points[t[0]], w = points[t[2]] - points[t[0]];
+    return 0.5 * (u.x() * w.y() - u.y() * w.x());
+  };
+  const double min_area = 0.1 * 0.5 * dx * dy;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> offset(-jitter, jitter);
+  for (int j = 1; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const int v = j * (nx + 1) + i;
+      const Eigen::Vector3d home = points[v];
+      for (int attempt = 0; attempt < 16; ++attempt) {
+        points[v] = home + Eigen::Vector3d(offset(rng) * dx, offset(rng) * dy, 0.0);
+        bool valid = true;
+        for (const int f : incident[v]) valid = valid && signed_area(faces[f]) > min_area;
+        if (valid) break;
+        points[v] = home;
       }
-      points.push_back(p);
     }
-  return to_mesh(points, grid_faces(nx, ny, false, false), "plane_patch");
+  return to_mesh(points, faces, "plane_patch");
 }
 
 Mesh icosphere(double radius, int subdivisions) {

@@ -21,6 +21,20 @@ TEST(Procedural, PlanePatchAreaIsExactEvenWhenJittered) {
   }
 }
 
+TEST(Procedural, StrongJitterNeverFoldsATriangle) {
+  // Folds appeared from a jitter of about 0.35 before displacements were checked.
+  for (const unsigned seed : {1u, 2u, 3u, 4u, 5u})
+    for (const double jitter : {0.35, 0.45, 0.49}) {
+      const Mesh m = procedural::plane_patch(2.0, 1.0, 24, 13, jitter, seed);
+      for (int f = 0; f < m.n_faces(); ++f) {
+        const Eigen::Vector3d u = m.V().row(m.F()(f, 1)) - m.V().row(m.F()(f, 0));
+        const Eigen::Vector3d w = m.V().row(m.F()(f, 2)) - m.V().row(m.F()(f, 0));
+        ASSERT_GT(u.x() * w.y() - u.y() * w.x(), 0.0) << "face " << f << " folded, seed " << seed;
+      }
+      EXPECT_NEAR(m.total_area(), 2.0, 1e-12);  // no overlap: the faces tile the rectangle
+    }
+}
+
 TEST(Procedural, JitterIsDeterministicAndMovesInteriorVertices) {
   const Mesh a = procedural::plane_patch(1.0, 1.0, 6, 6, 0.25, 3);
   const Mesh b = procedural::plane_patch(1.0, 1.0, 6, 6, 0.25, 3);

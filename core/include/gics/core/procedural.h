@@ -8,8 +8,10 @@
 namespace gics::procedural {
 
 /// Rectangle [0, width] × [0, height] in the z = 0 plane, an nx × ny grid of quads each cut
-/// into two triangles; vertex (i, j) has index j·(nx+1) + i. `jitter` moves interior vertices
-/// in-plane by up to that fraction of a cell (seeded, deterministic) for irregular triangulations.
+/// into two triangles; vertex (i, j) has index j·(nx+1) + i. `jitter` in [0, 0.5) moves interior
+/// vertices in-plane by up to that fraction of a cell (seeded, deterministic) for irregular
+/// triangulations; displacements that would fold a triangle over are redrawn, so every face
+/// keeps the orientation (and at least a tenth of the area) it has on the grid.
 Mesh plane_patch(double width, double height, int nx, int ny, double jitter = 0.0,
                  unsigned seed = 1);
 
