@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Signature costs on man_6890 (a FAUST-sized human, 6,889 vertices): all-vertex descriptors
-// on 2 threads, one signature from one click (field + 100 lengths), the level-set pass alone,
+// on 2 threads, one signature from one click (field + 100 lengths; heat, fmm, exact), the
+// level-set pass alone,
 // and a distance map from one signature to all vertices of four 7k-vertex shapes.
 //   signature_bench --benchmark_counters_tabular=true
 #include "gics/core/descriptors.h"
@@ -85,6 +86,7 @@ BENCHMARK_CAPTURE(BM_DescriptorsAllVertices, fmm, gics::Method::fmm)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_OneSignature, heat, gics::Method::heat)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OneSignature, fmm, gics::Method::fmm)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OneSignature, exact, gics::Method::exact)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LevelSetMeasures)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DistanceMapFourShapes)->Unit(benchmark::kMillisecond)->UseRealTime();
 

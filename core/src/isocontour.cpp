@@ -232,7 +232,10 @@ LevelSetMeasures level_set_measures(const Mesh& mesh, const Eigen::VectorXd& fie
   std::array<int, 3> v{};
   for (int f = 0; f < mesh.n_faces(); ++f) {
     const double a = d[corner[0][f]], b = d[corner[1][f]], c = d[corner[2][f]];
-    if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) continue;
+    if (!std::isfinite(a + b + c)) continue;  // a NaN or an infinity (unreached) among them
+    // Radii with min < r <= max cross the face; most faces are crossed by none.
+    const size_t first = index.upper(std::min({a, b, c})), last = index.upper(std::max({a, b, c}));
+    if (first == last) continue;
     // Sort the corners by value (a three-element network; ties keep local order).
     v = {0, 1, 2};
     double x[3] = {a, b, c};
@@ -246,9 +249,6 @@ LevelSetMeasures level_set_measures(const Mesh& mesh, const Eigen::VectorXd& fie
     order(1, 2);
     order(0, 1);
     const double d0 = x[0], d1 = x[1], d2 = x[2];
-    // Radii with d0 < r <= d2 cross the face; most faces are crossed by none.
-    const size_t first = index.upper(d0), last = index.upper(d2);
-    if (first == last) continue;
     // The field is linear in the face, so its level segments are parallel and their length is
     // linear in r on (d0, d1] and on (d1, d2], peaking at the chord through the middle corner.
     const double* q0 = packed + 3 * static_cast<size_t>(corner[v[0]][f]);
