@@ -88,7 +88,7 @@ void add_isocontours_command(CLI::App& app) {
   cmd->add_option("-r,--radius", c->radius, "Geodesic radius R (mesh units)")
       ->required()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("-m,--method", c->method, "Geodesic method: heat, fmm or dijkstra")
+  cmd->add_option("-m,--method", c->method, "Geodesic method: heat, exact, fmm or dijkstra")
       ->capture_default_str();
   cmd->add_option("-o,--out", c->out, "Output FILE.obj or FILE.ply")->required();
   cmd->callback([c]() { run(*c); });
