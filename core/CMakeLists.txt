@@ -25,6 +25,7 @@ add_library(gics_core STATIC
   src/off_reader.cpp
   src/openmesh_readers.cpp
   src/point_descriptor.cpp
+  src/parallel_batches.cpp
   src/procedural.cpp
   src/signature.cpp
   src/solver_factory.cpp

@@ -2,15 +2,13 @@
 #include "gics/core/descriptors.h"
 
 #include "gics/core/error.h"
+#include "parallel_batches.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
-#include <mutex>
 #include <numeric>
 
 namespace gics {
@@ -49,44 +47,23 @@ Descriptors compute_descriptors(const GeodesicSolver& solver, std::span<const in
   out.lengths.resize(rows, sig.samples);
   out.dmax.resize(rows);
 
-  const int batch = std::max(1, options.batch);
-  const size_t n_batches = (out.vertices.size() + batch - 1) / batch;
-  std::mutex progress_mutex;
-  std::atomic<bool> cancelled{false};
-  size_t done = 0;
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, n_batches, 1),
-        [&](const tbb::blocked_range<size_t>& range) {
-          for (size_t b = range.begin(); b != range.end(); ++b) {
-            if (cancelled.load(std::memory_order_relaxed)) return;
-            const size_t first = b * batch;
-            const size_t last = std::min(out.vertices.size(), first + batch);
-            std::vector<Source> sources;
-            sources.reserve(last - first);
-            for (size_t k = first; k < last; ++k)
-              sources.push_back(Source::vertex(out.vertices[k]));
-            // One worker per batch: the solver runs it on this thread.
-            solver.solve_many(sources,
-                              [&](size_t i, DistanceField&& field) {
-                                const auto row = static_cast<Eigen::Index>(first + i);
-                                const Signature s = gics::signature(mesh, field.values, sig);
-                                out.lengths.row(row) = s.lengths.transpose().cast<float>();
-                                out.dmax[row] = s.dmax;
-                              },
-                              {.threads = 1});
-            const std::lock_guard lock(progress_mutex);
-            done += last - first;
-            if (options.progress && !options.progress(static_cast<double>(done) /
-                                                      static_cast<double>(out.vertices.size())))
-              cancelled = true;
-          }
-        },
-        tbb::simple_partitioner());
-  });
-  if (cancelled) throw Cancelled();
+  detail::parallel_batches(out.vertices.size(), static_cast<size_t>(std::max(1, options.batch)),
+                           options.threads, options.progress, [&](size_t first, size_t last) {
+                             std::vector<Source> sources;
+                             sources.reserve(last - first);
+                             for (size_t k = first; k < last; ++k)
+                               sources.push_back(Source::vertex(out.vertices[k]));
+                             // One worker per batch: the solver runs it on this thread.
+                             solver.solve_many(
+                                 sources,
+                                 [&](size_t i, DistanceField&& field) {
+                                   const auto row = static_cast<Eigen::Index>(first + i);
+                                   const Signature s = gics::signature(mesh, field.values, sig);
+                                   out.lengths.row(row) = s.lengths.transpose().cast<float>();
+                                   out.dmax[row] = s.dmax;
+                                 },
+                                 {.threads = 1});
+                           });
   return out;
 }
 

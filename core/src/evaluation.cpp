@@ -2,16 +2,11 @@
 #include "gics/core/evaluation.h"
 
 #include "gics/core/error.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include "parallel_batches.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <string>
 
 namespace gics {
@@ -221,69 +216,48 @@ EvaluationResult evaluate(const Descriptor& descriptor, const FeatureMatrix& ref
 
   std::vector<QueryResult> results(c.size());
   const auto block = static_cast<size_t>(options.block);
-  const size_t n_blocks = (c.size() + block - 1) / block;
-  std::mutex progress_mutex;
-  std::atomic<bool> cancelled{false};
-  size_t done = 0;
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, n_blocks, 1),
-        [&](const tbb::blocked_range<size_t>& range) {
-          for (size_t b = range.begin(); b != range.end(); ++b) {
-            if (cancelled.load(std::memory_order_relaxed)) return;
-            const size_t first = b * block, last = std::min(c.size(), first + block);
-            // Geodesic fields on the target from y* (and s(y*)) of every query in the block.
-            std::vector<Source> sources;
-            for (size_t q = first; q < last; ++q) {
-              sources.push_back(Source::vertex(c.target[q]));
-              if (symmetric) sources.push_back(Source::vertex(c.symmetric[q]));
-            }
-            std::vector<Eigen::VectorXd> fields(sources.size());
-            target_solver.solve_many(
-                sources, [&](size_t i, DistanceField&& f) { fields[i] = std::move(f.values); },
-                {.threads = 1});
-            Eigen::VectorXd distances(n_target);
-            for (size_t q = first; q < last; ++q) {
-              const size_t f = (q - first) * (symmetric ? 2 : 1);
-              const Eigen::VectorXd& from_truth = fields[f];
-              for (Eigen::Index y = 0; y < n_target; ++y)
-                distances[y] = descriptor.distance(
-                    row(reference_rows, static_cast<Eigen::Index>(q)), row(target_rows, y));
-              QueryResult& r = results[q];
-              const Eigen::Index argmin = argmin_of(distances);
-              r.rank = rank_of(distances, c.target[q]);
-              r.positive = distances[c.target[q]];
-              r.error = from_truth[argmin] / sqrt_area;
-              std::vector<int> eligible;
-              for (int y = 0; y < n_target; ++y)
-                if (from_truth[y] >= min_distance) eligible.push_back(y);
-              const std::uint64_t seed = options.seed * 0x100000001b3ULL + 2 * q;
-              r.negatives =
-                  sample_negatives(eligible, distances, options.negatives_per_query, seed);
-              if (!symmetric) continue;
-              const Eigen::VectorXd& from_mirror = fields[f + 1];
-              r.rank_symmetric = symmetric_rank_of(distances, c.target[q], c.symmetric[q]);
-              r.positive_symmetric = std::min(r.positive, distances[c.symmetric[q]]);
-              r.error_symmetric = std::min(r.error, from_mirror[argmin] / sqrt_area);
-              eligible.clear();
-              for (int y = 0; y < n_target; ++y)
-                if (from_truth[y] >= min_distance && from_mirror[y] >= min_distance)
-                  eligible.push_back(y);
-              r.negatives_symmetric =
-                  sample_negatives(eligible, distances, options.negatives_per_query, seed + 1);
-            }
-            const std::lock_guard lock(progress_mutex);
-            done += last - first;
-            if (options.progress &&
-                !options.progress(static_cast<double>(done) / static_cast<double>(c.size())))
-              cancelled = true;
-          }
-        },
-        tbb::simple_partitioner());
-  });
-  if (cancelled) throw Cancelled();
+  detail::parallel_batches(
+      c.size(), block, options.threads, options.progress, [&](size_t first, size_t last) {
+        // Geodesic fields on the target from y* (and s(y*)) of every query in the block.
+        std::vector<Source> sources;
+        for (size_t q = first; q < last; ++q) {
+          sources.push_back(Source::vertex(c.target[q]));
+          if (symmetric) sources.push_back(Source::vertex(c.symmetric[q]));
+        }
+        std::vector<Eigen::VectorXd> fields(sources.size());
+        target_solver.solve_many(
+            sources, [&](size_t i, DistanceField&& f) { fields[i] = std::move(f.values); },
+            {.threads = 1});
+        Eigen::VectorXd distances(n_target);
+        for (size_t q = first; q < last; ++q) {
+          const size_t f = (q - first) * (symmetric ? 2 : 1);
+          const Eigen::VectorXd& from_truth = fields[f];
+          for (Eigen::Index y = 0; y < n_target; ++y)
+            distances[y] = descriptor.distance(row(reference_rows, static_cast<Eigen::Index>(q)),
+                                               row(target_rows, y));
+          QueryResult& r = results[q];
+          const Eigen::Index argmin = argmin_of(distances);
+          r.rank = rank_of(distances, c.target[q]);
+          r.positive = distances[c.target[q]];
+          r.error = from_truth[argmin] / sqrt_area;
+          std::vector<int> eligible;
+          for (int y = 0; y < n_target; ++y)
+            if (from_truth[y] >= min_distance) eligible.push_back(y);
+          const std::uint64_t seed = options.seed * 0x100000001b3ULL + 2 * q;
+          r.negatives = sample_negatives(eligible, distances, options.negatives_per_query, seed);
+          if (!symmetric) continue;
+          const Eigen::VectorXd& from_mirror = fields[f + 1];
+          r.rank_symmetric = symmetric_rank_of(distances, c.target[q], c.symmetric[q]);
+          r.positive_symmetric = std::min(r.positive, distances[c.symmetric[q]]);
+          r.error_symmetric = std::min(r.error, from_mirror[argmin] / sqrt_area);
+          eligible.clear();
+          for (int y = 0; y < n_target; ++y)
+            if (from_truth[y] >= min_distance && from_mirror[y] >= min_distance)
+              eligible.push_back(y);
+          r.negatives_symmetric =
+              sample_negatives(eligible, distances, options.negatives_per_query, seed + 1);
+        }
+      });
 
   EvaluationResult out;
   out.queries = static_cast<int>(c.size());

@@ -2,12 +2,8 @@
 #include "gics/core/geodesic.h"
 
 #include "gics/core/error.h"
+#include "parallel_batches.h"
 
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
-#include <atomic>
 #include <mutex>
 #include <string>
 
@@ -36,29 +32,13 @@ Method parse_method(std::string_view name) {
 
 void GeodesicSolver::solve_many(std::span<const Source> sources, const FieldSink& sink,
                                 const SolveManyOptions& options) const {
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-  std::mutex mutex;  // serializes sink and progress
-  std::atomic<bool> cancelled{false};
-  std::size_t done = 0;
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, sources.size(), 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-            if (cancelled.load(std::memory_order_relaxed)) return;
-            DistanceField field = solve(sources[i]);
-            const std::lock_guard lock(mutex);
-            sink(i, std::move(field));
-            ++done;
-            if (options.progress &&
-                !options.progress(static_cast<double>(done) / static_cast<double>(sources.size())))
-              cancelled = true;
-          }
-        },
-        tbb::simple_partitioner());
-  });
-  if (cancelled) throw Cancelled();
+  std::mutex sink_mutex;
+  detail::parallel_batches(sources.size(), 1, options.threads, options.progress,
+                           [&](std::size_t first, std::size_t) {
+                             DistanceField field = solve(sources[first]);
+                             const std::lock_guard lock(sink_mutex);
+                             sink(first, std::move(field));
+                           });
 }
 
 std::vector<DistanceField> GeodesicSolver::solve_many(std::span<const Source> sources,

@@ -2,18 +2,13 @@
 #include "gics/core/point_descriptor.h"
 
 #include "descriptor_support.h"
+#include "parallel_batches.h"
 
 #include "gics/core/error.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <cmath>
-#include <mutex>
 #include <numeric>
 #include <string>
 
@@ -54,35 +49,15 @@ const GeodesicSolver& descriptor_solver(const Mesh& mesh, const DescriptorComput
 void for_each_field(const GeodesicSolver& solver, const std::vector<int>& vertices,
                     const DescriptorComputeOptions& options, const RowFromField& row_from_field) {
   constexpr size_t batch = 16;  // sources per multi-right-hand-side solve
-  const size_t n_batches = (vertices.size() + batch - 1) / batch;
-  std::mutex progress_mutex;
-  std::atomic<bool> cancelled{false};
-  size_t done = 0;
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, n_batches, 1),
-        [&](const tbb::blocked_range<size_t>& range) {
-          for (size_t b = range.begin(); b != range.end(); ++b) {
-            if (cancelled.load(std::memory_order_relaxed)) return;
-            const size_t first = b * batch, last = std::min(vertices.size(), first + batch);
-            std::vector<Source> sources;
-            for (size_t k = first; k < last; ++k) sources.push_back(Source::vertex(vertices[k]));
-            solver.solve_many(
-                sources,
-                [&](size_t i, DistanceField&& field) { row_from_field(first + i, field.values); },
-                {.threads = 1});
-            const std::lock_guard lock(progress_mutex);
-            done += last - first;
-            if (options.progress &&
-                !options.progress(static_cast<double>(done) / static_cast<double>(vertices.size())))
-              cancelled = true;
-          }
-        },
-        tbb::simple_partitioner());
-  });
-  if (cancelled) throw Cancelled();
+  parallel_batches(
+      vertices.size(), batch, options.threads, options.progress, [&](size_t first, size_t last) {
+        std::vector<Source> sources;
+        for (size_t k = first; k < last; ++k) sources.push_back(Source::vertex(vertices[k]));
+        solver.solve_many(
+            sources,
+            [&](size_t i, DistanceField&& field) { row_from_field(first + i, field.values); },
+            {.threads = 1});
+      });
 }
 
 double normalized_l1(std::span<const float> a, std::span<const float> b) {
