@@ -18,3 +18,8 @@ gics_add_bench(signature_bench signature_bench.cpp)
 
 gics_add_bench(exact_bench exact_bench.cpp)
 target_link_libraries(exact_bench PRIVATE CGAL::CGAL)
+
+# The CGAL peers share tests/support/cgal_mesh.h (a gics::Mesh as a CGAL Surface_mesh).
+foreach(peer fmm_bench heat_bench exact_bench)
+  target_include_directories(${peer} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+endforeach()

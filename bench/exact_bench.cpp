@@ -11,10 +11,8 @@
 #include "gics/core/mesh_io.h"
 #include "peak_memory.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_shortest_path.h>
 #include <benchmark/benchmark.h>
+#include "cgal_mesh.h"
 
 #include <algorithm>
 #include <chrono>
@@ -29,11 +27,10 @@
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using VertexIndex = SurfaceMesh::Vertex_index;
-using ShortestPath =
-    CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>>;
+using gics::cgal::Kernel;
+using gics::cgal::ShortestPath;
+using gics::cgal::SurfaceMesh;
+using gics::cgal::VertexIndex;
 
 struct Case {
   gics::Mesh mesh;
@@ -106,18 +103,6 @@ void BM_ExactSolveMany(benchmark::State& state, const std::string& name) {
   state.counters["peak_rss_MiB"] = gics::bench::peak_rss_mib();
 }
 
-SurfaceMesh to_surface_mesh(const gics::Mesh& mesh) {
-  SurfaceMesh sm;
-  for (int v = 0; v < mesh.n_vertices(); ++v)
-    sm.add_vertex(Kernel::Point_3(mesh.V()(v, 0), mesh.V()(v, 1), mesh.V()(v, 2)));
-  for (int f = 0; f < mesh.n_faces(); ++f) {
-    const auto vi = [&](int k) { return VertexIndex(static_cast<unsigned>(mesh.F()(f, k))); };
-    if (sm.add_face(vi(0), vi(1), vi(2)) == SurfaceMesh::null_face())
-      throw std::runtime_error("CGAL rejected face " + std::to_string(f));
-  }
-  return sm;
-}
-
 /// CGAL per source (tree built from scratch, as a one-source query needs), and the largest
 /// relative disagreement of our distances with CGAL's on those sources.
 void BM_CgalExact(benchmark::State& state, const std::string& name) {
@@ -126,7 +111,7 @@ void BM_CgalExact(benchmark::State& state, const std::string& name) {
     state.SkipWithError("CGAL needs over 1 GB here; set GICS_BENCH_CGAL_LARGE=1 to run it");
     return;
   }
-  const SurfaceMesh surface = to_surface_mesh(c.mesh);
+  const SurfaceMesh surface = gics::cgal::to_surface_mesh(c.mesh);
   const gics::ExactSolver ours(c.mesh);
   const double scale = c.mesh.bounding_box().diagonal();
   double ms = 0.0, worst = 0.0;

@@ -8,10 +8,8 @@
 #include "gics/core/fmm_solver.h"
 #include "gics/core/mesh_io.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_shortest_path.h>
 #include <benchmark/benchmark.h>
+#include "cgal_mesh.h"
 
 #include <chrono>
 #include <cmath>
@@ -22,10 +20,8 @@
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using ShortestPath =
-    CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, CgalMesh>>;
+using CgalMesh = gics::cgal::SurfaceMesh;
+using gics::cgal::ShortestPath;
 
 constexpr int kSources = 5;
 
@@ -43,13 +39,7 @@ const Reference* reference() {
     if (!std::filesystem::is_regular_file(path)) return nullptr;
     auto r = std::make_unique<Reference>(Reference{gics::load_mesh(path).mesh, {}, {}, 0.0});
     const gics::Mesh& m = r->mesh;
-    CgalMesh cgal;
-    for (int v = 0; v < m.n_vertices(); ++v)
-      cgal.add_vertex(Kernel::Point_3(m.V()(v, 0), m.V()(v, 1), m.V()(v, 2)));
-    for (int f = 0; f < m.n_faces(); ++f)
-      cgal.add_face(CgalMesh::Vertex_index(static_cast<CgalMesh::size_type>(m.F()(f, 0))),
-                    CgalMesh::Vertex_index(static_cast<CgalMesh::size_type>(m.F()(f, 1))),
-                    CgalMesh::Vertex_index(static_cast<CgalMesh::size_type>(m.F()(f, 2))));
+    const CgalMesh cgal = gics::cgal::to_surface_mesh(m);
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < kSources; ++k) {
       const int s = k * m.n_vertices() / kSources;

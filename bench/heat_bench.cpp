@@ -12,13 +12,11 @@
 #include "gics/core/procedural.h"
 #include "peak_memory.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_shortest_path.h>
 #include <benchmark/benchmark.h>
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
+#include "cgal_mesh.h"
 
 #include <chrono>
 #include <filesystem>
@@ -29,34 +27,19 @@
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using VertexIndex = SurfaceMesh::Vertex_index;
+using gics::cgal::Kernel;
+using gics::cgal::SurfaceMesh;
+using gics::cgal::VertexIndex;
 using CgalHeat =
     CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh,
                                                            CGAL::Heat_method_3::Intrinsic_Delaunay>;
-using ShortestPath =
-    CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>>;
+using gics::cgal::ShortestPath;
 
 struct Case {
   gics::Mesh mesh;
   SurfaceMesh surface;
   std::vector<gics::Source> sources;  // evenly spaced vertices
 };
-
-SurfaceMesh to_surface_mesh(const gics::Mesh& mesh) {
-  SurfaceMesh sm;
-  for (int v = 0; v < mesh.n_vertices(); ++v)
-    sm.add_vertex(Kernel::Point_3(mesh.V()(v, 0), mesh.V()(v, 1), mesh.V()(v, 2)));
-  for (int f = 0; f < mesh.n_faces(); ++f) {
-    const auto face = sm.add_face(VertexIndex(static_cast<unsigned>(mesh.F()(f, 0))),
-                                  VertexIndex(static_cast<unsigned>(mesh.F()(f, 1))),
-                                  VertexIndex(static_cast<unsigned>(mesh.F()(f, 2))));
-    if (face == SurfaceMesh::null_face())
-      throw std::runtime_error("CGAL rejected face " + std::to_string(f));
-  }
-  return sm;
-}
 
 gics::Mesh load_case_mesh(const std::string& name) {
   if (name == "icosphere7") return gics::procedural::icosphere(1.0, 7);
@@ -68,7 +51,7 @@ Case& get_case(const std::string& name) {
   auto& slot = cases[name];
   if (!slot) {
     gics::Mesh mesh = load_case_mesh(name);
-    SurfaceMesh surface = to_surface_mesh(mesh);
+    SurfaceMesh surface = gics::cgal::to_surface_mesh(mesh);
     const int count = mesh.n_vertices() > 50000 ? 16 : 64;
     std::vector<gics::Source> sources;
     for (int i = 0; i < count; ++i)
