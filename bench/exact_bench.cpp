@@ -7,9 +7,9 @@
 // process-wide: run one benchmark per process to read one method's peak.
 //   exact_bench --benchmark_counters_tabular=true
 //   exact_bench --benchmark_filter='ExactSolve/refined_elephant'   (our peak alone)
+#include "bench_support.h"
 #include "gics/core/exact_solver.h"
 #include "gics/core/mesh_io.h"
-#include "peak_memory.h"
 
 #include <benchmark/benchmark.h>
 #include "cgal_mesh.h"
@@ -57,15 +57,8 @@ Case& get_case(const std::string& name) {
   return *slot;
 }
 
-std::map<std::string, double>& timings() {
-  static std::map<std::string, double> t;
-  return t;
-}
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
+using gics::bench::ms_since;
+using gics::bench::timings;
 
 void BM_ExactSolve(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);

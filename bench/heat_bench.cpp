@@ -4,13 +4,13 @@
 // Surface_mesh_shortest_path on man_6890; and the sparse solver choice (Eigen SimplicialLDLT,
 // CHOLMOD supernodal, our simplicial kernel) on man_6890's heat system.
 //   heat_bench --benchmark_counters_tabular=true
+#include "bench_support.h"
 #include "gics/core/cholesky.h"
 #include "gics/core/heat_solver.h"
 #include "gics/core/intrinsic_delaunay.h"
 #include "gics/core/laplacian.h"
 #include "gics/core/mesh_io.h"
 #include "gics/core/procedural.h"
-#include "peak_memory.h"
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <benchmark/benchmark.h>
@@ -62,16 +62,8 @@ Case& get_case(const std::string& name) {
   return *slot;
 }
 
-/// ms per source of each method per mesh, for the ratio rows.
-std::map<std::string, double>& timings() {
-  static std::map<std::string, double> t;
-  return t;
-}
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
+using gics::bench::ms_since;
+using gics::bench::timings;
 
 void BM_HeatPrecompute(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);

@@ -4,12 +4,12 @@
 // level-set pass alone,
 // and a distance map from one signature to all vertices of four 7k-vertex shapes.
 //   signature_bench --benchmark_counters_tabular=true
+#include "bench_support.h"
 #include "gics/core/descriptors.h"
 #include "gics/core/fmm_solver.h"
 #include "gics/core/heat_solver.h"
 #include "gics/core/isocontour.h"
 #include "gics/core/mesh_io.h"
-#include "peak_memory.h"
 
 #include <benchmark/benchmark.h>
 
