@@ -11,6 +11,13 @@
 #   libbenchmark-dev   Google Benchmark  benchmarks (GICS_BUILD_BENCH)
 #   libcgal-dev        CGAL 5.5          the peer the benchmarks race; the exact solver's tests
 #                                        check against its Surface_mesh_shortest_path
+# The renderer (GICS_BUILD_RENDER):
+#   libepoxy-dev       libepoxy          GL and EGL function loading
+#   libegl-dev + Mesa  EGL surfaceless   headless rendering with no X server
+#   libglfw3-dev       GLFW 3            the fallback context: a hidden window
+#   libglm-dev         GLM               camera matrices, projections, picking rays
+#   libimgui-dev       Dear ImGui 1.86   overlays (colorbar, labels, plots) drawn into the frame
+#   libstb-dev         stb               PNG writing and reading
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
@@ -36,6 +43,21 @@ target_include_directories(gics_spectra SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(gics_spectra INTERFACE Eigen3::Eigen)
 add_library(Spectra::Spectra ALIAS gics_spectra)
 
+if(GICS_BUILD_RENDER)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  find_package(glm REQUIRED)
+  # The headers of these are not ours to keep warning-free.
+  foreach(_target PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::STB)
+    get_target_property(_dirs ${_target} INTERFACE_INCLUDE_DIRECTORIES)
+    if(_dirs)
+      set_target_properties(${_target} PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_dirs}")
+    endif()
+  endforeach()
+endif()
 if(GICS_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -51,6 +51,17 @@ gics_add_test(source_test SOURCES core/source_test.cpp)
 gics_add_test(spectrum_test SOURCES core/spectrum_test.cpp)
 gics_add_test(topology_test SOURCES core/topology_test.cpp)
 
+# render/ (EGL surfaceless, no X server)
+if(GICS_BUILD_RENDER)
+  add_library(gics_render_test_support STATIC render/render_fixture.cpp)
+  target_include_directories(gics_render_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render
+                                                      ${PROJECT_SOURCE_DIR}/render/src)
+  target_link_libraries(gics_render_test_support PUBLIC gics_test_support gics::render)
+  gics_target_options(gics_render_test_support)
+  gics_add_test(renderer_test SOURCES render/renderer_test.cpp)
+  target_link_libraries(renderer_test PRIVATE gics_render_test_support)
+endif()
+
 # app/ (run the gics binary)
 gics_add_test(cli_geodesic_test SOURCES app/cli_geodesic_test.cpp)
 add_dependencies(cli_geodesic_test gics)

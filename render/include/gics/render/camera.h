@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// The viewing camera: an orbit about a target with turntable (world-up) or trackball rotation,
+// pan, zoom, perspective or orthographic projection, and standard views. Each cell of a scene
+// shows its shape centred at the origin, so one camera can be shared by all cells.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <string_view>
+
+namespace gics::render {
+
+enum class StandardView { front, back, left, right, top, bottom };
+
+/// Parses "front", "back", "left", "right", "top", "bottom"; throws InvalidArgument.
+StandardView parse_standard_view(std::string_view name);
+
+class Camera {
+ public:
+  Camera();
+
+  /// A camera on a sphere about the origin: azimuth about +y and elevation above the xz-plane
+  /// in degrees, distance in scene units; looking at the origin, +y up.
+  static Camera from_spherical(float azimuth_deg, float elevation_deg, float distance);
+
+  /// Frames a sphere of `radius` about `center` (keeps the orientation).
+  void fit(const glm::vec3& center, float radius);
+  /// Turntable: rotate about world +y by d_azimuth and about the camera's right axis by
+  /// d_elevation (radians); elevation is kept within ±89°.
+  void turntable(float d_azimuth, float d_elevation);
+  /// Trackball (Shoemake arcball): rotate as if dragging the unit sphere from `from` to `to`,
+  /// both in normalized cell coordinates [-1, 1]² (y up).
+  void trackball(const glm::vec2& from, const glm::vec2& to);
+  /// Pan by a fraction of the visible height (x right, y up).
+  void pan(const glm::vec2& delta);
+  /// Multiply the distance (perspective) or the visible height (orthographic) by `factor`.
+  void zoom(float factor);
+  void set_view(StandardView view);
+
+  void set_orthographic(bool on) { orthographic_ = on; }
+  bool orthographic() const { return orthographic_; }
+
+  glm::mat4 view_matrix() const;
+  /// Projection for a cell of aspect width/height; near/far planes follow the framed radius.
+  glm::mat4 projection_matrix(float aspect) const;
+
+  const glm::vec3& target() const { return target_; }
+  float distance() const { return distance_; }
+  float radius() const { return radius_; }
+  glm::vec3 eye() const;
+
+ private:
+  glm::quat orientation_;  // camera-to-world rotation
+  glm::vec3 target_{0.0f};
+  float distance_ = 3.0f;
+  float radius_ = 1.0f;
+  float fov_y_ = glm::radians(35.0f);
+  bool orthographic_ = false;
+};
+
+}  // namespace gics::render

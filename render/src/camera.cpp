@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+#include "gics/render/camera.h"
+
+#include "gics/core/error.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace gics::render {
+namespace {
+
+const glm::vec3 kUp(0.0f, 1.0f, 0.0f);
+
+glm::quat spherical_orientation(float azimuth, float elevation) {
+  return glm::angleAxis(azimuth, kUp) * glm::angleAxis(-elevation, glm::vec3(1.0f, 0.0f, 0.0f));
+}
+
+// A point of the cell on Shoemake's arcball (the unit sphere, with a hyperbolic sheet outside).
+glm::vec3 arcball_point(const glm::vec2& p) {
+  const float r2 = glm::dot(p, p);
+  if (r2 <= 0.5f) return {p.x, p.y, std::sqrt(1.0f - r2)};
+  return glm::normalize(glm::vec3(p.x, p.y, 0.5f / std::sqrt(r2)));
+}
+
+}  // namespace
+
+StandardView parse_standard_view(std::string_view name) {
+  if (name == "front") return StandardView::front;
+  if (name == "back") return StandardView::back;
+  if (name == "left") return StandardView::left;
+  if (name == "right") return StandardView::right;
+  if (name == "top") return StandardView::top;
+  if (name == "bottom") return StandardView::bottom;
+  throw InvalidArgument("unknown view '" + std::string(name) +
+                        "' (expected front, back, left, right, top or bottom)");
+}
+
+Camera::Camera() : orientation_(spherical_orientation(glm::radians(30.0f), glm::radians(20.0f))) {}
+
+Camera Camera::from_spherical(float azimuth_deg, float elevation_deg, float distance) {
+  if (!(distance > 0.0f) || !std::isfinite(distance) || !std::isfinite(azimuth_deg) ||
+      !std::isfinite(elevation_deg))
+    throw InvalidArgument("camera: azimuth and elevation must be finite and the distance positive");
+  Camera camera;
+  camera.orientation_ = spherical_orientation(
+      glm::radians(azimuth_deg), glm::radians(std::clamp(elevation_deg, -90.0f, 90.0f)));
+  camera.distance_ = distance;
+  return camera;
+}
+
+void Camera::fit(const glm::vec3& center, float radius) {
+  target_ = center;
+  radius_ = radius > 0.0f && std::isfinite(radius) ? radius : 1.0f;
+  distance_ = 1.08f * radius_ / std::sin(0.5f * fov_y_);
+}
+
+void Camera::turntable(float d_azimuth, float d_elevation) {
+  glm::quat next = glm::angleAxis(d_azimuth, kUp) * orientation_;
+  const glm::quat pitched = next * glm::angleAxis(-d_elevation, glm::vec3(1.0f, 0.0f, 0.0f));
+  const glm::vec3 back = pitched * glm::vec3(0.0f, 0.0f, 1.0f);
+  if (std::abs(back.y) < std::sin(glm::radians(89.0f))) next = pitched;
+  orientation_ = glm::normalize(next);
+}
+
+void Camera::trackball(const glm::vec2& from, const glm::vec2& to) {
+  const glm::vec3 a = arcball_point(from), b = arcball_point(to);
+  const glm::vec3 axis = glm::cross(a, b);
+  if (glm::length(axis) < 1e-7f) return;
+  const float angle = std::acos(std::clamp(glm::dot(a, b), -1.0f, 1.0f));
+  // Dragging turns the scene with the pointer: the camera turns the other way.
+  orientation_ = glm::normalize(orientation_ * glm::angleAxis(-angle, glm::normalize(axis)));
+}
+
+void Camera::pan(const glm::vec2& delta) {
+  const float height = 2.0f * distance_ * std::tan(0.5f * fov_y_);
+  target_ -= orientation_ * glm::vec3(delta.x * height, delta.y * height, 0.0f);
+}
+
+void Camera::zoom(float factor) {
+  if (!(factor > 0.0f) || !std::isfinite(factor)) return;
+  distance_ = std::clamp(distance_ * factor, 0.01f * radius_, 100.0f * radius_);
+}
+
+void Camera::set_view(StandardView view) {
+  float azimuth = 0.0f, elevation = 0.0f;
+  switch (view) {
+    case StandardView::front:
+      break;
+    case StandardView::back:
+      azimuth = 180.0f;
+      break;
+    case StandardView::left:
+      azimuth = -90.0f;
+      break;
+    case StandardView::right:
+      azimuth = 90.0f;
+      break;
+    case StandardView::top:
+      elevation = 90.0f;
+      break;
+    case StandardView::bottom:
+      elevation = -90.0f;
+      break;
+  }
+  orientation_ = spherical_orientation(glm::radians(azimuth), glm::radians(elevation));
+}
+
+glm::vec3 Camera::eye() const {
+  return target_ + orientation_ * glm::vec3(0.0f, 0.0f, distance_);
+}
+
+glm::mat4 Camera::view_matrix() const {
+  const glm::mat4 camera_to_world =
+      glm::translate(glm::mat4(1.0f), eye()) * glm::mat4_cast(orientation_);
+  return glm::inverse(camera_to_world);
+}
+
+glm::mat4 Camera::projection_matrix(float aspect) const {
+  const float a = aspect > 0.0f && std::isfinite(aspect) ? aspect : 1.0f;
+  const float near_plane = std::max(distance_ - 4.0f * radius_, 0.002f * distance_);
+  const float far_plane = distance_ + 4.0f * radius_;
+  if (orthographic_) {
+    const float h = distance_ * std::tan(0.5f * fov_y_);
+    return glm::ortho(-h * a, h * a, -h, h, near_plane, far_plane);
+  }
+  return glm::perspective(fov_y_, a, near_plane, far_plane);
+}
+
+}  // namespace gics::render
