@@ -2,8 +2,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(gics VERSION 0.1.0 DESCRIPTION "Geodesic Iso-Curve Signature studio" LANGUAGES CXX)
 
-option(GICS_BUILD_RENDER "Build gics::render (OpenGL) and `gics render`" ON)
-option(GICS_BUILD_VIEWER "Build gics-viewer (Qt6; needs GICS_BUILD_RENDER)" OFF)
+option(GICS_BUILD_VIEWER "Build gics-viewer (Qt6)" OFF)
 option(GICS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GICS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GICS_WERROR "Treat compiler warnings as errors" OFF)
@@ -28,9 +27,7 @@ get_filename_component(_gics_default_data "${CMAKE_CURRENT_SOURCE_DIR}/../shared
 set(GICS_DATA "${_gics_default_data}" CACHE PATH "Shared mesh corpus (optional)")
 
 add_subdirectory(core)
-if(GICS_BUILD_RENDER)
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(GICS_BUILD_TESTS)

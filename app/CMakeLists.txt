@@ -1,4 +1,11 @@
 # SPDX-License-Identifier: MIT
+# gics_app: what the CLI and the viewer share — core results turned into render quantities.
+add_library(gics_app STATIC common/src/source_view.cpp)
+add_library(gics::app ALIAS gics_app)
+target_include_directories(gics_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+target_link_libraries(gics_app PUBLIC gics::core gics::render)
+gics_target_options(gics_app)
+
 add_executable(gics
   cli/cli_common.cpp
   cli/descriptors_command.cpp
@@ -8,9 +15,10 @@ add_executable(gics
   cli/isocontours_command.cpp
   cli/main.cpp
   cli/progress_bar.cpp
+  cli/render_command.cpp
   cli/signature_command.cpp
 )
-target_link_libraries(gics PRIVATE gics::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(gics PRIVATE gics::core gics::app CLI11::CLI11 nlohmann_json::nlohmann_json)
 gics_target_options(gics)
 
 if(GICS_BUILD_VIEWER)

@@ -23,3 +23,6 @@ target_link_libraries(exact_bench PRIVATE CGAL::CGAL)
 foreach(peer fmm_bench heat_bench exact_bench)
   target_include_directories(${peer} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 endforeach()
+
+gics_add_bench(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE gics::render PkgConfig::EPOXY)

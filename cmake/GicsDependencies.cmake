@@ -11,7 +11,7 @@
 #   libbenchmark-dev   Google Benchmark  benchmarks (GICS_BUILD_BENCH)
 #   libcgal-dev        CGAL 5.5          the peer the benchmarks race; the exact solver's tests
 #                                        check against its Surface_mesh_shortest_path
-# The renderer (GICS_BUILD_RENDER):
+# The renderer (gics::render, `gics render`):
 #   libepoxy-dev       libepoxy          GL and EGL function loading
 #   libegl-dev + Mesa  EGL surfaceless   headless rendering with no X server
 #   libglfw3-dev       GLFW 3            the fallback context: a hidden window
@@ -43,21 +43,19 @@ target_include_directories(gics_spectra SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(gics_spectra INTERFACE Eigen3::Eigen)
 add_library(Spectra::Spectra ALIAS gics_spectra)
 
-if(GICS_BUILD_RENDER)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-  find_package(glm REQUIRED)
-  # The headers of these are not ours to keep warning-free.
-  foreach(_target PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::STB)
-    get_target_property(_dirs ${_target} INTERFACE_INCLUDE_DIRECTORIES)
-    if(_dirs)
-      set_target_properties(${_target} PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_dirs}")
-    endif()
-  endforeach()
-endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glm REQUIRED)
+# The headers of these are not ours to keep warning-free.
+foreach(_target PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::STB)
+  get_target_property(_dirs ${_target} INTERFACE_INCLUDE_DIRECTORIES)
+  if(_dirs)
+    set_target_properties(${_target} PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_dirs}")
+  endif()
+endforeach()
 if(GICS_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -25,4 +25,7 @@ void add_distance_map_command(CLI::App& app);
 /// `gics isocontours MESH --source S --radius R --out FILE.obj|.ply`: the curves.
 void add_isocontours_command(CLI::App& app);
 
+/// `gics render MESH... [--source S] [--show ...] --out FILE.png`: headless screenshot.
+void add_render_command(CLI::App& app);
+
 }  // namespace gics::cli

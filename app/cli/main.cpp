@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   gics::cli::add_descriptors_command(app);
   gics::cli::add_distance_map_command(app);
   gics::cli::add_isocontours_command(app);
+  gics::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

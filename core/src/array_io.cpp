@@ -103,10 +103,21 @@ void write_npy_matrix(std::ostream& out, const MatrixXfRowMajor& values) {
   if (!out) throw IoError("write error while writing .npy data");
 }
 
-MatrixXfRowMajor read_npy_f4_matrix(const std::filesystem::path& path) {
+namespace {
+
+// A parsed .npy file: its header fields and where the data starts.
+struct NpyFile {
+  std::string bytes;
+  std::string descr, fortran_order, shape;
+  size_t data = 0;
+};
+
+NpyFile read_npy_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string() + ": cannot open: " + std::strerror(errno));
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  NpyFile f;
+  f.bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string& bytes = f.bytes;
   const std::string name = path.string();
   if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0)
     throw FormatError(name + ": not a .npy file");
@@ -125,22 +136,58 @@ MatrixXfRowMajor read_npy_f4_matrix(const std::filesystem::path& path) {
   }
   if (bytes.size() < offset + header_length) throw FormatError(name + ": truncated .npy header");
   const std::string_view dict(bytes.data() + offset, header_length);
-  if (dict_value(dict, "descr") != "'<f4'")
-    throw FormatError(name + ": expected float32 data ('<f4')");
-  if (dict_value(dict, "fortran_order") != "False") throw FormatError(name + ": expected C order");
-  const std::string_view shape = dict_value(dict, "shape");
+  f.descr = std::string(dict_value(dict, "descr"));
+  f.fortran_order = std::string(dict_value(dict, "fortran_order"));
+  f.shape = std::string(dict_value(dict, "shape"));
+  f.data = offset + header_length;
+  return f;
+}
+
+void check_data_size(const NpyFile& f, const std::string& name, size_t needed) {
+  if (f.bytes.size() - f.data != needed)
+    throw FormatError(name + ": truncated: shape " + f.shape + " needs " + std::to_string(needed) +
+                      " data bytes, the file has " + std::to_string(f.bytes.size() - f.data));
+}
+
+}  // namespace
+
+MatrixXfRowMajor read_npy_f4_matrix(const std::filesystem::path& path) {
+  const NpyFile f = read_npy_file(path);
+  const std::string name = path.string();
+  if (f.descr != "'<f4'") throw FormatError(name + ": expected float32 data ('<f4')");
+  if (f.fortran_order != "False") throw FormatError(name + ": expected C order");
   long long rows = -1, cols = -1;
-  if (std::sscanf(std::string(shape).c_str(), "(%lld, %lld)", &rows, &cols) != 2 || rows < 0 ||
-      cols < 0)
-    throw FormatError(name + ": expected a 2-D array, shape is " + std::string(shape));
-  const size_t data = offset + header_length;
+  if (std::sscanf(f.shape.c_str(), "(%lld, %lld)", &rows, &cols) != 2 || rows < 0 || cols < 0)
+    throw FormatError(name + ": expected a 2-D array, shape is " + f.shape);
   const auto needed = static_cast<size_t>(rows) * static_cast<size_t>(cols) * sizeof(float);
-  if (bytes.size() - data != needed)
-    throw FormatError(name + ": truncated: shape (" + std::to_string(rows) + ", " +
-                      std::to_string(cols) + ") needs " + std::to_string(needed) +
-                      " data bytes, the file has " + std::to_string(bytes.size() - data));
+  check_data_size(f, name, needed);
   MatrixXfRowMajor values(rows, cols);
-  std::memcpy(values.data(), bytes.data() + data, needed);
+  std::memcpy(values.data(), f.bytes.data() + f.data, needed);
+  return values;
+}
+
+Eigen::VectorXd read_npy_vector(const std::filesystem::path& path) {
+  const NpyFile f = read_npy_file(path);
+  const std::string name = path.string();
+  const bool f8 = f.descr == "'<f8'";
+  if (!f8 && f.descr != "'<f4'") throw FormatError(name + ": expected float64 or float32 data");
+  long long n = -1, cols = -1;
+  const int read = std::sscanf(f.shape.c_str(), "(%lld, %lld)", &n, &cols);
+  if (n < 0 || (read == 2 && cols != 1) || read < 1)
+    throw FormatError(name + ": expected a 1-D array (or one column), shape is " + f.shape);
+  const size_t item = f8 ? sizeof(double) : sizeof(float);
+  check_data_size(f, name, static_cast<size_t>(n) * item);
+  Eigen::VectorXd values(n);
+  const char* data = f.bytes.data() + f.data;
+  for (long long i = 0; i < n; ++i) {
+    if (f8) {
+      std::memcpy(&values[i], data + i * 8, 8);
+    } else {
+      float v = 0.0f;
+      std::memcpy(&v, data + i * 4, 4);
+      values[i] = v;
+    }
+  }
   return values;
 }
 

@@ -90,6 +90,7 @@ void draw_plot(ImDrawList& list, const Scene& scene, int width, int height, floa
       y_max = std::max(y_max, s.y[i]);
     }
   }
+  if (x_min > 0.0f) x_min = 0.0f;  // radii: the axis starts at the source
   if (!(x_max > x_min)) {
     x_min = 0.0f;
     x_max = 1.0f;

@@ -75,6 +75,23 @@ TEST(ArrayIo, NpyReadsBack) {
   EXPECT_EQ(back, sample());  // bit for bit, infinity included
 }
 
+TEST(ArrayIo, NpyVectorReaderTakesFloat64AndFloat32Columns) {
+  const auto dir = test::temp_dir();
+  write_vector(dir / "d.npy", sample());
+  EXPECT_EQ(read_npy_vector(dir / "d.npy"), sample());  // bit for bit, infinity included
+  MatrixXfRowMajor column(3, 1);
+  column << 1.5f, -2.0f, 0.25f;
+  write_file_atomically(dir / "c.npy", [&](std::ostream& out) { write_npy_matrix(out, column); });
+  EXPECT_EQ(read_npy_vector(dir / "c.npy"), Eigen::Vector3d(1.5, -2.0, 0.25));
+  MatrixXfRowMajor wide(2, 3);
+  wide.setZero();
+  write_file_atomically(dir / "w.npy", [&](std::ostream& out) { write_npy_matrix(out, wide); });
+  EXPECT_THROW(read_npy_vector(dir / "w.npy"), FormatError);
+  const std::string bytes = slurp(dir / "d.npy");
+  const auto cut = test::write_temp_file("cut.npy", bytes.substr(0, bytes.size() - 3));
+  EXPECT_THROW(read_npy_vector(cut), FormatError);
+}
+
 TEST(ArrayIo, NpyHeaderAlignedForAnyLength) {
   for (const Eigen::Index n : {0, 1, 99, 100000}) {
     std::ostringstream out;

@@ -27,6 +27,10 @@ void write_npy_matrix(std::ostream& out, const MatrixXfRowMajor& values);
 /// Throws IoError (unreadable) or FormatError (not .npy, other dtype or rank, truncated).
 MatrixXfRowMajor read_npy_f4_matrix(const std::filesystem::path& path);
 
+/// Reads a 1-D (or one-column) '<f8' or '<f4' .npy file, e.g. a distance field or per-vertex
+/// values written by write_vector(). Throws IoError or FormatError.
+Eigen::VectorXd read_npy_vector(const std::filesystem::path& path);
+
 /// Writes one value a line in the shortest form that reads back to the same double
 /// (std::to_chars); infinities as "inf" / "-inf", NaN as "nan".
 void write_csv(std::ostream& out, const Eigen::VectorXd& values);

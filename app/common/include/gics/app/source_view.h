@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+// What a picked source shows, assembled from core results into render quantities: shared by
+// `gics render` and `gics-viewer` so both draw the same scene (DESIGN.md §2: neither
+// re-implements a formula; this is only the translation into curves, markers and plots).
+#pragma once
+
+#include "gics/core/geodesic.h"
+#include "gics/core/signature.h"
+#include "gics/core/source.h"
+#include "gics/render/scene.h"
+
+#include <Eigen/Core>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace gics::app {
+
+/// The geometric isocontours {field = r} for every r of `radii`, as render curves coloured by
+/// radius through `colormap` (the first radius at its start, the last at its end).
+std::vector<render::Curve> isocontour_curves(const Mesh& mesh, const Eigen::VectorXd& field,
+                                             std::span<const double> radii,
+                                             render::Colormap colormap = render::Colormap::turbo);
+
+/// Markers at the source's points: its vertices and surface points, and the corners of its
+/// polylines.
+std::vector<render::Marker> source_markers(const Mesh& mesh, const Source& source,
+                                           render::Rgba color = {0.95f, 0.15f, 0.1f, 1.0f});
+
+/// Everything a pick shows on the shape it was made on.
+struct SourceView {
+  Eigen::VectorXd field;                ///< #V geodesic distances (+inf unreached)
+  Signature signature;                  ///< with component counts
+  std::vector<render::Curve> curves;    ///< isocontours at the signature's radii
+  std::vector<render::Marker> markers;  ///< the source itself
+};
+
+/// Solves the source's field, its signature and the isocontour curves at the signature's
+/// radii. Throws what the solver and signature() throw (InvalidArgument on a bad source).
+SourceView compute_source_view(const Mesh& mesh, const GeodesicSolver& solver, const Source& source,
+                               const SignatureOptions& options = {});
+
+/// A signature as a plot series: x = radii, y = lengths; events at the samples where the
+/// component count changes (the contour splits or merges).
+render::PlotSeries signature_series(const Signature& signature, std::string name,
+                                    render::Rgba color = {0.1f, 0.3f, 0.9f, 1.0f});
+
+/// Markers at the k vertices of smallest finite distance (the best matches), best first.
+std::vector<render::Marker> best_match_markers(const Mesh& mesh, const Eigen::VectorXd& distances,
+                                               int k = 1,
+                                               render::Rgba color = {0.1f, 0.9f, 0.2f, 1.0f});
+
+/// Single-precision copy (infinities kept) for ShapeView::set_scalar.
+std::vector<float> to_float(const Eigen::VectorXd& values);
+
+/// The largest finite value of several fields (0 when none), for one shared colour range.
+double finite_max(std::span<const Eigen::VectorXd> fields);
+
+}  // namespace gics::app

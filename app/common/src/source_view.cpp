@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#include "gics/app/source_view.h"
+
+#include "gics/core/isocontour.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <type_traits>
+
+namespace gics::app {
+namespace {
+
+Eigen::Vector3f to_float3(const Eigen::Vector3d& p) {
+  return p.cast<float>();
+}
+
+}  // namespace
+
+std::vector<render::Curve> isocontour_curves(const Mesh& mesh, const Eigen::VectorXd& field,
+                                             std::span<const double> radii,
+                                             render::Colormap colormap) {
+  std::vector<render::Curve> curves;
+  const std::size_t n = radii.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Isocontours level = isocontours(mesh, field, radii[i]);
+    const float t = n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
+    const render::Rgb rgb = render::colormap_color(colormap, t);
+    for (const IsoCurve& c : level.curves) {
+      if (c.points.size() < 2) continue;
+      render::Curve curve;
+      curve.points.reserve(c.points.size());
+      for (const auto& p : c.points) curve.points.push_back(to_float3(p));
+      curve.closed = c.closed;
+      curve.color = {rgb[0], rgb[1], rgb[2], 1.0f};
+      curves.push_back(std::move(curve));
+    }
+  }
+  return curves;
+}
+
+std::vector<render::Marker> source_markers(const Mesh& mesh, const Source& source,
+                                           render::Rgba color) {
+  std::vector<render::Marker> markers;
+  auto add = [&](const Eigen::Vector3d& p) { markers.push_back({to_float3(p), color, 12.0f}); };
+  for (const SourceElement& e : source.elements) {
+    std::visit(
+        [&](const auto& element) {
+          using T = std::decay_t<decltype(element)>;
+          if constexpr (std::is_same_v<T, int>) {
+            add(mesh.V().row(element).transpose());
+          } else if constexpr (std::is_same_v<T, SurfacePoint>) {
+            add(position(mesh, element));
+          } else {
+            for (const SurfacePoint& p : element.points) add(position(mesh, p));
+          }
+        },
+        e);
+  }
+  return markers;
+}
+
+SourceView compute_source_view(const Mesh& mesh, const GeodesicSolver& solver, const Source& source,
+                               const SignatureOptions& options) {
+  SourceView view;
+  view.field = solver.solve(source).values;
+  SignatureOptions with_components = options;
+  with_components.components = true;
+  view.signature = signature(mesh, view.field, with_components);
+  const Eigen::VectorXd& r = view.signature.radii;
+  // Normalized signatures carry radii in units of d_max; the curves live in mesh units.
+  const double scale = options.normalized ? view.signature.dmax : 1.0;
+  std::vector<double> radii(static_cast<std::size_t>(r.size()));
+  for (Eigen::Index i = 0; i < r.size(); ++i) radii[static_cast<std::size_t>(i)] = r[i] * scale;
+  view.curves = isocontour_curves(mesh, view.field, radii);
+  view.markers = source_markers(mesh, source);
+  return view;
+}
+
+render::PlotSeries signature_series(const Signature& s, std::string name, render::Rgba color) {
+  render::PlotSeries series;
+  series.name = std::move(name);
+  series.color = color;
+  for (Eigen::Index i = 0; i < s.radii.size(); ++i) {
+    series.x.push_back(static_cast<float>(s.radii[i]));
+    series.y.push_back(static_cast<float>(s.lengths[i]));
+    if (i > 0 && s.components.size() == s.radii.size() && s.components[i] != s.components[i - 1])
+      series.events.push_back(static_cast<std::size_t>(i));
+  }
+  return series;
+}
+
+std::vector<render::Marker> best_match_markers(const Mesh& mesh, const Eigen::VectorXd& distances,
+                                               int k, render::Rgba color) {
+  std::vector<int> order;
+  for (Eigen::Index v = 0; v < distances.size(); ++v)
+    if (std::isfinite(distances[v])) order.push_back(static_cast<int>(v));
+  const auto count =
+      static_cast<std::size_t>(std::clamp<int>(k, 0, static_cast<int>(order.size())));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count), order.end(),
+                    [&](int a, int b) {
+                      return distances[a] < distances[b] || (distances[a] == distances[b] && a < b);
+                    });
+  std::vector<render::Marker> markers;
+  for (std::size_t i = 0; i < count; ++i)
+    markers.push_back(
+        {mesh.V().row(order[i]).transpose().cast<float>(), color, i == 0 ? 14.0f : 10.0f});
+  return markers;
+}
+
+std::vector<float> to_float(const Eigen::VectorXd& values) {
+  std::vector<float> out(static_cast<std::size_t>(values.size()));
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    out[static_cast<std::size_t>(i)] = static_cast<float>(values[i]);
+  return out;
+}
+
+double finite_max(std::span<const Eigen::VectorXd> fields) {
+  double m = 0.0;
+  for (const auto& f : fields)
+    for (Eigen::Index i = 0; i < f.size(); ++i)
+      if (std::isfinite(f[i])) m = std::max(m, f[i]);
+  return m;
+}
+
+}  // namespace gics::app

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+// `gics render` end to end (EGL, no X server): valid PNGs of the requested size, the layers it
+// is asked for, and clear refusals of bad input that leave no file behind.
+#include "gics/core/array_io.h"
+#include "gics/core/procedural.h"
+#include "gics/render/image.h"
+#include "test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+namespace gics {
+namespace {
+
+using test::run_command;
+
+std::string gics(const std::string& args) {
+  return test::cli_path().string() + " render " + args;
+}
+
+std::filesystem::path sphere_file() {
+  const Mesh m = procedural::icosphere(1.0, 2);
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << m.n_vertices() << ' ' << m.n_faces() << " 0\n";
+  for (int i = 0; i < m.n_vertices(); ++i)
+    off << m.V()(i, 0) << ' ' << m.V()(i, 1) << ' ' << m.V()(i, 2) << '\n';
+  for (int f = 0; f < m.n_faces(); ++f)
+    off << "3 " << m.F()(f, 0) << ' ' << m.F()(f, 1) << ' ' << m.F()(f, 2) << '\n';
+  return test::write_temp_file("sphere.off", off.str());
+}
+
+TEST(CliRender, WritesAPngOfTheRequestedSize) {
+  const auto mesh = sphere_file();
+  const auto out = test::temp_dir() / "plain.png";
+  const auto r =
+      run_command(gics(mesh.string() + " --size 200x120 --supersample 1 -o " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const render::Image image = render::read_png(out);
+  EXPECT_EQ(image.width, 200);
+  EXPECT_EQ(image.height, 120);
+  const std::uint8_t* corner = image.pixel(0, image.height - 1);
+  EXPECT_EQ(corner[0], 255);  // the white background
+  EXPECT_EQ(corner[3], 255);
+}
+
+TEST(CliRender, SourceLayersAndTransparentBackground) {
+  const auto mesh = sphere_file();
+  const auto plain = test::temp_dir() / "p.png", field = test::temp_dir() / "f.png";
+  ASSERT_EQ(run_command(gics(mesh.string() + " --size 160x120 --transparent --no-overlays -o " +
+                             plain.string()))
+                .exit_code,
+            0);
+  const auto r = run_command(
+      gics(mesh.string() + " -s v:0 --method heat --size 160x120 --transparent --no-overlays -o " +
+           field.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const render::Image a = render::read_png(plain), b = render::read_png(field);
+  EXPECT_EQ(a.pixel(0, 0)[3], 0);
+  EXPECT_EQ(b.pixel(159, 119)[3], 0);
+  EXPECT_NE(a.rgba, b.rgba);  // the field, contours and marker changed the picture
+}
+
+TEST(CliRender, TwoShapesWithTheDescriptorHeatmap) {
+  const auto mesh = sphere_file();
+  const auto out = test::temp_dir() / "two.png";
+  const auto r =
+      run_command(gics(mesh.string() + " " + mesh.string() +
+                       " -s v:3 --method heat -n 16 --size 240x120 --supersample 1 --cache-dir " +
+                       (test::temp_dir() / "cache").string() + " -o " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(render::read_png(out).width, 240);
+}
+
+TEST(CliRender, PerVertexValuesFromNpy) {
+  const auto mesh = sphere_file();
+  const Mesh m = procedural::icosphere(1.0, 2);
+  const auto values = test::temp_dir() / "values.npy";
+  write_vector(values, m.V().col(2));
+  const auto out = test::temp_dir() / "s.png";
+  auto r = run_command(
+      gics(mesh.string() + " --scalar " + values.string() + " --size 100x100 -o " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto short_values = test::temp_dir() / "short.npy";
+  write_vector(short_values, m.V().col(2).head(5));
+  r = run_command(
+      gics(mesh.string() + " --scalar " + short_values.string() + " -o " + out.string() + "x.png"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("5 values"), std::string::npos) << r.err;
+}
+
+TEST(CliRender, BadInputIsOneLineAndLeavesNoFile) {
+  const auto mesh = sphere_file();
+  const auto out = test::temp_dir() / "bad.png";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--size 0x10", "--size"},           {"--size big", "--size"},
+      {"--show field", "need a --source"}, {"--show heat -s v:0", "--show 'heat'"},
+      {"-s v:99999", "out of range"},      {"--colormap rainbow", "unknown colormap"},
+      {"--camera 1,2", "--camera"},        {"--size 100000x10", "exceeds"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = run_command(gics(mesh.string() + " " + args + " -o " + out.string()));
+    EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+  const auto r = run_command(gics(mesh.string() + " -o " + (test::temp_dir() / "x.jpg").string()));
+  EXPECT_EQ(r.exit_code, 1);
+  const auto missing = run_command(gics("/no/such.off -o " + out.string()));
+  EXPECT_EQ(missing.exit_code, 1);
+}
+
+}  // namespace
+}  // namespace gics
