@@ -58,10 +58,12 @@ target_include_directories(gics_render_test_support PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(gics_render_test_support PUBLIC gics_test_support gics::render)
 target_compile_definitions(gics_render_test_support PRIVATE GICS_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
 gics_target_options(gics_render_test_support)
+gics_add_test(camera_test SOURCES render/camera_test.cpp)
+target_link_libraries(camera_test PRIVATE gics::render)
 gics_add_test(golden_test SOURCES render/golden_test.cpp)
 target_link_libraries(golden_test PRIVATE gics_render_test_support)
 gics_add_test(renderer_test SOURCES render/renderer_test.cpp)
-target_link_libraries(renderer_test PRIVATE gics_render_test_support)
+target_link_libraries(renderer_test PRIVATE gics_render_test_support PkgConfig::EPOXY)
 # EGL against a hidden GLFW window, which needs a display: under xvfb-run (skipped without it).
 add_executable(render_context_test render/context_test.cpp)
 target_link_libraries(render_context_test PRIVATE gics_render_test_support GTest::gtest_main)

@@ -21,14 +21,16 @@ void vertex_attribute(GLuint location, GLint size, GLsizei stride, std::size_t o
 }
 
 template <typename T>
-void upload(GLenum target, const GlBuffer& buffer, const T* data, std::size_t count) {
+void upload(GLenum target, const GlBuffer& buffer, const T* data, std::size_t count,
+            std::uint64_t* uploads) {
+  ++*uploads;
   glBindBuffer(target, buffer.get());
   glBufferData(target, static_cast<GLsizeiptr>(count * sizeof(T)), data, GL_STATIC_DRAW);
 }
 
 }  // namespace
 
-GpuShape::GpuShape(const ShapeView& shape)
+GpuShape::GpuShape(const ShapeView& shape, std::uint64_t& uploads)
     : surface_vao_(make_vertex_array()),
       positions_(make_buffer()),
       normals_(make_buffer()),
@@ -38,7 +40,8 @@ GpuShape::GpuShape(const ShapeView& shape)
       curve_vertices_(make_buffer()),
       curve_elements_(make_buffer()),
       marker_vao_(make_vertex_array()),
-      marker_vertices_(make_buffer()) {
+      marker_vertices_(make_buffer()),
+      uploads_(&uploads) {
   // Eigen matrices are column-major: repack rows as interleaved xyz.
   const auto n = static_cast<std::size_t>(shape.positions().rows());
   std::vector<float> xyz(3 * n), normals(3 * n);
@@ -54,11 +57,11 @@ GpuShape::GpuShape(const ShapeView& shape)
   face_indices_ = static_cast<GLsizei>(indices.size());
 
   glBindVertexArray(surface_vao_.get());
-  upload(GL_ARRAY_BUFFER, positions_, xyz.data(), xyz.size());
+  upload(GL_ARRAY_BUFFER, positions_, xyz.data(), xyz.size(), uploads_);
   vertex_attribute(0, 3, 0, 0);
-  upload(GL_ARRAY_BUFFER, normals_, normals.data(), normals.size());
+  upload(GL_ARRAY_BUFFER, normals_, normals.data(), normals.size(), uploads_);
   vertex_attribute(1, 3, 0, 0);
-  upload(GL_ELEMENT_ARRAY_BUFFER, faces_, indices.data(), indices.size());
+  upload(GL_ELEMENT_ARRAY_BUFFER, faces_, indices.data(), indices.size(), uploads_);
   glBindVertexArray(0);
   sync(shape);
 }
@@ -69,7 +72,7 @@ void GpuShape::sync(const ShapeView& shape) {
     has_scalar_ = shape.has_scalar();
     glBindVertexArray(surface_vao_.get());
     if (has_scalar_) {
-      upload(GL_ARRAY_BUFFER, scalar_, shape.scalar().data(), shape.scalar().size());
+      upload(GL_ARRAY_BUFFER, scalar_, shape.scalar().data(), shape.scalar().size(), uploads_);
       vertex_attribute(2, 1, 0, 0);
     } else {
       glDisableVertexAttribArray(2);
@@ -105,10 +108,10 @@ void GpuShape::sync(const ShapeView& shape) {
       }
     }
     glBindVertexArray(curve_vao_.get());
-    upload(GL_ARRAY_BUFFER, curve_vertices_, vertices.data(), vertices.size());
+    upload(GL_ARRAY_BUFFER, curve_vertices_, vertices.data(), vertices.size(), uploads_);
     vertex_attribute(0, 3, sizeof(ColoredVertex), 0);
     vertex_attribute(1, 4, sizeof(ColoredVertex), 3 * sizeof(float));
-    upload(GL_ELEMENT_ARRAY_BUFFER, curve_elements_, elements.data(), elements.size());
+    upload(GL_ELEMENT_ARRAY_BUFFER, curve_elements_, elements.data(), elements.size(), uploads_);
     glBindVertexArray(0);
     curve_indices_ = static_cast<GLsizei>(elements.size());
   }
@@ -122,7 +125,7 @@ void GpuShape::sync(const ShapeView& shape) {
       marker_sizes_.push_back(m.size_px);
     }
     glBindVertexArray(marker_vao_.get());
-    upload(GL_ARRAY_BUFFER, marker_vertices_, vertices.data(), vertices.size());
+    upload(GL_ARRAY_BUFFER, marker_vertices_, vertices.data(), vertices.size(), uploads_);
     vertex_attribute(0, 3, sizeof(ColoredVertex), 0);
     vertex_attribute(1, 4, sizeof(ColoredVertex), 3 * sizeof(float));
     glBindVertexArray(0);

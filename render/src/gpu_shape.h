@@ -12,7 +12,8 @@ namespace gics::render {
 
 class GpuShape {
  public:
-  explicit GpuShape(const ShapeView& shape);  // uploads positions, normals and faces
+  /// Uploads positions, normals and faces; `uploads` counts every buffer upload.
+  GpuShape(const ShapeView& shape, std::uint64_t& uploads);
 
   /// Re-uploads the scalar, curves and markers whose versions changed since the last call.
   void sync(const ShapeView& shape);
@@ -42,6 +43,7 @@ class GpuShape {
   GLsizei marker_count_ = 0;
   std::vector<float> marker_sizes_;
 
+  std::uint64_t* uploads_;
   std::uint64_t scalar_version_ = ~std::uint64_t{0};
   std::uint64_t curves_version_ = ~std::uint64_t{0};
   std::uint64_t markers_version_ = ~std::uint64_t{0};

@@ -66,6 +66,7 @@ struct Renderer::Impl {
   std::unique_ptr<Target> pick_target;
   std::unique_ptr<OverlayPainter> overlays;
   int max_size = 0;
+  RenderStats stats{0, 4};  // the four programs above
 
   Impl() {
     // One row of 256 texels per colormap, linear filtering, clamped: the CPU table exactly.
@@ -94,7 +95,7 @@ struct Renderer::Impl {
       alive.insert(s->id());
       auto it = shapes.find(s->id());
       if (it == shapes.end())
-        shapes.emplace(s->id(), GpuShape(*s));
+        shapes.emplace(s->id(), GpuShape(*s, stats.buffer_uploads));
       else
         it->second.sync(*s);
     }
@@ -329,6 +330,10 @@ std::optional<glm::vec2> Renderer::project(const Scene& scene, int width, int he
   const glm::vec3 ndc = glm::vec3(clip) / clip.w;
   return glm::vec2(static_cast<float>(r.x) + (0.5f * ndc.x + 0.5f) * static_cast<float>(r.width),
                    static_cast<float>(r.y) + (0.5f - 0.5f * ndc.y) * static_cast<float>(r.height));
+}
+
+RenderStats Renderer::stats() const {
+  return impl_->stats;
 }
 
 int Renderer::max_image_size() const {

@@ -2,9 +2,15 @@
 // Semantic checks of the renderer that do not drift with the rasterizer (EGL, no X server).
 #include "render_fixture.h"
 
+#include "embedded_file.h"
 #include "gics/core/procedural.h"
 #include "gics/render/colormap.h"
+#include "gl_program.h"
 #include "overlay.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -227,6 +233,74 @@ TEST_F(RendererTest, ImagesBeyondTheGlLimitAreRefused) {
   const int too_big = renderer().max_image_size() + 1;
   EXPECT_THROW(renderer().render_image(scene, {too_big, 16, 1, false, false}), render::RenderError);
   EXPECT_THROW(renderer().render_image(scene, {0, 16, 1, false, false}), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace gics::test
+
+namespace gics::test {
+namespace {
+
+TEST_F(RendererTest, OnlyChangedQuantitiesAreUploadedAndNothingIsRecompiled) {
+  const Mesh sphere = procedural::icosphere(1.0, 2);
+  render::Scene scene = scene_of({&sphere});
+  renderer().render_image(scene, {32, 32, 1, false, false});
+  const render::RenderStats first = renderer().stats();
+  renderer().render_image(scene, {32, 32, 1, false, false});
+  EXPECT_EQ(renderer().stats().buffer_uploads, first.buffer_uploads);  // nothing changed
+  scene.shapes[0]->set_scalar(
+      std::vector<float>(static_cast<std::size_t>(sphere.n_vertices()), 0.5f));
+  renderer().render_image(scene, {32, 32, 1, false, false});
+  EXPECT_EQ(renderer().stats().buffer_uploads, first.buffer_uploads + 1);  // the scalar alone
+  scene.scalar.colormap = render::Colormap::turbo;  // style changes are uniforms only
+  scene.scalar.isolines = true;
+  scene.scalar.isoline_period = 0.1f;
+  renderer().render_image(scene, {32, 32, 1, false, false});
+  EXPECT_EQ(renderer().stats().buffer_uploads, first.buffer_uploads + 1);
+  EXPECT_EQ(renderer().stats().programs_built, first.programs_built);
+}
+
+TEST_F(RendererTest, ShaderErrorsNameTheIncludedFileAndLine) {
+  std::vector<std::string> files;
+  std::string text = render::expand_shader("mesh.frag", files);
+  ASSERT_EQ(files.front(), "mesh.frag");
+  ASSERT_NE(std::find(files.begin(), files.end(), "colormap.glsl"), files.end());
+  EXPECT_EQ(text.find("#include"), std::string::npos);
+  // Break a line of colormap.glsl inside the expanded text and let the driver find it.
+  const std::string good = "return texture(u_colormaps";
+  const std::size_t at = text.find(good);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, good.size(), "return undefined_function(u_colormaps");
+  const GLuint shader = glCreateShader(GL_FRAGMENT_SHADER);
+  const char* source = text.c_str();
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_TRUE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  ASSERT_EQ(ok, GL_FALSE);
+  char log[4096] = {};
+  glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+  glDeleteShader(shader);
+  // The line of that call in shaders/colormap.glsl.
+  int line = 0;
+  {
+    const EmbeddedFile* f = find_embedded(kShaderFiles, kShaderFiles_count, "colormap.glsl");
+    ASSERT_NE(f, nullptr);
+    const std::string src = f->text;
+    line = 1 + static_cast<int>(std::count(
+                   src.begin(), src.begin() + static_cast<std::ptrdiff_t>(src.find(good)), '\n'));
+  }
+  const std::string mapped = render::map_shader_log(log, files);
+  EXPECT_NE(mapped.find("colormap.glsl:" + std::to_string(line) + ":"), std::string::npos)
+      << mapped;
+}
+
+TEST(ShaderLog, MesaAndNvidiaFormatsAreMapped) {
+  const std::vector<std::string> files = {"mesh.frag", "colormap.glsl"};
+  EXPECT_EQ(render::map_shader_log("1:12(3): error: bad\n", files),
+            "colormap.glsl:12:3: error: bad");
+  EXPECT_EQ(render::map_shader_log("0(7) : error C0000: x\n", files),
+            "mesh.frag:7: error C0000: x");
 }
 
 }  // namespace

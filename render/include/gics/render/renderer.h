@@ -29,6 +29,12 @@ struct PickHit {
   std::uint32_t nearest_vertex = 0;  ///< the face's corner nearest to the point
 };
 
+/// What the renderer has done so far, for tests and benchmarks of its dirty tracking.
+struct RenderStats {
+  std::uint64_t buffer_uploads = 0;  ///< vertex/index buffers (re)uploaded
+  std::uint64_t programs_built = 0;  ///< GLSL programs compiled and linked
+};
+
 struct ExportOptions {
   int width = 1920;
   int height = 1080;
@@ -62,6 +68,8 @@ class Renderer {
   /// Pixel position (origin top left) of a point of shape `shape`, or nothing when behind the eye.
   std::optional<glm::vec2> project(const Scene& scene, int width, int height, std::size_t shape,
                                    const Eigen::Vector3f& point) const;
+
+  RenderStats stats() const;
 
   /// Largest width or height render_image() accepts after supersampling.
   int max_image_size() const;
