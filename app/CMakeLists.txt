@@ -1,14 +1,18 @@
 # SPDX-License-Identifier: MIT
 add_executable(gics
   cli/cli_common.cpp
+  cli/crest_lines_command.cpp
+  cli/curve_files.cpp
   cli/descriptors_command.cpp
   cli/distance_map_command.cpp
   cli/geodesic_command.cpp
   cli/info_command.cpp
   cli/isocontours_command.cpp
   cli/main.cpp
+  cli/match_curves_command.cpp
   cli/progress_bar.cpp
   cli/signature_command.cpp
+  cli/softmap_command.cpp
 )
 target_link_libraries(gics PRIVATE gics::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 gics_target_options(gics)

@@ -3,6 +3,9 @@ add_library(gics_core STATIC
   src/array_io.cpp
   src/atomic_file.cpp
   src/cholesky.cpp
+  src/crest_lines.cpp
+  src/curvature.cpp
+  src/curve_signature.cpp
   src/descriptor_io.cpp
   src/descriptors.cpp
   src/dijkstra_solver.cpp
@@ -28,6 +31,7 @@ add_library(gics_core STATIC
   src/parallel_batches.cpp
   src/procedural.cpp
   src/signature.cpp
+  src/soft_map.cpp
   src/solver_factory.cpp
   src/soup_checks.cpp
   src/soup_importer.cpp

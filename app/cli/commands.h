@@ -16,6 +16,10 @@ void add_geodesic_command(CLI::App& app);
 /// `gics signature MESH --source S [options] [--out FILE.csv] [--json]`: one signature.
 void add_signature_command(CLI::App& app);
 
+/// `gics crest-lines MESH [--threshold T] [--min-length L] [--type ridge|valley|both] --out DIR`:
+/// ridges and valleys as polyline files.
+void add_crest_lines_command(CLI::App& app);
+
 /// `gics descriptors MESH [--vertices LIST] [options] --out FILE.npy`: many signatures.
 void add_descriptors_command(CLI::App& app);
 
@@ -24,5 +28,11 @@ void add_distance_map_command(CLI::App& app);
 
 /// `gics isocontours MESH --source S --radius R --out FILE.obj|.ply`: the curves.
 void add_isocontours_command(CLI::App& app);
+
+/// `gics match-curves MESH_A CURVES_A MESH_B CURVES_B [options]`: rankings of curve signatures.
+void add_match_curves_command(CLI::App& app);
+
+/// `gics softmap SOURCE TARGET [--compat gics|wks] --out FILE.npy`: a soft map.
+void add_softmap_command(CLI::App& app);
 
 }  // namespace gics::cli

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   gics::cli::add_descriptors_command(app);
   gics::cli::add_distance_map_command(app);
   gics::cli::add_isocontours_command(app);
+  gics::cli::add_crest_lines_command(app);
+  gics::cli::add_match_curves_command(app);
+  gics::cli::add_softmap_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -110,8 +110,12 @@ double signature_distance_directed(const Signature& x, const Signature& y,
     if (r > limit) break;
     while (j < m && y.radii[j] < r) ++j;
     double ly;
-    if (j == m) {
-      ly = m > 0 ? y.lengths[m - 1] : 0.0;  // r == d_max(y) up to rounding
+    // r == d_max(y) up to rounding: read y's last sample (0 at d_max), never interpolate
+    // towards it, or two copies of one signature whose d_max differ in the last bits compare
+    // 0 with a tiny length, a term of 1.
+    const double top = y.radii[m - 1];
+    if (j == m || (j == m - 1 && r >= top - 1e-9 * top)) {
+      ly = y.lengths[m - 1];
     } else {
       const double r0 = j > 0 ? y.radii[j - 1] : 0.0;
       const double l0 = j > 0 ? y.lengths[j - 1] : 0.0;

@@ -129,5 +129,17 @@ TEST(SignatureDistance, ComparesOnlyUpToTheSmallerDmax) {
       InvalidArgument);
 }
 
+TEST(SignatureDistance, DmaxDifferingByRoundingGivesZero) {
+  // Two copies of one field (the same curve on a rigidly moved mesh) differ in the last bits of
+  // d_max; the length at d_max is 0 in both, so the top sample must not compare 0 with a tiny
+  // interpolated length (a term of 1).
+  const Signature x = analytic_sphere(1.0);
+  Signature y = x;
+  y.dmax *= 1.0 + 1e-13;
+  y.radii *= 1.0 + 1e-13;
+  ASSERT_EQ(x.lengths[x.lengths.size() - 1], 0.0);
+  EXPECT_LT(signature_distance(x, y), 1e-9);
+}
+
 }  // namespace
 }  // namespace gics
