@@ -66,6 +66,8 @@ gics_add_test(cli_info_manifest_test SOURCES app/cli_info_manifest_test.cpp)
 add_dependencies(cli_info_manifest_test gics)
 gics_add_test(cli_signature_test SOURCES app/cli_signature_test.cpp)
 add_dependencies(cli_signature_test gics)
+gics_add_test(cli_softmap_test SOURCES app/cli_softmap_test.cpp)
+add_dependencies(cli_softmap_test gics)
 
 # Style: the tree keeps .clang-format's layout (STYLE.md §7).
 add_test(NAME clang_format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format)
