@@ -89,5 +89,63 @@ TEST(CurveSignature, InvalidCurveNamesItsIndex) {
   }
 }
 
+/// Mean distance from the points of a to their closest points of b.
+double mean_closest(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+  double sum = 0.0;
+  for (const auto& p : a) {
+    double best = 1e300;
+    for (const auto& q : b) best = std::min(best, (p - q).norm());
+    sum += best;
+  }
+  return sum / static_cast<double>(a.size());
+}
+
+// Paper §6.1 on TOSCA: two poses of the wolf share their triangulation (vertex i of one pose is
+// vertex i of the other), so a crest line of pose A, carried point by point (same face and
+// barycentrics) into pose B, lies where the same feature is. Its counterpart is B's crest line
+// closest to it (mean of both directed mean closest-point distances, under 2 mean edges; lines
+// of A with no such B line are not identifiable). Most identifiable lines must rank their
+// counterpart first among all of B's lines by D_GICS.
+TEST(CurveSignature, ToscaWolfPosesRankTheSameFeatureFirst) {
+  GICS_REQUIRE_DATA();
+  const auto dir = test::data_dir() / "tosca_hires";
+  const Mesh a = load_mesh(dir / "wolf0.off").mesh;
+  const CrestLines la = crest_lines(a);
+  std::vector<SurfacePolyline> ca;
+  for (const auto& l : la.lines) ca.push_back(l.polyline());
+  const auto sa = curve_signatures(HeatSolver(a), ca);
+  for (const char* pose : {"wolf1.off", "wolf2.off"}) {
+    const Mesh b = load_mesh(dir / pose).mesh;
+    ASSERT_EQ(b.n_vertices(), 4344);
+    ASSERT_TRUE(a.F() == b.F()) << pose;
+    const CrestLines lb = crest_lines(b);
+    std::vector<SurfacePolyline> cb;
+    for (const auto& l : lb.lines) cb.push_back(l.polyline());
+    const auto ranks =
+        rank_rows(signature_distance_matrix(sa, curve_signatures(HeatSolver(b), cb)));
+    int identified = 0, first = 0, top3 = 0;
+    for (std::size_t i = 0; i < la.lines.size(); ++i) {
+      std::vector<Eigen::Vector3d> carried;
+      for (const auto& p : la.lines[i].points) carried.push_back(position(b, p));
+      double best = 1e300;
+      int counterpart = -1;
+      for (std::size_t j = 0; j < lb.lines.size(); ++j) {
+        const auto& q = lb.lines[j].positions;
+        const double d = 0.5 * (mean_closest(carried, q) + mean_closest(q, carried));
+        if (d < best) best = d, counterpart = static_cast<int>(j);
+      }
+      if (best > 2.0 * b.mean_edge_length()) continue;
+      ++identified;
+      const auto& r = ranks[i];
+      const auto rank = std::find(r.begin(), r.end(), counterpart) - r.begin();
+      first += rank == 0;
+      top3 += rank < 3;
+    }
+    EXPECT_GE(identified, static_cast<int>(0.75 * static_cast<double>(la.lines.size()))) << pose;
+    EXPECT_GE(first, 0.75 * identified) << pose << ": " << first << " of " << identified;
+    EXPECT_GE(top3, 0.85 * identified) << pose << ": " << top3 << " of " << identified;
+  }
+}
+
 }  // namespace
 }  // namespace gics
