@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace gics {
@@ -23,8 +24,9 @@ TEST(Curvature, SphereIsUmbilicWithCurvatureOneOverR) {
   const Mesh m = procedural::icosphere(R, 4);
   ASSERT_EQ(m.n_vertices(), 2562);
   const Curvature c = principal_curvatures(m);
-  // The per-face fit is second order; allow a few percent of 1/R at h/R ≈ 0.04.
-  const double tol = 0.03 / R;
+  // With Max's normal weights the normals of vertices on a sphere are exact, and then so is
+  // every face's fit: only rounding remains.
+  const double tol = 1e-9 / R;
   for (int v = 0; v < m.n_vertices(); ++v) {
     EXPECT_NEAR(c.k_max[v], 1.0 / R, tol) << v;
     EXPECT_NEAR(c.k_min[v], 1.0 / R, tol) << v;
@@ -65,6 +67,25 @@ TEST(Curvature, GradientOfALinearFunctionIsExactInTheInterior) {
     EXPECT_NEAR(c.k_max[v], 0.0, 1e-9);
   }
   EXPECT_THROW(vertex_gradient(m, Eigen::VectorXd::Zero(3), c.normals), Error);
+}
+
+TEST(Curvature, TorusErrorShrinksUnderRefinement) {
+  // Tube radius r around a circle of radius R: k = 1/r across the tube and
+  // cos φ / (R + r cos φ) along it, φ the angle around the tube (0 outside).
+  const double R = 2.0, r = 0.8;
+  double previous = 1e300;
+  for (const int n : {1, 2, 4}) {
+    const Mesh m = procedural::torus(R, r, 36 * n, 16 * n);
+    const Curvature c = principal_curvatures(m);
+    double err = 0.0;
+    for (int v = 0; v < m.n_vertices(); ++v) {
+      const double cos_phi = (m.V().row(v).head<2>().norm() - R) / r;
+      err = std::max({err, std::abs(c.k_max[v] - 1.0 / r),
+                      std::abs(c.k_min[v] - cos_phi / (R + r * cos_phi))});
+    }
+    EXPECT_LT(err, n == 1 ? 0.1 / r : 0.6 * previous) << "resolution x" << n;
+    previous = err;
+  }
 }
 
 }  // namespace
