@@ -8,6 +8,7 @@ add_library(gics_core STATIC
   src/dijkstra_solver.cpp
   src/error.cpp
   src/evaluation.cpp
+  src/exact_field.cpp
   src/exact_solver.cpp
   src/exact_windows.cpp
   src/fmm_solver.cpp

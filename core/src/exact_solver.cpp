@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "gics/core/exact_solver.h"
 
+#include "exact_layout.h"
 #include "exact_windows.h"
 #include "gics/core/error.h"
 
@@ -13,7 +14,6 @@
 #include <numbers>
 #include <queue>
 #include <string>
-#include <variant>
 #include <vector>
 
 namespace gics {
@@ -26,33 +26,29 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kAngleSlack = 1e-9;
 /// Windows narrower than this fraction of their edge are rounding debris and are dropped.
 constexpr double kMinWidth = 1e-14;
-/// A barycentric this small puts a point on an edge (as source.cpp reads it).
-constexpr double kZeroBary = 1e-9;
 
 /// |(x, y)| (std::hypot guards against overflow we cannot have, at several times the cost).
 double norm(double x, double y) {
   return std::sqrt(x * x + y * y);
 }
 
-/// A halfedge and the planar layout of its face seen from it: from = (0, 0), to = (length, 0),
-/// the face (if any) on the side y > 0 with its third corner, the apex, at (cx, cy).
-struct Halfedge {
-  int from = -1, to = -1, next = -1, prev = -1, opposite = -1;
-  int apex = -1;  ///< -1 for a boundary halfedge (no face)
-  double length = 0.0, cx = 0.0, cy = 0.0;
-};
+using detail::ExactLayout;
+using detail::Halfedge;
 
 /// A window on halfedge `halfedge` that propagates into that halfedge's face: the interval
 /// [b0, b1] of the edge (measured from its from-vertex) where the distance is
-/// sigma + |(sx, sy) − (p, 0)|, with the pseudo-source (sx, sy) below the edge (sy < 0).
+/// sigma + |(sx, sy) − (p, 0)|, with the pseudo-source (sx, sy) below the edge (sy < 0); or, for
+/// a line window (a segment source's band of parallel rays), sigma + sx·x + sy·y at (x, y) with
+/// (sx, sy) the unit ray direction, into the face (sy > 0).
 /// A queue entry with halfedge < 0 is instead the pseudo-source event of vertex −1 − halfedge.
 struct Window {
   double key = 0.0;  ///< smallest distance on the interval: the queue order
   double b0 = 0.0, b1 = 0.0, sx = 0.0, sy = 0.0, sigma = 0.0;
   int halfedge = -1;
   int stored = -1;  ///< its entry in the per-edge store
+  bool line = false;
 
-  double at(double p) const { return sigma + norm(p - sx, sy); }
+  double at(double p) const { return line ? sigma + sx * p : sigma + norm(p - sx, sy); }
 };
 
 struct Later {
@@ -83,24 +79,10 @@ bool dominated(const Window& w, double length, double d0, double d1) {
   return true;
 }
 
-/// What the constructor precomputes.
-struct Layout {
-  ExactOptions options;
-  std::vector<Halfedge> halfedges;
-  std::vector<int> out_offsets, out_halfedges;  ///< outgoing halfedges of each vertex (CSR)
-  std::vector<int> face_halfedge;               ///< one halfedge of each face
-  std::vector<char> pseudo;                     ///< saddle or boundary vertex with angle > π
-  std::vector<char> boundary;                   ///< vertex on the boundary
-  std::vector<double> total_angle;              ///< sum of the corner angles at each vertex
-  /// Angular position of each halfedge around its from-vertex, counter-clockwise: 0 at the
-  /// first edge after the boundary gap for boundary vertices, at an arbitrary edge otherwise.
-  std::vector<double> position;
-};
-
 /// The per-solve state: distances, the queue and the "one angle, one split" records.
 class Propagation {
  public:
-  Propagation(const Mesh& mesh, const Layout& impl)
+  Propagation(const Mesh& mesh, const ExactLayout& impl)
       : mesh_(mesh),
         impl_(impl),
         radius_(impl.options.max_radius),
@@ -136,6 +118,76 @@ class Propagation {
       seed_face(he(g).opposite, [&](int v) {
         return v == from ? bary_of(f, from) : v == to ? bary_of(f, to) : 0.0;
       });
+    }
+  }
+
+  /// A segment from a to b (barycentrics of face f, a ≠ b): its ends as point sources, and in
+  /// each face holding it the band of rays leaving it perpendicularly, as line windows on the
+  /// face's edges, with the exact point–segment distances at the face's corners.
+  void seed_segment(int f, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    seed_end(f, a);
+    seed_end(f, b);
+    for (const detail::FacePiece& piece : detail::faces_holding(impl_, {f, a, b})) {
+      const int g0 = impl_.face_halfedge[static_cast<std::size_t>(piece.face)];
+      for (int g = g0, k = 0; k < 3; ++k, g = he(g).next) {
+        const Halfedge& e = he(g);
+        const Eigen::Vector2d pa = detail::in_frame(e, k, piece.a),
+                              pb = detail::in_frame(e, k, piece.b), t = pb - pa;
+        // The corner `from` = (0, 0) and its nearest point on the segment.
+        const double s = std::clamp(-pa.dot(t) / t.squaredNorm(), 0.0, 1.0);
+        const Eigen::Vector2d foot = pa + s * t;
+        relax(e.from, foot.norm(), [&] { return position(g) + std::atan2(foot.y(), foot.x()); });
+        // The band's normal towards this edge (y falling), and where the band meets it.
+        Eigen::Vector2d n = Eigen::Vector2d(-t.y(), t.x()).normalized();
+        if (n.y() > 0.0) n = -n;
+        if (!(n.y() < 0.0)) continue;  // parallel to the edge: the band never crosses it
+        const double xa = pa.x() - pa.y() * n.x() / n.y(), xb = pb.x() - pb.y() * n.x() / n.y();
+        const double lo = std::max(std::min(xa, xb), 0.0),
+                     hi = std::min(std::max(xa, xb), e.length);
+        if (!(hi > lo)) continue;
+        // Distance n·(X − pa) in this frame; in the opposite halfedge's (x' = L − x, y' = −y)
+        // the direction is −n and the value at its origin n.x·L − n·pa.
+        push_line(e.opposite, e.length - hi, e.length - lo, -n.x(), -n.y(),
+                  n.x() * e.length - n.dot(pa));
+      }
+    }
+  }
+
+  /// One end of a segment (or a point source): a vertex, or a point on or inside face f.
+  void seed_end(int f, const Eigen::Vector3d& b) {
+    for (int k = 0; k < 3; ++k)
+      if (b[k] == 1.0) return seed_vertex(mesh_.F()(f, k));
+    seed_point(f, b);
+  }
+
+  /// After run(): the stored windows that no single newer one replaced (with the corners, they
+  /// give the distance inside every face), grouped by the halfedge they propagate into.
+  void windows(std::vector<int>& offsets, std::vector<detail::FieldWindow>& out) const {
+    offsets.assign(impl_.halfedges.size() + 1, 0);
+    for (const Stored& w : store_)
+      if (!w.dead) ++offsets[static_cast<std::size_t>(w.halfedge) + 1];
+    for (std::size_t h = 0; h + 1 < offsets.size(); ++h) offsets[h + 1] += offsets[h];
+    out.resize(static_cast<std::size_t>(offsets.back()));
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (const Stored& w : store_) {
+      if (w.dead) continue;
+      const detail::EdgeWindow& g = w.geometry;
+      const double L = he(w.halfedge).length;
+      const bool odd = w.halfedge % 2 != 0;
+      detail::FieldWindow f;
+      f.line = g.line;
+      f.sigma = g.sigma;
+      f.b0 = odd ? L - g.b1 : g.b0;
+      f.b1 = odd ? L - g.b0 : g.b1;
+      if (g.line) {
+        f.sx = odd ? -g.sx : g.sx;
+        f.sigma = odd ? g.sigma + g.sx * L : g.sigma;
+        f.sy = g.sy2;
+      } else {
+        f.sx = odd ? L - g.sx : g.sx;
+        f.sy = -std::sqrt(g.sy2);
+      }
+      out[static_cast<std::size_t>(fill[static_cast<std::size_t>(w.halfedge)]++)] = f;
     }
   }
 
@@ -175,7 +227,7 @@ class Propagation {
   double position(int h) const { return impl_.position[static_cast<std::size_t>(h)]; }
 
   /// d(v) = min(d(v), value) for a path whose last piece arrives from the direction at angular
-  /// position direction() around v (Layout::position), recorded for pseudo-sources.
+  /// position direction() around v (ExactLayout::position), recorded for pseudo-sources.
   template <class Direction>
   void relax(int v, double value, const Direction& direction) {
     double& current = d_[static_cast<std::size_t>(v)];
@@ -190,9 +242,11 @@ class Propagation {
     }
   }
 
-  void push(int h, double b0, double b1, double sx, double sy, double sigma) {
+  /// Queues the window (sx, sy, sigma, line as in Window) on [b0, b1] of halfedge h, less the
+  /// parts where windows stored on the edge are at most as long.
+  void push(int h, double b0, double b1, double sx, double sy, double sigma, bool line = false) {
     const Halfedge& e = he(h);
-    if (e.apex < 0 || !(sy < 0.0) || !(b1 - b0 > kMinWidth * e.length)) return;
+    if (e.apex < 0 || !(line ? sy > 0.0 : sy < 0.0) || !(b1 - b0 > kMinWidth * e.length)) return;
     Window w;
     w.b0 = b0;
     w.b1 = b1;
@@ -200,6 +254,7 @@ class Propagation {
     w.sy = sy;
     w.sigma = sigma;
     w.halfedge = h;
+    w.line = line;
     trim(w, head_[static_cast<std::size_t>(h / 2)], -1);
     if (pieces_.size() == 1 && pieces_[0].lo == w.b0 && pieces_[0].hi == w.b1) {
       queue(w);
@@ -219,7 +274,8 @@ class Propagation {
   /// and stores it as a witness for later windows on its edge.
   void queue(Window w) {
     const Halfedge& e = he(w.halfedge);
-    w.key = w.sigma + norm(std::clamp(w.sx, w.b0, w.b1) - w.sx, w.sy);
+    w.key = w.line ? std::min(w.at(w.b0), w.at(w.b1))
+                   : w.sigma + norm(std::clamp(w.sx, w.b0, w.b1) - w.sx, w.sy);
     if (w.key > radius_ || dominated(w, e.length, d(e.from), d(e.to))) return;
     const auto edge = static_cast<std::size_t>(w.halfedge / 2);
     const detail::EdgeWindow g = even_frame(w);
@@ -246,7 +302,7 @@ class Propagation {
       link = &old.next;
     }
     w.stored = static_cast<int>(store_.size());
-    store_.push_back({g, head_[edge], false});
+    store_.push_back({g, head_[edge], w.halfedge, false});
     head_[edge] = w.stored;
     queue_.push(w);
   }
@@ -254,6 +310,10 @@ class Propagation {
   /// w in the frame of the even halfedge of its edge.
   detail::EdgeWindow even_frame(const Window& w) const {
     const double L = he(w.halfedge).length;
+    if (w.line) {
+      if (w.halfedge % 2 == 0) return {w.b0, w.b1, w.sx, w.sy, w.sigma, true};
+      return {L - w.b1, L - w.b0, -w.sx, w.sy, w.sigma + w.sx * L, true};
+    }
     if (w.halfedge % 2 == 0) return {w.b0, w.b1, w.sx, w.sy * w.sy, w.sigma};
     return {L - w.b1, L - w.b0, L - w.sx, w.sy * w.sy, w.sigma};
   }
@@ -320,11 +380,13 @@ class Propagation {
   }
 
   /// Window w across its face: the apex it sees, and the child windows on the two far edges.
+  /// A line window's rays are parallel, with direction (nx, ny) = (w.sx, w.sy).
   void propagate(const Window& w) {
     const Halfedge& e = he(w.halfedge);
     const double L = e.length, cx = e.cx, cy = e.cy, sx = w.sx, sy = w.sy;
-    const double xc = sx + (cx - sx) * (-sy) / (cy - sy);  // the ray S → C crosses the edge here
-    const double straight = w.sigma + norm(cx - sx, cy - sy);
+    // The ray to C crosses the edge at xc; `straight` is the distance along it.
+    const double xc = w.line ? cx - cy * sx / sy : sx + (cx - sx) * (-sy) / (cy - sy);
+    const double straight = w.line ? w.sigma + sx * cx + sy * cy : w.sigma + norm(cx - sx, cy - sy);
     const bool visible = xc >= w.b0 && xc <= w.b1;
     // The direction C → (px, py) as an angular position around C, from C → A.
     const auto seen_from_apex = [&](double px, double py) {
@@ -332,14 +394,16 @@ class Propagation {
       return position(e.prev) + std::atan2(std::abs(cross(ax, ay, qx, qy)), ax * qx + ay * qy);
     };
     if (visible) {
-      relax(e.apex, straight, [&] { return seen_from_apex(sx, sy); });
+      relax(e.apex, straight,
+            [&] { return w.line ? seen_from_apex(cx - sx, cy - sy) : seen_from_apex(sx, sy); });
     } else {
       const double p = xc < w.b0 ? w.b0 : w.b1;
       relax(e.apex, w.at(p) + norm(cx - p, cy), [&] { return seen_from_apex(p, 0.0); });
     }
     // One angle, one split: a window that reached the apex more cheaply through this edge along
     // the ray crossing at x1 blocks every ray of w that would cross that ray (the triangle
-    // inequality at the crossing point makes w's path there longer).
+    // inequality at the crossing point makes w's path there longer; for a line window, the
+    // distance to its line is 1-Lipschitz likewise).
     double lo = w.b0, hi = w.b1;  // the AC child takes rays in [lo, min(xc, ..)], CB in [.., hi]
     double ac_hi = std::min(xc, hi), cb_lo = std::max(xc, lo);
     double& best = best_apex_[static_cast<std::size_t>(w.halfedge)];
@@ -354,32 +418,48 @@ class Propagation {
     if (ac_hi > lo) {  // child on edge A → C, frame origin A, axis along C
       const Halfedge& ca = he(e.prev);
       const double len = norm(cx, cy), ux = cx / len, uy = cy / len;
-      const auto hit =
-          [&](double x) {  // fraction along A → C where the ray through (x, 0) meets it
-            const double dx = x - sx, dy = -sy, den = cross(cx, cy, dx, dy);
-            return den > 0.0 ? std::clamp(cross(sx, sy, dx, dy) / den, 0.0, 1.0) : 1.0;
-          };
+      // The fraction along A → C where the ray through (x, 0) meets it.
+      const auto hit = [&](double x) {
+        const double dx = w.line ? sx : x - sx, dy = w.line ? sy : -sy, den = cross(cx, cy, dx, dy);
+        const double num = w.line ? x * dy : cross(sx, sy, dx, dy);
+        return den > 0.0 ? std::clamp(num / den, 0.0, 1.0) : 1.0;
+      };
       const double t0 = hit(lo), t1 = ac_hi == xc ? 1.0 : hit(ac_hi);
-      push(ca.opposite, t0 * ca.length, t1 * ca.length, ux * sx + uy * sy, cross(ux, uy, sx, sy),
-           w.sigma);
+      if (w.line)
+        push_line(ca.opposite, t0 * ca.length, t1 * ca.length, ux * sx + uy * sy,
+                  cross(ux, uy, sx, sy), w.sigma);
+      else
+        push(ca.opposite, t0 * ca.length, t1 * ca.length, ux * sx + uy * sy, cross(ux, uy, sx, sy),
+             w.sigma);
     }
     if (cb_lo < hi) {  // child on edge C → B, frame origin C, axis along B
       const Halfedge& bc = he(e.next);
       const double bx = L - cx, by = -cy, len = norm(bx, by), ux = bx / len, uy = by / len;
       const double qx = sx - cx, qy = sy - cy;  // S relative to C
-      const auto hit =
-          [&](double x) {  // fraction along C → B where the ray through (x, 0) meets it
-            const double dx = x - sx, dy = -sy, den = cross(bx, by, dx, dy);
-            return den > 0.0 ? std::clamp(cross(qx, qy, dx, dy) / den, 0.0, 1.0) : 0.0;
-          };
+      // The fraction along C → B where the ray through (x, 0) meets it.
+      const auto hit = [&](double x) {
+        const double dx = w.line ? sx : x - sx, dy = w.line ? sy : -sy, den = cross(bx, by, dx, dy);
+        const double num = w.line ? cross(x - cx, -cy, dx, dy) : cross(qx, qy, dx, dy);
+        return den > 0.0 ? std::clamp(num / den, 0.0, 1.0) : 0.0;
+      };
       const double s0 = cb_lo == xc ? 0.0 : hit(cb_lo), s1 = hit(hi);
-      push(bc.opposite, s0 * bc.length, s1 * bc.length, ux * qx + uy * qy, cross(ux, uy, qx, qy),
-           w.sigma);
+      if (w.line)
+        push_line(bc.opposite, s0 * bc.length, s1 * bc.length, ux * sx + uy * sy,
+                  cross(ux, uy, sx, sy), w.sigma + sx * cx + sy * cy);
+      else
+        push(bc.opposite, s0 * bc.length, s1 * bc.length, ux * qx + uy * qy, cross(ux, uy, qx, qy),
+             w.sigma);
     }
   }
 
+  /// A line window with ray direction (nx, ny), renormalized against drift over many faces.
+  void push_line(int h, double b0, double b1, double nx, double ny, double sigma) {
+    const double n = norm(nx, ny);
+    push(h, b0, b1, nx / n, ny / n, sigma, true);
+  }
+
   const Mesh& mesh_;
-  const Layout& impl_;
+  const ExactLayout& impl_;
   double radius_;
   std::vector<double> d_, emitted_, incoming_, best_apex_, best_x_;
   std::priority_queue<Window, std::vector<Window>, Later> queue_;
@@ -388,6 +468,7 @@ class Propagation {
   struct Stored {
     detail::EdgeWindow geometry;
     int next = -1;
+    int halfedge = -1;  ///< the halfedge (face) it propagates into
     bool dead = false;  ///< wholly replaced by a newer window; unlinked
   };
   std::deque<Stored> store_;  // a deque: it grows by blocks, never by copying all of it
@@ -397,10 +478,10 @@ class Propagation {
 
 }  // namespace
 
-struct ExactSolver::Impl : Layout {};
+struct ExactSolver::Impl : ExactLayout {};
 
 ExactSolver::ExactSolver(const Mesh& mesh, ExactOptions options)
-    : GeodesicSolver(mesh), impl_(std::make_unique<Impl>()) {
+    : GeodesicSolver(mesh), impl_(std::make_shared<Impl>()) {
   if (!(options.max_radius > 0.0))
     throw InvalidArgument("exact: max_radius must be > 0, got " +
                           std::to_string(options.max_radius));
@@ -466,12 +547,15 @@ ExactSolver::ExactSolver(const Mesh& mesh, ExactOptions options)
   }
   impl_->total_angle = std::move(angle);
   impl_->face_halfedge.resize(static_cast<std::size_t>(mesh.n_faces()));
+  impl_->face_of.assign(n_he, -1);
   for (const auto fh : m.faces()) {
     // Start at the halfedge leaving corner 0 of F(), so corners and halfedges line up.
     auto heh = m.halfedge_handle(fh);
     while (m.from_vertex_handle(heh).idx() != mesh.F()(fh.idx(), 0))
       heh = m.next_halfedge_handle(heh);
     impl_->face_halfedge[static_cast<std::size_t>(fh.idx())] = heh.idx();
+    for (const auto g : m.fh_range(fh))
+      impl_->face_of[static_cast<std::size_t>(g.idx())] = fh.idx();
   }
 }
 
@@ -481,33 +565,50 @@ const ExactOptions& ExactSolver::options() const {
   return impl_->options;
 }
 
-DistanceField ExactSolver::solve(const Source& source) const {
-  validate(source, mesh());
-  Propagation propagation(mesh(), *impl_);
-  for (const SourceElement& element : source.elements) {
-    if (const int* v = std::get_if<int>(&element)) {
-      propagation.seed_vertex(*v);
-    } else if (const auto* p = std::get_if<SurfacePoint>(&element)) {
-      Eigen::Vector3d b = p->bary.cwiseMax(0.0);
-      for (int k = 0; k < 3; ++k)
-        if (b[k] <= kZeroBary) b[k] = 0.0;
-      b /= b.sum();
-      int corner = -1;
-      for (int k = 0; k < 3; ++k)
-        if (b[k] == 1.0) corner = k;
-      if (corner >= 0)
-        propagation.seed_vertex(mesh().F()(p->face, corner));
-      else
-        propagation.seed_point(p->face, b);
-    } else {
-      throw InvalidArgument("exact: polyline sources are not supported yet");
-    }
+namespace {
+
+/// Seeds every piece of the source (vertices, points, segments inside faces) and runs.
+std::vector<double> propagate(Propagation& propagation, const Mesh& mesh, const Source& source) {
+  validate(source, mesh);
+  for (const SourceSegment& piece : source_segments(mesh, source)) {
+    if (piece.a_bary == piece.b_bary)
+      propagation.seed_end(piece.face, piece.a_bary);
+    else
+      propagation.seed_segment(piece.face, piece.a_bary, piece.b_bary);
   }
+  return propagation.run();
+}
+
+DistanceField to_field(const std::vector<double>& d) {
   DistanceField field;
   field.method = Method::exact;
-  const std::vector<double> d = propagation.run();
   field.values = Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size()));
   return field;
+}
+
+}  // namespace
+
+DistanceField ExactSolver::solve(const Source& source) const {
+  Propagation propagation(mesh(), *impl_);
+  return to_field(propagate(propagation, mesh(), source));
+}
+
+ExactField ExactSolver::solve_field(const Source& source) const {
+  Propagation propagation(mesh(), *impl_);
+  ExactField result;
+  result.vertices_ = to_field(propagate(propagation, mesh(), source));
+  auto data = std::make_shared<detail::ExactFieldData>();
+  data->layout = impl_;
+  data->vertex_distance = result.vertices_.values;
+  propagation.windows(data->window_offsets, data->windows);
+  for (const SourceSegment& piece : source_segments(mesh(), source))
+    for (const detail::FacePiece& p :
+         detail::faces_holding(*impl_, {piece.face, piece.a_bary, piece.b_bary}))
+      data->pieces.push_back(p);
+  std::sort(data->pieces.begin(), data->pieces.end(),
+            [](const auto& x, const auto& y) { return x.face < y.face; });
+  result.data_ = std::move(data);
+  return result;
 }
 
 }  // namespace gics

@@ -13,11 +13,7 @@ struct Difference {
   const EdgeWindow& s;
 
   double value(double p) const { return w.at(p) - s.at(p); }
-  double slope(double p) const {
-    const double rw = std::sqrt((p - w.sx) * (p - w.sx) + w.sy2);
-    const double rs = std::sqrt((p - s.sx) * (p - s.sx) + s.sy2);
-    return (rw > 0.0 ? (p - w.sx) / rw : 0.0) - (rs > 0.0 ? (p - s.sx) / rs : 0.0);
-  }
+  double slope(double p) const { return w.slope(p) - s.slope(p); }
   /// Two Newton steps from x, kept only while they improve |value| and stay in [lo, hi].
   double polish(double x, double lo, double hi) const {
     for (int i = 0; i < 2; ++i) {
@@ -55,7 +51,18 @@ int quadratic_roots(double a, double b, double c, std::array<double, 2>& roots) 
 }  // namespace
 
 double EdgeWindow::at(double p) const {
-  return sigma + std::sqrt((p - sx) * (p - sx) + sy2);
+  return line ? sigma + sx * p : sigma + std::sqrt((p - sx) * (p - sx) + sy2);
+}
+
+double EdgeWindow::slope(double p) const {
+  if (line) return sx;
+  const double r = std::sqrt((p - sx) * (p - sx) + sy2);
+  return r > 0.0 ? (p - sx) / r : 0.0;
+}
+
+double EdgeWindow::lowest(double lo, double hi) const {
+  if (line) return std::min(at(lo), at(hi));
+  return at(std::clamp(sx, lo, hi));
 }
 
 int covered_parts(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi,
@@ -64,21 +71,34 @@ int covered_parts(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi
   hi = std::min({hi, w.b1, s.b1});
   if (!(hi > lo)) return 0;
   // Both functions are convex: their extremes on [lo, hi] settle most pairs without roots.
-  const auto lowest = [&](const EdgeWindow& x) { return x.at(std::clamp(x.sx, lo, hi)); };
-  const double w_low = lowest(w), s_low = lowest(s);
+  const double w_low = w.lowest(lo, hi), s_low = s.lowest(lo, hi);
   const double w_high = std::max(w.at(lo), w.at(hi)), s_high = std::max(s.at(lo), s.at(hi));
   if (s_low > w_high) return 0;
   if (s_high <= w_low) {
     out[0] = {lo, hi};
     return 1;
   }
-  // w(p) = s(p) ⇔ √((p−a)² + A) = ds + √((p−a')² + A') with ds = σ' − σ; squaring twice
-  // leaves (k1·p + k0)² = 4·ds²·((p − a')² + A').
-  const double a = w.sx, A = w.sy2, a2 = s.sx, A2 = s.sy2, ds = s.sigma - w.sigma;
-  const double k1 = 2.0 * (a2 - a), k0 = a * a - a2 * a2 + A - A2 - ds * ds;
   std::array<double, 2> roots{};
-  const int n_roots = quadratic_roots(k1 * k1 - 4.0 * ds * ds, 2.0 * k1 * k0 + 8.0 * ds * ds * a2,
-                                      k0 * k0 - 4.0 * ds * ds * (a2 * a2 + A2), roots);
+  int n_roots = 0;
+  if (!w.line && !s.line) {
+    // w(p) = s(p) ⇔ √((p−a)² + A) = ds + √((p−a')² + A') with ds = σ' − σ; squaring twice
+    // leaves (k1·p + k0)² = 4·ds²·((p − a')² + A').
+    const double a = w.sx, A = w.sy2, a2 = s.sx, A2 = s.sy2, ds = s.sigma - w.sigma;
+    const double k1 = 2.0 * (a2 - a), k0 = a * a - a2 * a2 + A - A2 - ds * ds;
+    n_roots = quadratic_roots(k1 * k1 - 4.0 * ds * ds, 2.0 * k1 * k0 + 8.0 * ds * ds * a2,
+                              k0 * k0 - 4.0 * ds * ds * (a2 * a2 + A2), roots);
+  } else if (w.line && s.line) {
+    // Two lines cross once, where (σ − σ') + (k − k')·p = 0.
+    n_roots = quadratic_roots(0.0, w.sx - s.sx, w.sigma - s.sigma, roots);
+  } else {
+    // A point window σ + √((p−a)² + A) against a line σ' + k·p: squaring
+    // (p−a)² + A = (m + k·p)² with m = σ' − σ gives (1−k²)p² − 2(a + m·k)p + a² + A − m² = 0
+    // (roots of the squared equation that are not crossings only add a cut).
+    const EdgeWindow& pt = w.line ? s : w;
+    const EdgeWindow& ln = w.line ? w : s;
+    const double a = pt.sx, A = pt.sy2, k = ln.sx, m = ln.sigma - pt.sigma;
+    n_roots = quadratic_roots(1.0 - k * k, -2.0 * (a + m * k), a * a + A - m * m, roots);
+  }
   const Difference diff{w, s};
   std::array<double, 4> cuts{};
   int n = 0;

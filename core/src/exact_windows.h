@@ -8,12 +8,20 @@
 
 namespace gics::detail {
 
-/// A window in the frame of its edge (from-vertex at 0): the distance at p ∈ [b0, b1] is
-/// sigma + √((p − sx)² + sy2), sy2 the squared distance of the pseudo-source from the edge line.
+/// A window in the frame of its edge (from-vertex at 0). A point window (line = false): the
+/// distance at p ∈ [b0, b1] is sigma + √((p − sx)² + sy2), sy2 the squared distance of the
+/// pseudo-source from the edge line. A line window (line = true; the band of parallel rays that
+/// leave a segment source perpendicularly, Bommes & Kobbelt 2007): the distance is
+/// sigma + sx·p, sx the cosine of the rays' angle with the edge (|sx| ≤ 1), sy2 its sine (> 0).
 struct EdgeWindow {
   double b0 = 0.0, b1 = 0.0, sx = 0.0, sy2 = 0.0, sigma = 0.0;
+  bool line = false;
 
   double at(double p) const;
+  /// d/dp of at(p).
+  double slope(double p) const;
+  /// The smallest value on [lo, hi] (both functions are convex).
+  double lowest(double lo, double hi) const;
 };
 
 /// A closed interval of an edge.

@@ -17,16 +17,19 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace gics {
 namespace {
 
 constexpr double kRel = 1e-9;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// |a − b| within kRel of the larger, or of `scale` near zero.
 void expect_close(const Eigen::VectorXd& d, const Eigen::VectorXd& expected, double scale) {
@@ -72,6 +75,153 @@ TEST(ExactSolver, PlaneIsEuclideanFromVerticesAndPoints) {
     const SurfacePoint on_edge{57, Eigen::Vector3d(0.4, 0.6, 0.0)};
     expect_close(solver.solve(Source::point(on_edge)).values,
                  euclidean_from(mesh, position(mesh, on_edge)), 1.0);
+  }
+}
+
+/// Distances from the 3D polyline through `points` (straight segments between them).
+Eigen::VectorXd euclidean_from_polyline(const Mesh& mesh,
+                                        const std::vector<Eigen::Vector3d>& points) {
+  Eigen::VectorXd d = Eigen::VectorXd::Constant(mesh.n_vertices(), kInf);
+  for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    for (int v = 0; v < mesh.n_vertices(); ++v) {
+      const Eigen::Vector3d x = mesh.V().row(v).transpose(), a = points[i], t = points[i + 1] - a;
+      const double s = std::clamp((x - a).dot(t) / t.squaredNorm(), 0.0, 1.0);
+      d[v] = std::min(d[v], (x - (a + s * t)).norm());
+    }
+  return d;
+}
+
+/// The surface point of a flat (z = 0) mesh at (x, y), inside some face.
+SurfacePoint locate(const Mesh& mesh, const Eigen::Vector2d& x) {
+  for (int f = 0; f < mesh.n_faces(); ++f) {
+    const auto corner = [&](int k) {
+      return Eigen::Vector2d(mesh.V().row(mesh.F()(f, k)).head<2>());
+    };
+    const Eigen::Vector2d a = corner(0), u = corner(1) - a, w = corner(2) - a, q = x - a;
+    const double det = u.x() * w.y() - u.y() * w.x();
+    const double b1 = (q.x() * w.y() - q.y() * w.x()) / det,
+                 b2 = (u.x() * q.y() - u.y() * q.x()) / det;
+    if (b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0)
+      return {f, Eigen::Vector3d(1.0 - b1 - b2, b1, b2)};
+  }
+  ADD_FAILURE() << "no face holds (" << x.transpose() << ")";
+  return {};
+}
+
+/// The straight polyline through `corners` on a flat mesh, as a surface polyline: the corners
+/// and every crossing of an edge, so that consecutive points share a face.
+SurfacePolyline flat_polyline(const Mesh& mesh, const std::vector<Eigen::Vector2d>& corners) {
+  SurfacePolyline line;
+  for (std::size_t i = 0; i + 1 < corners.size(); ++i) {
+    line.points.push_back(locate(mesh, corners[i]));
+    const Eigen::Vector2d p = corners[i], r = corners[i + 1] - p;
+    std::vector<std::pair<double, SurfacePoint>> hits;
+    for (int f = 0; f < mesh.n_faces(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d e0 = mesh.V().row(mesh.F()(f, k)).head<2>(),
+                              e = Eigen::Vector2d(
+                                      mesh.V().row(mesh.F()(f, (k + 1) % 3)).head<2>()) -
+                                  e0,
+                              q = e0 - p;
+        const double den = r.x() * e.y() - r.y() * e.x();
+        if (den == 0.0) continue;
+        const double t = (q.x() * e.y() - q.y() * e.x()) / den,
+                     s = (q.x() * r.y() - q.y() * r.x()) / den;
+        if (!(t > 1e-9 && t < 1.0 - 1e-9 && s >= 0.0 && s <= 1.0)) continue;
+        SurfacePoint hit{f, Eigen::Vector3d::Zero()};
+        hit.bary[k] = 1.0 - s;
+        hit.bary[(k + 1) % 3] = s;
+        hits.emplace_back(t, hit);
+      }
+    std::sort(hits.begin(), hits.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (std::size_t j = 0; j < hits.size(); ++j)
+      if (j == 0 || hits[j].first - hits[j - 1].first > 1e-9) line.points.push_back(hits[j].second);
+  }
+  line.points.push_back(locate(mesh, corners.back()));
+  return line;
+}
+
+TEST(ExactSolver, PlaneSegmentIsEuclideanPointSegmentDistance) {
+  for (const double jitter : {0.0, 0.3}) {
+    const Mesh mesh = procedural::plane_patch(2.0, 1.0, 24, 13, jitter);
+    const ExactSolver solver(mesh);
+    // Inside one face, in several directions; from a vertex to a point; along an edge.
+    for (const int f : {0, 101, mesh.n_faces() / 2, mesh.n_faces() - 1}) {
+      for (const auto& [a, b] :
+           {std::pair{Eigen::Vector3d(0.2, 0.3, 0.5), Eigen::Vector3d(0.6, 0.3, 0.1)},
+            std::pair{Eigen::Vector3d(0.1, 0.1, 0.8), Eigen::Vector3d(0.45, 0.45, 0.1)},
+            std::pair{Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(0.2, 0.5, 0.3)},
+            std::pair{Eigen::Vector3d(0.0, 1.0, 0.0), Eigen::Vector3d(0.0, 0.0, 1.0)}}) {
+        const SurfacePoint pa{f, a}, pb{f, b};
+        SCOPED_TRACE("jitter " + std::to_string(jitter) + " face " + std::to_string(f));
+        expect_close(solver.solve(Source::polyline({{pa, pb}})).values,
+                     euclidean_from_polyline(mesh, {position(mesh, pa), position(mesh, pb)}), 1.0);
+      }
+    }
+  }
+}
+
+TEST(ExactSolver, PolylineAcrossFacesAndSetWithAVertex) {
+  for (const double jitter : {0.0, 0.3}) {
+    const Mesh mesh = procedural::plane_patch(2.0, 1.0, 24, 13, jitter);
+    const ExactSolver solver(mesh);
+    const std::vector<Eigen::Vector2d> corners{{0.313, 0.217}, {1.121, 0.771}, {1.737, 0.149}};
+    const SurfacePolyline line = flat_polyline(mesh, corners);
+    ASSERT_GT(line.points.size(), 20u);  // it crosses many faces
+    std::vector<Eigen::Vector3d> points;
+    for (const Eigen::Vector2d& c : corners) points.emplace_back(c.x(), c.y(), 0.0);
+    const Eigen::VectorXd expected = euclidean_from_polyline(mesh, points);
+    SCOPED_TRACE("jitter " + std::to_string(jitter));
+    expect_close(solver.solve(Source::polyline(line)).values, expected, 1.0);
+    // With a vertex: the minimum of both.
+    Source both = Source::polyline(line);
+    const int v = 10 * 25 + 3;
+    both.elements.emplace_back(v);
+    expect_close(solver.solve(both).values,
+                 expected.cwiseMin(euclidean_from(mesh, mesh.V().row(v).transpose())), 1.0);
+  }
+}
+
+TEST(ExactSolver, BentStripKeepsSegmentDistances) {
+  const Mesh flat = procedural::plane_patch(3.0, 1.0, 30, 10);
+  const Mesh bent = procedural::bent_strip(3.0, 1.0, 30, 10, 1.5 * std::numbers::pi);
+  const SurfacePolyline line = flat_polyline(flat, {{0.21, 0.13}, {2.43, 0.87}});
+  std::vector<Eigen::Vector3d> ends{{0.21, 0.13, 0.0}, {2.43, 0.87, 0.0}};
+  expect_close(ExactSolver(bent).solve(Source::polyline(line)).values,
+               euclidean_from_polyline(flat, ends), 1.0);
+}
+
+TEST(ExactSolver, SegmentOnACurvedSurfaceIsTheLimitOfItsPoints) {
+  // On a torus (saddles inside), the distance from an edge is the minimum over its points: it
+  // lies between that minimum over n sample points and the same less half their spacing.
+  const Mesh mesh = procedural::torus(2.0, 0.7, 40, 16);
+  const ExactSolver solver(mesh);
+  const TriMesh& m = mesh.halfedges();
+  for (const int v0 : {0, 8, 200}) {
+    // The edge from v0 to a neighbour (in both its faces), and a segment inside a face.
+    const auto heh = *m.voh_range(TriMesh::VertexHandle(v0)).begin();
+    const int f = m.face_handle(heh).idx(), v1 = m.to_vertex_handle(heh).idx();
+    SurfacePoint a{f, Eigen::Vector3d::Zero()}, b{f, Eigen::Vector3d::Zero()};
+    for (int k = 0; k < 3; ++k) {
+      a.bary[k] = mesh.F()(f, k) == v0 ? 1.0 : 0.0;
+      b.bary[k] = mesh.F()(f, k) == v1 ? 1.0 : 0.0;
+    }
+    const SurfacePoint c{f, Eigen::Vector3d(0.2, 0.3, 0.5)}, e{f, Eigen::Vector3d(0.6, 0.3, 0.1)};
+    for (const auto& [p, q] : {std::pair{a, b}, std::pair{c, e}}) {
+      SCOPED_TRACE("vertex " + std::to_string(v0));
+      const double length = (position(mesh, q) - position(mesh, p)).norm();
+      const Eigen::VectorXd d = solver.solve(Source::polyline({{p, q}})).values;
+      constexpr int n = 64;
+      Source samples;
+      for (int i = 0; i <= n; ++i)
+        samples.elements.emplace_back(SurfacePoint{f, ((n - i) * p.bary + i * q.bary) / n});
+      const Eigen::VectorXd upper = solver.solve(samples).values;
+      for (int v = 0; v < mesh.n_vertices(); ++v) {
+        EXPECT_LE(d[v], upper[v] + 1e-12) << v;
+        EXPECT_GE(d[v], upper[v] - 0.5 * length / n - 1e-12) << v;
+      }
+    }
   }
 }
 
@@ -222,16 +372,10 @@ TEST(ExactSolver, MaxRadiusCutsOffAndKeepsTheRest) {
   EXPECT_THROW(ExactSolver(mesh, {.max_radius = std::nan("")}), InvalidArgument);
 }
 
-TEST(ExactSolver, RefusesPolylinesAndBadSources) {
+TEST(ExactSolver, RefusesBadSources) {
   const Mesh mesh = procedural::plane_patch(1.0, 1.0, 4, 4);
   const ExactSolver solver(mesh);
-  const Source line = Source::polyline({{vertex_point(mesh, 0), vertex_point(mesh, 1)}});
-  try {
-    solver.solve(line);
-    ADD_FAILURE() << "polyline accepted";
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("polyline sources are not supported"), std::string::npos);
-  }
+  EXPECT_THROW(solver.solve(Source::polyline({{vertex_point(mesh, 0)}})), InvalidArgument);
   EXPECT_THROW(solver.solve(Source::vertex(mesh.n_vertices())), InvalidArgument);
   EXPECT_THROW(solver.solve(Source{}), InvalidArgument);
 }

@@ -12,6 +12,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace gics::test {
 
@@ -35,6 +36,19 @@ class CgalGeodesic {
     ShortestPath sp(surface_);
     sp.add_source_point(SurfaceMesh::Face_index(static_cast<unsigned>(p.face)), cgal_bary(p));
     return distances(sp);
+  }
+
+  /// Distances from vertex v to surface points (not only vertices).
+  std::vector<double> from_vertex_at(int v, const std::vector<SurfacePoint>& points) const {
+    ShortestPath sp(surface_);
+    sp.add_source_point(SurfaceMesh::Vertex_index(static_cast<unsigned>(v)));
+    sp.build_sequence_tree();
+    std::vector<double> d;
+    for (const SurfacePoint& p : points)
+      d.push_back(sp.shortest_distance_to_source_points(
+                        SurfaceMesh::Face_index(static_cast<unsigned>(p.face)), cgal_bary(p))
+                      .first);
+    return d;
   }
 
   /// The 3D point CGAL places for p, to check the coordinate convention.

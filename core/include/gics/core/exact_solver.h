@@ -16,6 +16,34 @@ struct ExactOptions {
   double max_radius = std::numeric_limits<double>::infinity();
 };
 
+namespace detail {
+struct ExactFieldData;
+}
+
+/// One exact solve with its windows kept: the distance at every surface point, not only at the
+/// vertices (for isocontours drawn exactly and for the Princeton error). Cheap to copy (shared,
+/// immutable); independent of the solver's lifetime.
+class ExactField {
+ public:
+  /// The #V vertex distances, as ExactSolver::solve gives them.
+  const DistanceField& vertices() const { return vertices_; }
+
+  /// The exact geodesic distance at p: the minimum over the windows on p's face's edges that see
+  /// p (σ + |S − p| for a point window, σ + n·p for a segment's band), over the face's corners
+  /// (d(v) + |v − p|) and over source pieces inside the face. Equals vertices() at the corners;
+  /// +infinity where unreached or beyond max_radius. Throws InvalidArgument for a face out of
+  /// range or barycentrics that are not finite, negative or do not sum to 1 (±1e-6).
+  double distance_at(const SurfacePoint& p) const;
+
+  /// How many windows it keeps (48 bytes each).
+  std::size_t window_count() const;
+
+ private:
+  friend class ExactSolver;
+  DistanceField vertices_;
+  std::shared_ptr<const detail::ExactFieldData> data_;
+};
+
 /// Exact polyhedral geodesics: the shortest paths on the piecewise flat surface, computed by
 /// continuous-Dijkstra window propagation (Chen & Han 1990; Surazhsky et al. 2005, "Fast exact
 /// and approximate geodesics on meshes"; the vertex filters of Xin & Wang 2009, "Improving Chen
@@ -43,8 +71,13 @@ struct ExactOptions {
 /// edge length).
 ///
 /// Sources: vertices, points inside faces or on edges (windows on the edges of every face that
-/// holds the point, exact distances to its corners), and sets of them. Polyline sources need
-/// line-source windows (Bommes & Kobbelt 2007) and are refused with InvalidArgument.
+/// holds the point, exact distances to its corners), polylines, and sets of them. A polyline is
+/// cut into segments inside faces (source_segments), each a line source (Bommes & Kobbelt 2007):
+/// in any unfolding the distance to a segment AB is min(|X − A|, |X − B|, the perpendicular
+/// distance where X's foot falls inside AB), so a segment seeds point windows from A and B and,
+/// on each edge of its face, a line window carrying the band of rays that leave AB
+/// perpendicularly (distance σ + n·X for the unit normal n: parallel rays, unfolded exactly like
+/// a point source's). Window trimming takes the minimum of the three, exactly.
 /// solve() keeps all its state in a local object, so concurrent calls are safe; solve_many() is the
 /// base class's thread pool.
 class ExactSolver final : public GeodesicSolver {
@@ -58,12 +91,16 @@ class ExactSolver final : public GeodesicSolver {
   const ExactOptions& options() const;
 
   /// #V exact geodesic distances; +infinity on components the source does not touch and beyond
-  /// max_radius. Throws InvalidArgument on an invalid source or one holding a polyline.
+  /// max_radius. Throws InvalidArgument on an invalid source.
   DistanceField solve(const Source& source) const override;
+
+  /// The same solve, keeping the windows so that the distance can be evaluated anywhere on the
+  /// surface (ExactField::distance_at). Costs the windows' memory (window_count() × 48 bytes).
+  ExactField solve_field(const Source& source) const;
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace gics
