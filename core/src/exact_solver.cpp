@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
+#include <memory>
 #include <numbers>
 #include <queue>
 #include <string>
@@ -40,7 +40,6 @@ using detail::Halfedge;
 /// sigma + |(sx, sy) − (p, 0)|, with the pseudo-source (sx, sy) below the edge (sy < 0); or, for
 /// a line window (a segment source's band of parallel rays), sigma + sx·x + sy·y at (x, y) with
 /// (sx, sy) the unit ray direction, into the face (sy > 0).
-/// A queue entry with halfedge < 0 is instead the pseudo-source event of vertex −1 − halfedge.
 struct Window {
   double key = 0.0;  ///< smallest distance on the interval: the queue order
   double b0 = 0.0, b1 = 0.0, sx = 0.0, sy = 0.0, sigma = 0.0;
@@ -51,8 +50,37 @@ struct Window {
   double at(double p) const { return line ? sigma + sx * p : sigma + norm(p - sx, sy); }
 };
 
+/// A queue entry: a stored window (id ≥ 0), or the pseudo-source event of vertex −1 − id, by
+/// its smallest distance. Small, so that the heap moves 16 bytes, not a window.
+struct Entry {
+  double key = 0.0;
+  int id = 0;
+};
+
 struct Later {
-  bool operator()(const Window& a, const Window& b) const { return a.key > b.key; }
+  bool operator()(const Entry& a, const Entry& b) const { return a.key > b.key; }
+};
+
+/// A growing array in blocks that never move: indexing is a shift and a mask, and growing never
+/// copies what is stored (nor holds two copies at its peak).
+template <class T>
+class BlockStore {
+ public:
+  T& operator[](int i) { return blocks_[static_cast<std::size_t>(i >> kShift)][i & kMask]; }
+  const T& operator[](int i) const {
+    return blocks_[static_cast<std::size_t>(i >> kShift)][i & kMask];
+  }
+  int size() const { return size_; }
+  int push_back(const T& x) {
+    if ((size_ & kMask) == 0) blocks_.push_back(std::make_unique<T[]>(kBlock));
+    blocks_.back()[size_ & kMask] = x;
+    return size_++;
+  }
+
+ private:
+  static constexpr int kShift = 12, kBlock = 1 << kShift, kMask = kBlock - 1;
+  std::vector<std::unique_ptr<T[]>> blocks_;
+  int size_ = 0;
 };
 
 double cross(double ax, double ay, double bx, double by) {
@@ -164,12 +192,13 @@ class Propagation {
   /// give the distance inside every face), grouped by the halfedge they propagate into.
   void windows(std::vector<int>& offsets, std::vector<detail::FieldWindow>& out) const {
     offsets.assign(impl_.halfedges.size() + 1, 0);
-    for (const Stored& w : store_)
-      if (!w.dead) ++offsets[static_cast<std::size_t>(w.halfedge) + 1];
+    for (int i = 0; i < store_.size(); ++i)
+      if (!store_[i].dead) ++offsets[static_cast<std::size_t>(store_[i].halfedge) + 1];
     for (std::size_t h = 0; h + 1 < offsets.size(); ++h) offsets[h + 1] += offsets[h];
     out.resize(static_cast<std::size_t>(offsets.back()));
     std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-    for (const Stored& w : store_) {
+    for (int i = 0; i < store_.size(); ++i) {
+      const Stored& w = store_[i];
       if (w.dead) continue;
       const detail::EdgeWindow& g = w.geometry;
       const double L = he(w.halfedge).length;
@@ -182,10 +211,10 @@ class Propagation {
       if (g.line) {
         f.sx = odd ? -g.sx : g.sx;
         f.sigma = odd ? g.sigma + g.sx * L : g.sigma;
-        f.sy = g.sy2;
+        f.sy = g.sy;
       } else {
         f.sx = odd ? L - g.sx : g.sx;
-        f.sy = -std::sqrt(g.sy2);
+        f.sy = -g.sy;
       }
       out[static_cast<std::size_t>(fill[static_cast<std::size_t>(w.halfedge)]++)] = f;
     }
@@ -193,17 +222,19 @@ class Propagation {
 
   std::vector<double> run() {
     while (!queue_.empty()) {
-      const Window w = queue_.top();
+      const Entry top = queue_.top();
       queue_.pop();
-      if (w.halfedge < 0) {
-        const auto v = static_cast<std::size_t>(-1 - w.halfedge);
-        if (w.key == d_[v] && w.key < emitted_[v]) {
-          emitted_[v] = w.key;
-          emit(static_cast<int>(v), w.key, false);
+      if (top.id < 0) {
+        const auto v = static_cast<std::size_t>(-1 - top.id);
+        if (top.key == d_[v] && top.key < emitted_[v]) {
+          emitted_[v] = top.key;
+          emit(static_cast<int>(v), top.key, false);
         }
         continue;
       }
-      if (store_[static_cast<std::size_t>(w.stored)].dead) continue;
+      if (store_[top.id].dead) continue;
+      // The stored interval: it may have shrunk where newer windows are at most as long.
+      const Window w = stored_window(top.id);
       const Halfedge& e = he(w.halfedge);
       // Windows queued on this edge after w may be shorter on part of it.
       trim(w, head_[static_cast<std::size_t>(w.halfedge / 2)], w.stored);
@@ -235,10 +266,7 @@ class Propagation {
     current = value;
     if (impl_.pseudo[static_cast<std::size_t>(v)] && value <= radius_) {
       incoming_[static_cast<std::size_t>(v)] = direction();
-      Window event;
-      event.key = value;
-      event.halfedge = -1 - v;
-      queue_.push(event);
+      queue_.push({value, -1 - v});
     }
   }
 
@@ -255,45 +283,33 @@ class Propagation {
     w.sigma = sigma;
     w.halfedge = h;
     w.line = line;
-    trim(w, head_[static_cast<std::size_t>(h / 2)], -1);
-    if (pieces_.size() == 1 && pieces_[0].lo == w.b0 && pieces_[0].hi == w.b1) {
-      queue(w);
-      return;
-    }
-    const std::vector<detail::Interval> pieces = pieces_;
-    for (const detail::Interval& piece : pieces) {
-      if (!(piece.hi - piece.lo > kMinWidth * e.length)) continue;
-      Window part = w;
-      part.b0 = piece.lo;
-      part.b1 = piece.hi;
-      queue(part);
-    }
-  }
-
-  /// Queues w unless it lies beyond the radius or its edge's ends reach all of it more cheaply,
-  /// and stores it as a witness for later windows on its edge.
-  void queue(Window w) {
-    const Halfedge& e = he(w.halfedge);
-    w.key = w.line ? std::min(w.at(w.b0), w.at(w.b1))
-                   : w.sigma + norm(std::clamp(w.sx, w.b0, w.b1) - w.sx, w.sy);
-    if (w.key > radius_ || dominated(w, e.length, d(e.from), d(e.to))) return;
-    const auto edge = static_cast<std::size_t>(w.halfedge / 2);
+    // One pass over the edge's stored windows, one root finding per pair: w gives way where an
+    // older window is at most as long (MMP's trimming; the newer one yields, so that two equal
+    // windows never erase each other), and an older one gives way where w is shorter: it shrinks
+    // at an end, or goes entirely (a queued one is then skipped when popped). Where w is shorter
+    // but itself gives way to a third window, or is not queued (beyond the radius, or its edge's
+    // ends reach it more cheaply), that is shorter still, so the lower envelope is kept.
     const detail::EdgeWindow g = even_frame(w);
-    // Older windows of the edge give way where w is at most as long: they shrink at an end, or
-    // go entirely (a queued one is then skipped when popped). The list stays the lower envelope.
-    std::array<detail::Interval, 2> covered;
-    int* link = &head_[edge];
-    while (*link >= 0) {
-      Stored& old = store_[static_cast<std::size_t>(*link)];
+    pieces_.assign(1, {g.b0, g.b1});
+    detail::Order order;
+    for (int* link = &head_[static_cast<std::size_t>(h / 2)]; *link >= 0 && !pieces_.empty();) {
+      Stored& old = store_[*link];
       detail::EdgeWindow& o = old.geometry;
-      const int n = detail::covered_parts(o, g, o.b0, o.b1, covered);
-      if (n == 1 && covered[0].lo <= o.b0 && covered[0].hi >= o.b1) {
+      if (!(std::min(o.b1, g.b1) > std::max(o.b0, g.b0))) {  // most of the list: apart
+        link = &old.next;
+        continue;
+      }
+      detail::compare(g, o, g.b0, g.b1, order);
+      for (int k = 0; k < order.n_covered; ++k)
+        detail::subtract(pieces_, order.covered[static_cast<std::size_t>(k)]);
+      const auto& shorter = order.shorter;
+      if (order.n_shorter == 1 && shorter[0].lo <= o.b0 && shorter[0].hi >= o.b1) {
         old.dead = true;
         *link = old.next;
         continue;
       }
-      for (int k = 0; k < n; ++k) {
-        const detail::Interval& c = covered[static_cast<std::size_t>(k)];
+      for (int k = 0; k < order.n_shorter; ++k) {
+        const detail::Interval& c = shorter[static_cast<std::size_t>(k)];
         if (c.lo <= o.b0)
           o.b0 = std::max(o.b0, c.hi);
         else if (c.hi >= o.b1)
@@ -301,10 +317,53 @@ class Propagation {
       }
       link = &old.next;
     }
-    w.stored = static_cast<int>(store_.size());
-    store_.push_back({g, head_[edge], w.halfedge, false});
+    const double L = e.length;
+    for (const detail::Interval& piece : pieces_) {  // queue() leaves pieces_ alone
+      if (!(piece.hi - piece.lo > kMinWidth * L)) continue;
+      Window part = w;
+      part.b0 = h % 2 == 0 ? piece.lo : L - piece.hi;
+      part.b1 = h % 2 == 0 ? piece.hi : L - piece.lo;
+      if (pieces_.size() == 1 && piece.lo == g.b0 && piece.hi == g.b1) part.b0 = b0, part.b1 = b1;
+      queue(part);
+    }
+  }
+
+  /// Queues w unless it lies beyond the radius or its edge's ends reach all of it more cheaply,
+  /// and stores it as a witness for later windows on its edge (push() has trimmed both).
+  void queue(Window w) {
+    const Halfedge& e = he(w.halfedge);
+    w.key = w.line ? std::min(w.at(w.b0), w.at(w.b1))
+                   : w.sigma + norm(std::clamp(w.sx, w.b0, w.b1) - w.sx, w.sy);
+    if (w.key > radius_ || dominated(w, e.length, d(e.from), d(e.to))) return;
+    const auto edge = static_cast<std::size_t>(w.halfedge / 2);
+    const detail::EdgeWindow g = even_frame(w);
+    w.stored = store_.push_back({g, head_[edge], w.halfedge, false});
     head_[edge] = w.stored;
-    queue_.push(w);
+    queue_.push({w.key, w.stored});
+  }
+
+  /// Stored window `id` in the frame of its own halfedge.
+  Window stored_window(int id) const {
+    const Stored& s = store_[id];
+    const detail::EdgeWindow& g = s.geometry;
+    Window w;
+    w.halfedge = s.halfedge;
+    w.stored = id;
+    w.line = g.line;
+    w.sy = g.line ? g.sy : -g.sy;
+    if (s.halfedge % 2 == 0) {
+      w.b0 = g.b0;
+      w.b1 = g.b1;
+      w.sx = g.sx;
+      w.sigma = g.sigma;
+    } else {
+      const double L = he(s.halfedge).length;
+      w.b0 = L - g.b1;
+      w.b1 = L - g.b0;
+      w.sx = g.line ? -g.sx : L - g.sx;
+      w.sigma = g.line ? g.sigma + g.sx * L : g.sigma;
+    }
+    return w;
   }
 
   /// w in the frame of the even halfedge of its edge.
@@ -314,8 +373,8 @@ class Propagation {
       if (w.halfedge % 2 == 0) return {w.b0, w.b1, w.sx, w.sy, w.sigma, true};
       return {L - w.b1, L - w.b0, -w.sx, w.sy, w.sigma + w.sx * L, true};
     }
-    if (w.halfedge % 2 == 0) return {w.b0, w.b1, w.sx, w.sy * w.sy, w.sigma};
-    return {L - w.b1, L - w.b0, L - w.sx, w.sy * w.sy, w.sigma};
+    if (w.halfedge % 2 == 0) return {w.b0, w.b1, w.sx, -w.sy, w.sigma};
+    return {L - w.b1, L - w.b0, L - w.sx, -w.sy, w.sigma};
   }
 
   /// pieces_ = the parts of w's interval (in w's frame) where no stored window from `first`
@@ -326,10 +385,10 @@ class Propagation {
     const detail::EdgeWindow g = even_frame(w);
     pieces_.assign(1, {g.b0, g.b1});
     std::array<detail::Interval, 2> covered;
-    for (int i = first; i >= 0 && i != last && !pieces_.empty();
-         i = store_[static_cast<std::size_t>(i)].next) {
-      const int n = detail::covered_parts(g, store_[static_cast<std::size_t>(i)].geometry, g.b0,
-                                          g.b1, covered);
+    for (int i = first; i >= 0 && i != last && !pieces_.empty(); i = store_[i].next) {
+      const detail::EdgeWindow& o = store_[i].geometry;
+      if (!(std::min(o.b1, g.b1) > std::max(o.b0, g.b0))) continue;  // most of the list: apart
+      const int n = detail::covered_parts(g, o, g.b0, g.b1, covered);
       for (int k = 0; k < n; ++k) detail::subtract(pieces_, covered[static_cast<std::size_t>(k)]);
     }
     if (odd)
@@ -462,7 +521,7 @@ class Propagation {
   const ExactLayout& impl_;
   double radius_;
   std::vector<double> d_, emitted_, incoming_, best_apex_, best_x_;
-  std::priority_queue<Window, std::vector<Window>, Later> queue_;
+  std::priority_queue<Entry, std::vector<Entry>, Later> queue_;
   /// Every window ever queued, per edge (newest first), in the frame of the edge's even
   /// halfedge: real paths, so each may trim the windows that come after it.
   struct Stored {
@@ -471,7 +530,7 @@ class Propagation {
     int halfedge = -1;  ///< the halfedge (face) it propagates into
     bool dead = false;  ///< wholly replaced by a newer window; unlinked
   };
-  std::deque<Stored> store_;  // a deque: it grows by blocks, never by copying all of it
+  BlockStore<Stored> store_;
   std::vector<int> head_;
   std::vector<detail::Interval> pieces_, popped_;
 };

@@ -51,12 +51,12 @@ int quadratic_roots(double a, double b, double c, std::array<double, 2>& roots) 
 }  // namespace
 
 double EdgeWindow::at(double p) const {
-  return line ? sigma + sx * p : sigma + std::sqrt((p - sx) * (p - sx) + sy2);
+  return line ? sigma + sx * p : sigma + std::sqrt((p - sx) * (p - sx) + sy * sy);
 }
 
 double EdgeWindow::slope(double p) const {
   if (line) return sx;
-  const double r = std::sqrt((p - sx) * (p - sx) + sy2);
+  const double r = std::sqrt((p - sx) * (p - sx) + sy * sy);
   return r > 0.0 ? (p - sx) / r : 0.0;
 }
 
@@ -67,23 +67,37 @@ double EdgeWindow::lowest(double lo, double hi) const {
 
 int covered_parts(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi,
                   std::array<Interval, 2>& out) {
+  Order order;
+  compare(w, s, lo, hi, order);
+  out = order.covered;
+  return order.n_covered;
+}
+
+void compare(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi, Order& order) {
+  order.n_covered = order.n_shorter = 0;
   lo = std::max({lo, w.b0, s.b0});
   hi = std::min({hi, w.b1, s.b1});
-  if (!(hi > lo)) return 0;
+  if (!(hi > lo)) return;
+  // Appends [x0, x1] to covered (s ≤ w there) or shorter (w < s), merging with a neighbour.
+  const auto add = [&](bool covered, double x0, double x1) {
+    std::array<Interval, 2>& out = covered ? order.covered : order.shorter;
+    int& count = covered ? order.n_covered : order.n_shorter;
+    if (count > 0 && out[static_cast<std::size_t>(count) - 1].hi == x0)
+      out[static_cast<std::size_t>(count) - 1].hi = x1;
+    else
+      out[static_cast<std::size_t>(count++)] = {x0, x1};
+  };
   // Both functions are convex: their extremes on [lo, hi] settle most pairs without roots.
   const double w_low = w.lowest(lo, hi), s_low = s.lowest(lo, hi);
   const double w_high = std::max(w.at(lo), w.at(hi)), s_high = std::max(s.at(lo), s.at(hi));
-  if (s_low > w_high) return 0;
-  if (s_high <= w_low) {
-    out[0] = {lo, hi};
-    return 1;
-  }
+  if (s_low > w_high) return add(false, lo, hi);
+  if (s_high <= w_low) return add(true, lo, hi);
   std::array<double, 2> roots{};
   int n_roots = 0;
   if (!w.line && !s.line) {
     // w(p) = s(p) ⇔ √((p−a)² + A) = ds + √((p−a')² + A') with ds = σ' − σ; squaring twice
     // leaves (k1·p + k0)² = 4·ds²·((p − a')² + A').
-    const double a = w.sx, A = w.sy2, a2 = s.sx, A2 = s.sy2, ds = s.sigma - w.sigma;
+    const double a = w.sx, A = w.sy * w.sy, a2 = s.sx, A2 = s.sy * s.sy, ds = s.sigma - w.sigma;
     const double k1 = 2.0 * (a2 - a), k0 = a * a - a2 * a2 + A - A2 - ds * ds;
     n_roots = quadratic_roots(k1 * k1 - 4.0 * ds * ds, 2.0 * k1 * k0 + 8.0 * ds * ds * a2,
                               k0 * k0 - 4.0 * ds * ds * (a2 * a2 + A2), roots);
@@ -96,7 +110,7 @@ int covered_parts(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi
     // (roots of the squared equation that are not crossings only add a cut).
     const EdgeWindow& pt = w.line ? s : w;
     const EdgeWindow& ln = w.line ? w : s;
-    const double a = pt.sx, A = pt.sy2, k = ln.sx, m = ln.sigma - pt.sigma;
+    const double a = pt.sx, A = pt.sy * pt.sy, k = ln.sx, m = ln.sigma - pt.sigma;
     n_roots = quadratic_roots(1.0 - k * k, -2.0 * (a + m * k), a * a + A - m * m, roots);
   }
   const Difference diff{w, s};
@@ -109,16 +123,10 @@ int covered_parts(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi
   }
   cuts[static_cast<std::size_t>(n++)] = hi;
   if (n == 4 && cuts[1] > cuts[2]) std::swap(cuts[1], cuts[2]);
-  int count = 0;
   for (int i = 0; i + 1 < n; ++i) {
     const double x0 = cuts[static_cast<std::size_t>(i)], x1 = cuts[static_cast<std::size_t>(i) + 1];
-    if (!(x1 > x0) || diff.value(0.5 * (x0 + x1)) < 0.0) continue;
-    if (count > 0 && out[static_cast<std::size_t>(count) - 1].hi == x0)
-      out[static_cast<std::size_t>(count) - 1].hi = x1;
-    else
-      out[static_cast<std::size_t>(count++)] = {x0, x1};
+    if (x1 > x0) add(!(diff.value(0.5 * (x0 + x1)) < 0.0), x0, x1);
   }
-  return count;
 }
 
 void subtract(std::vector<Interval>& pieces, const Interval& cut) {

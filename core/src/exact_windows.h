@@ -9,12 +9,12 @@
 namespace gics::detail {
 
 /// A window in the frame of its edge (from-vertex at 0). A point window (line = false): the
-/// distance at p ∈ [b0, b1] is sigma + √((p − sx)² + sy2), sy2 the squared distance of the
+/// distance at p ∈ [b0, b1] is sigma + √((p − sx)² + sy²), sy ≥ 0 the distance of the
 /// pseudo-source from the edge line. A line window (line = true; the band of parallel rays that
 /// leave a segment source perpendicularly, Bommes & Kobbelt 2007): the distance is
-/// sigma + sx·p, sx the cosine of the rays' angle with the edge (|sx| ≤ 1), sy2 its sine (> 0).
+/// sigma + sx·p, sx the cosine of the rays' angle with the edge (|sx| ≤ 1), sy its sine (> 0).
 struct EdgeWindow {
-  double b0 = 0.0, b1 = 0.0, sx = 0.0, sy2 = 0.0, sigma = 0.0;
+  double b0 = 0.0, b1 = 0.0, sx = 0.0, sy = 0.0, sigma = 0.0;
   bool line = false;
 
   double at(double p) const;
@@ -35,6 +35,16 @@ struct Interval {
 /// sign is read at the midpoint.
 int covered_parts(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi,
                   std::array<Interval, 2>& out);
+
+/// Where on the common part of [lo, hi] and both intervals `s` is at most `w` (covered) and
+/// where `w` is shorter (the rest), each as ≤ 2 intervals in increasing order.
+struct Order {
+  std::array<Interval, 2> covered, shorter;
+  int n_covered = 0, n_shorter = 0;
+};
+
+/// covered_parts and its complement in one root finding.
+void compare(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi, Order& order);
 
 /// Removes `cut` from the disjoint intervals `pieces`, splitting one where needed.
 void subtract(std::vector<Interval>& pieces, const Interval& cut);
