@@ -88,8 +88,13 @@ void compare(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi, Ord
       out[static_cast<std::size_t>(count++)] = {x0, x1};
   };
   // Both functions are convex: their extremes on [lo, hi] settle most pairs without roots.
-  const double w_low = w.lowest(lo, hi), s_low = s.lowest(lo, hi);
-  const double w_high = std::max(w.at(lo), w.at(hi)), s_high = std::max(s.at(lo), s.at(hi));
+  const double w_lo = w.at(lo), w_hi = w.at(hi), s_lo = s.at(lo), s_hi = s.at(hi);
+  // The smallest value: at an end, or (a point window) at the foot of its source.
+  const auto lowest = [&](const EdgeWindow& x, double at_lo, double at_hi) {
+    return !x.line && x.sx > lo && x.sx < hi ? x.at(x.sx) : std::min(at_lo, at_hi);
+  };
+  const double w_low = lowest(w, w_lo, w_hi), s_low = lowest(s, s_lo, s_hi);
+  const double w_high = std::max(w_lo, w_hi), s_high = std::max(s_lo, s_hi);
   if (s_low > w_high) return add(false, lo, hi);
   if (s_high <= w_low) return add(true, lo, hi);
   std::array<double, 2> roots{};
