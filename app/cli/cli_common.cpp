@@ -41,11 +41,22 @@ void add_signature_flags(CLI::App* cmd, SignatureFlags& flags) {
   cmd->add_flag(
       "--normalized", flags.normalized,
       "Divide radii and lengths by d_max (scale invariant; the paper uses absolute lengths)");
-  cmd->add_option(
-         "-m,--method", flags.method,
-         "Geodesic method: heat (Crane et al. 2013), exact (window propagation, vertex and point\n"
-         "sources), fmm (fast marching), dijkstra (edge graph)")
-      ->capture_default_str();
+  add_method_option(cmd, flags.method);
+}
+
+CLI::Option* add_method_option(CLI::App* cmd, std::string& method) {
+  const std::string help =
+      method == "heat"
+          ? "Geodesic method: heat (Crane et al. 2013; the default here, because this command\n"
+            "solves one field per vertex of whole shapes: seconds with heat, minutes with exact\n"
+            "on 7k vertices), exact (polyhedral geodesics by window propagation, the paper's\n"
+            "choice), fmm (fast marching), dijkstra (edge graph, a lower-quality "
+            "baseline)"
+          : "Geodesic method: exact (the default: polyhedral geodesics by window propagation,\n"
+            "the paper's choice; tens of milliseconds on 7k vertices), heat (Crane et al. 2013:\n"
+            "~100x faster, ~2% mean error), fmm (fast marching), dijkstra (edge graph, a\n"
+            "lower-quality baseline)";
+  return cmd->add_option("-m,--method", method, help)->capture_default_str();
 }
 
 SignatureOptions to_signature_options(const SignatureFlags& flags) {

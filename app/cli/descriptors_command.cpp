@@ -53,6 +53,7 @@ void add_descriptors_command(CLI::App& app) {
   cmd->add_option("mesh", c->mesh, "Mesh file (.off, .obj, .ply, .stl)")->required();
   cmd->add_option("--vertices", c->vertices,
                   "Vertex ids and ranges, e.g. 0,5,10-99 (default: all)");
+  c->flags.method = "heat";  // one field per vertex: exact would take ~100x longer
   add_signature_flags(cmd, c->flags);
   cmd->add_option("-j,--threads", c->threads, "Worker threads (0: one per core)")
       ->capture_default_str();

@@ -73,6 +73,7 @@ void add_distance_map_command(CLI::App& app) {
   cmd->add_option("mesh", c->mesh, "Mesh of the source (.off, .obj, .ply, .stl)")->required();
   add_source_option(cmd, c->sources);
   cmd->add_option("-t,--targets", c->targets, "Target meshes (MESH itself may be one)")->required();
+  c->flags.method = "heat";  // target descriptors: one field per vertex of whole shapes
   add_signature_flags(cmd, c->flags);
   cmd->add_option("--out-dir", c->out_dir, "Folder for the outputs")->capture_default_str();
   cmd->add_option(

@@ -18,7 +18,7 @@ namespace {
 struct GeodesicOptions {
   std::string mesh;
   std::vector<std::string> sources;
-  std::string method = "heat";
+  std::string method = "exact";
   std::string out;
 };
 
@@ -50,11 +50,7 @@ void add_geodesic_command(CLI::App& app) {
       "order, 'inf' where the source cannot reach (another component).");
   cmd->add_option("mesh", options->mesh, "Mesh file (.off, .obj, .ply, .stl)")->required();
   add_source_option(cmd, options->sources);
-  cmd->add_option("-m,--method", options->method,
-                  "Geodesic method: heat (Crane et al. 2013, default), exact (polyhedral\n"
-                  "geodesics by window propagation; vertex and point sources), fmm (fast\n"
-                  "marching), dijkstra (edge graph, a lower-quality baseline)")
-      ->capture_default_str();
+  add_method_option(cmd, options->method);
   cmd->add_option("-o,--out", options->out,
                   "Write the distances to FILE.npy (NumPy float64, shape (#V,)) or FILE.csv (one\n"
                   "value a line) instead of printing them one a line; written atomically");

@@ -16,7 +16,7 @@ struct IsocontoursCommand {
   std::string mesh;
   std::vector<std::string> sources;
   double radius = 0.0;
-  std::string method = "heat";
+  std::string method = "exact";
   std::string out;
 };
 
@@ -88,8 +88,7 @@ void add_isocontours_command(CLI::App& app) {
   cmd->add_option("-r,--radius", c->radius, "Geodesic radius R (mesh units)")
       ->required()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("-m,--method", c->method, "Geodesic method: heat, exact, fmm or dijkstra")
-      ->capture_default_str();
+  add_method_option(cmd, c->method);
   cmd->add_option("-o,--out", c->out, "Output FILE.obj or FILE.ply")->required();
   cmd->callback([c]() { run(*c); });
 }

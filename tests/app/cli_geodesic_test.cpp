@@ -130,10 +130,13 @@ TEST(CliGeodesic, WritesCsvForASetSource) {
   expect_equal(parse_lines(slurp(out)), both);
 }
 
-TEST(CliGeodesic, DefaultMethodRuns) {
-  const auto r = test::run_command(gics_geodesic(grid_off().string() + " --source v:40"));
+TEST(CliGeodesic, DefaultMethodIsExact) {
+  const auto mesh_path = grid_off();
+  const auto r = test::run_command(gics_geodesic(mesh_path.string() + " --source v:40"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(lines_of(r.out), kVertices);
+  expect_equal(parse_lines(r.out),
+               ExactSolver(load_mesh(mesh_path).mesh).solve(Source::vertex(40)).values);
 }
 
 TEST(CliGeodesic, BadSourceIsOneLine) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `gics signature`, `descriptors`, `distance-map` and `isocontours` end to end.
 #include "gics/core/descriptor_io.h"
+#include "gics/core/exact_solver.h"
 #include "gics/core/heat_solver.h"
 #include "gics/core/isocontour.h"
 #include "gics/core/mesh_io.h"
@@ -45,8 +46,9 @@ TEST(CliSignature, CsvMatchesTheLibrary) {
   std::getline(lines, line);
   EXPECT_EQ(line, "radius,length,components");
   const Mesh m = load_mesh(mesh).mesh;
+  // The default method of a single field is exact.
   const Signature s =
-      signature(HeatSolver(m), Source::vertex(5), {.samples = 30, .sampling = Sampling::power(2)});
+      signature(ExactSolver(m), Source::vertex(5), {.samples = 30, .sampling = Sampling::power(2)});
   for (int i = 0; i < 30; ++i) {
     ASSERT_TRUE(std::getline(lines, line));
     double radius = 0, length = 0;
@@ -65,6 +67,7 @@ TEST(CliSignature, JsonAndBadOptions) {
       nlohmann::json::parse(run_command(gics("signature " + mesh.string() + " -s v:0 --json")).out);
   EXPECT_EQ(j["lengths"].size(), 100u);
   EXPECT_EQ(j["options"]["sampling"], "x4");
+  EXPECT_EQ(j["options"]["method"], "exact");
   const auto bad = run_command(gics("signature " + mesh.string() + " -s v:0 --sampling x3"));
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("unknown function 'x3'"), std::string::npos) << bad.err;
@@ -129,7 +132,7 @@ TEST(CliIsocontours, WritesObjAndPlyCurves) {
     l += line.rfind("l ", 0) == 0;
   }
   const Mesh m = load_mesh(mesh).mesh;
-  const Isocontours c = isocontours(m, HeatSolver(m).solve(Source::vertex(0)).values, 1.0);
+  const Isocontours c = isocontours(m, ExactSolver(m).solve(Source::vertex(0)).values, 1.0);
   EXPECT_EQ(l, c.components());
   EXPECT_GT(v, 10);
   const auto ply = test::temp_dir() / "c.ply";

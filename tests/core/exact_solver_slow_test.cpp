@@ -2,7 +2,7 @@
 // The exact solver on every mesh of the shared corpus (MANIFEST.tsv): one vertex source each,
 // no exception, finite values on single-component meshes (but at unreferenced vertices), zero at
 // the source, and agreement with CGAL's Surface_mesh_shortest_path on the meshes under 10k
-// vertices. Labelled slow.
+// vertices; a segment source from the same vertex within its Lipschitz bounds. Labelled slow.
 #include "gics/core/exact_solver.h"
 #include "gics/core/mesh_io.h"
 
@@ -59,6 +59,22 @@ TEST(ExactSolverSlow, EveryCorpusMesh) {
           ++unreached;
       EXPECT_EQ(unreached, 0);
     }
+    // A segment from the source to the centre of one of its faces: every point of it is within
+    // its length of the source vertex, so its field lies in [d − length, d].
+    const SurfacePoint corner = vertex_point(mesh, source);
+    const SurfacePoint centre{corner.face, Eigen::Vector3d::Constant(1.0 / 3.0)};
+    const double length = (position(mesh, centre) - position(mesh, corner)).norm();
+    Eigen::VectorXd line;
+    ASSERT_NO_THROW(line = solver.solve(Source::polyline({{corner, centre}})).values);
+    EXPECT_EQ(line[source], 0.0);
+    int outside = 0;
+    for (int v = 0; v < d.size(); ++v) {
+      if (!std::isfinite(d[v])) continue;
+      const double slack = 1e-12 * (1.0 + d[v]);
+      if (!(line[v] <= d[v] + slack && line[v] >= d[v] - length - slack) && ++outside <= 3)
+        ADD_FAILURE() << "polyline: vertex " << v << ": " << line[v] << " vs " << d[v];
+    }
+    EXPECT_EQ(outside, 0);
     if (e.vertices >= 10000) continue;
     const Eigen::VectorXd reference = test::CgalGeodesic(mesh).from_vertex(source);
     const double scale = mesh.bounding_box().diagonal();
