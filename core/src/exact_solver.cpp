@@ -193,25 +193,25 @@ class Propagation {
   void windows(std::vector<int>& offsets, std::vector<detail::FieldWindow>& out) const {
     offsets.assign(impl_.halfedges.size() + 1, 0);
     for (int i = 0; i < store_.size(); ++i)
-      if (!store_[i].dead) ++offsets[static_cast<std::size_t>(store_[i].halfedge) + 1];
+      if (!store_[i].dead()) ++offsets[static_cast<std::size_t>(store_[i].halfedge) + 1];
     for (std::size_t h = 0; h + 1 < offsets.size(); ++h) offsets[h + 1] += offsets[h];
     out.resize(static_cast<std::size_t>(offsets.back()));
     std::vector<int> fill(offsets.begin(), offsets.end() - 1);
     for (int i = 0; i < store_.size(); ++i) {
       const Stored& w = store_[i];
-      if (w.dead) continue;
+      if (w.dead()) continue;
       const detail::EdgeWindow& g = w.geometry;
       const double L = he(w.halfedge).length;
       const bool odd = w.halfedge % 2 != 0;
       detail::FieldWindow f;
-      f.line = g.line;
+      f.line = g.line();
       f.sigma = g.sigma;
       f.b0 = odd ? L - g.b1 : g.b0;
       f.b1 = odd ? L - g.b0 : g.b1;
-      if (g.line) {
+      if (g.line()) {
         f.sx = odd ? -g.sx : g.sx;
         f.sigma = odd ? g.sigma + g.sx * L : g.sigma;
-        f.sy = g.sy;
+        f.sy = -g.sy;
       } else {
         f.sx = odd ? L - g.sx : g.sx;
         f.sy = -g.sy;
@@ -232,7 +232,7 @@ class Propagation {
         }
         continue;
       }
-      if (store_[top.id].dead) continue;
+      if (store_[top.id].dead()) continue;
       // The stored interval: it may have shrunk where newer windows are at most as long.
       const Window w = stored_window(top.id);
       const Halfedge& e = he(w.halfedge);
@@ -304,7 +304,7 @@ class Propagation {
         detail::subtract(pieces_, order.covered[static_cast<std::size_t>(k)]);
       const auto& shorter = order.shorter;
       if (order.n_shorter == 1 && shorter[0].lo <= o.b0 && shorter[0].hi >= o.b1) {
-        old.dead = true;
+        old.kill();
         *link = old.next;
         continue;
       }
@@ -337,7 +337,7 @@ class Propagation {
     if (w.key > radius_ || dominated(w, e.length, d(e.from), d(e.to))) return;
     const auto edge = static_cast<std::size_t>(w.halfedge / 2);
     const detail::EdgeWindow g = even_frame(w);
-    w.stored = store_.push_back({g, head_[edge], w.halfedge, false});
+    w.stored = store_.push_back({g, head_[edge], w.halfedge});
     head_[edge] = w.stored;
     queue_.push({w.key, w.stored});
   }
@@ -349,8 +349,8 @@ class Propagation {
     Window w;
     w.halfedge = s.halfedge;
     w.stored = id;
-    w.line = g.line;
-    w.sy = g.line ? g.sy : -g.sy;
+    w.line = g.line();
+    w.sy = -g.sy;  // a point window's source below the edge, or a line window's sine
     if (s.halfedge % 2 == 0) {
       w.b0 = g.b0;
       w.b1 = g.b1;
@@ -360,8 +360,8 @@ class Propagation {
       const double L = he(s.halfedge).length;
       w.b0 = L - g.b1;
       w.b1 = L - g.b0;
-      w.sx = g.line ? -g.sx : L - g.sx;
-      w.sigma = g.line ? g.sigma + g.sx * L : g.sigma;
+      w.sx = g.line() ? -g.sx : L - g.sx;
+      w.sigma = g.line() ? g.sigma + g.sx * L : g.sigma;
     }
     return w;
   }
@@ -370,8 +370,8 @@ class Propagation {
   detail::EdgeWindow even_frame(const Window& w) const {
     const double L = he(w.halfedge).length;
     if (w.line) {
-      if (w.halfedge % 2 == 0) return {w.b0, w.b1, w.sx, w.sy, w.sigma, true};
-      return {L - w.b1, L - w.b0, -w.sx, w.sy, w.sigma + w.sx * L, true};
+      if (w.halfedge % 2 == 0) return {w.b0, w.b1, w.sx, -w.sy, w.sigma};
+      return {L - w.b1, L - w.b0, -w.sx, -w.sy, w.sigma + w.sx * L};
     }
     if (w.halfedge % 2 == 0) return {w.b0, w.b1, w.sx, -w.sy, w.sigma};
     return {L - w.b1, L - w.b0, L - w.sx, -w.sy, w.sigma};
@@ -524,11 +524,13 @@ class Propagation {
   std::priority_queue<Entry, std::vector<Entry>, Later> queue_;
   /// Every window ever queued, per edge (newest first), in the frame of the edge's even
   /// halfedge: real paths, so each may trim the windows that come after it.
-  struct Stored {
+  struct Stored {  // 48 bytes
     detail::EdgeWindow geometry;
     int next = -1;
     int halfedge = -1;  ///< the halfedge (face) it propagates into
-    bool dead = false;  ///< wholly replaced by a newer window; unlinked
+    /// Wholly replaced by a newer window (and unlinked): marked by an empty interval.
+    bool dead() const { return !(geometry.b0 <= geometry.b1); }
+    void kill() { geometry.b0 = kInf, geometry.b1 = -kInf; }
   };
   BlockStore<Stored> store_;
   std::vector<int> head_;

@@ -51,17 +51,17 @@ int quadratic_roots(double a, double b, double c, std::array<double, 2>& roots) 
 }  // namespace
 
 double EdgeWindow::at(double p) const {
-  return line ? sigma + sx * p : sigma + std::sqrt((p - sx) * (p - sx) + sy * sy);
+  return line() ? sigma + sx * p : sigma + std::sqrt((p - sx) * (p - sx) + sy * sy);
 }
 
 double EdgeWindow::slope(double p) const {
-  if (line) return sx;
+  if (line()) return sx;
   const double r = std::sqrt((p - sx) * (p - sx) + sy * sy);
   return r > 0.0 ? (p - sx) / r : 0.0;
 }
 
 double EdgeWindow::lowest(double lo, double hi) const {
-  if (line) return std::min(at(lo), at(hi));
+  if (line()) return std::min(at(lo), at(hi));
   return at(std::clamp(sx, lo, hi));
 }
 
@@ -91,7 +91,7 @@ void compare(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi, Ord
   const double w_lo = w.at(lo), w_hi = w.at(hi), s_lo = s.at(lo), s_hi = s.at(hi);
   // The smallest value: at an end, or (a point window) at the foot of its source.
   const auto lowest = [&](const EdgeWindow& x, double at_lo, double at_hi) {
-    return !x.line && x.sx > lo && x.sx < hi ? x.at(x.sx) : std::min(at_lo, at_hi);
+    return !x.line() && x.sx > lo && x.sx < hi ? x.at(x.sx) : std::min(at_lo, at_hi);
   };
   const double w_low = lowest(w, w_lo, w_hi), s_low = lowest(s, s_lo, s_hi);
   const double w_high = std::max(w_lo, w_hi), s_high = std::max(s_lo, s_hi);
@@ -99,22 +99,22 @@ void compare(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi, Ord
   if (s_high <= w_low) return add(true, lo, hi);
   std::array<double, 2> roots{};
   int n_roots = 0;
-  if (!w.line && !s.line) {
+  if (!w.line() && !s.line()) {
     // w(p) = s(p) ⇔ √((p−a)² + A) = ds + √((p−a')² + A') with ds = σ' − σ; squaring twice
     // leaves (k1·p + k0)² = 4·ds²·((p − a')² + A').
     const double a = w.sx, A = w.sy * w.sy, a2 = s.sx, A2 = s.sy * s.sy, ds = s.sigma - w.sigma;
     const double k1 = 2.0 * (a2 - a), k0 = a * a - a2 * a2 + A - A2 - ds * ds;
     n_roots = quadratic_roots(k1 * k1 - 4.0 * ds * ds, 2.0 * k1 * k0 + 8.0 * ds * ds * a2,
                               k0 * k0 - 4.0 * ds * ds * (a2 * a2 + A2), roots);
-  } else if (w.line && s.line) {
+  } else if (w.line() && s.line()) {
     // Two lines cross once, where (σ − σ') + (k − k')·p = 0.
     n_roots = quadratic_roots(0.0, w.sx - s.sx, w.sigma - s.sigma, roots);
   } else {
     // A point window σ + √((p−a)² + A) against a line σ' + k·p: squaring
     // (p−a)² + A = (m + k·p)² with m = σ' − σ gives (1−k²)p² − 2(a + m·k)p + a² + A − m² = 0
     // (roots of the squared equation that are not crossings only add a cut).
-    const EdgeWindow& pt = w.line ? s : w;
-    const EdgeWindow& ln = w.line ? w : s;
+    const EdgeWindow& pt = w.line() ? s : w;
+    const EdgeWindow& ln = w.line() ? w : s;
     const double a = pt.sx, A = pt.sy * pt.sy, k = ln.sx, m = ln.sigma - pt.sigma;
     n_roots = quadratic_roots(1.0 - k * k, -2.0 * (a + m * k), a * a + A - m * m, roots);
   }

@@ -8,14 +8,16 @@
 
 namespace gics::detail {
 
-/// A window in the frame of its edge (from-vertex at 0). A point window (line = false): the
-/// distance at p ∈ [b0, b1] is sigma + √((p − sx)² + sy²), sy ≥ 0 the distance of the
-/// pseudo-source from the edge line. A line window (line = true; the band of parallel rays that
-/// leave a segment source perpendicularly, Bommes & Kobbelt 2007): the distance is
-/// sigma + sx·p, sx the cosine of the rays' angle with the edge (|sx| ≤ 1), sy its sine (> 0).
+/// A window in the frame of its edge (from-vertex at 0), 40 bytes. A point window (sy > 0): the
+/// distance at p ∈ [b0, b1] is sigma + √((p − sx)² + sy²), sy the distance of the pseudo-source
+/// from the edge line. A line window (sy < 0; the band of parallel rays that leave a segment
+/// source perpendicularly, Bommes & Kobbelt 2007): the distance is sigma + sx·p, sx the cosine
+/// of the rays' angle with the edge (|sx| ≤ 1) and −sy its sine (the sign is the kind, so that
+/// no flag pads the struct).
 struct EdgeWindow {
   double b0 = 0.0, b1 = 0.0, sx = 0.0, sy = 0.0, sigma = 0.0;
-  bool line = false;
+
+  bool line() const { return sy < 0.0; }
 
   double at(double p) const;
   /// d/dp of at(p).
