@@ -8,12 +8,22 @@
 
 namespace gics::detail {
 
-/// A window in the frame of its edge (from-vertex at 0): the distance at p ∈ [b0, b1] is
-/// sigma + √((p − sx)² + sy2), sy2 the squared distance of the pseudo-source from the edge line.
+/// A window in the frame of its edge (from-vertex at 0), 40 bytes. A point window (sy > 0): the
+/// distance at p ∈ [b0, b1] is sigma + √((p − sx)² + sy²), sy the distance of the pseudo-source
+/// from the edge line. A line window (sy < 0; the band of parallel rays that leave a segment
+/// source perpendicularly, Bommes & Kobbelt 2007): the distance is sigma + sx·p, sx the cosine
+/// of the rays' angle with the edge (|sx| ≤ 1) and −sy its sine (the sign is the kind, so that
+/// no flag pads the struct).
 struct EdgeWindow {
-  double b0 = 0.0, b1 = 0.0, sx = 0.0, sy2 = 0.0, sigma = 0.0;
+  double b0 = 0.0, b1 = 0.0, sx = 0.0, sy = 0.0, sigma = 0.0;
+
+  bool line() const { return sy < 0.0; }
 
   double at(double p) const;
+  /// d/dp of at(p).
+  double slope(double p) const;
+  /// The smallest value on [lo, hi] (both functions are convex).
+  double lowest(double lo, double hi) const;
 };
 
 /// A closed interval of an edge.
@@ -27,6 +37,16 @@ struct Interval {
 /// sign is read at the midpoint.
 int covered_parts(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi,
                   std::array<Interval, 2>& out);
+
+/// Where on the common part of [lo, hi] and both intervals `s` is at most `w` (covered) and
+/// where `w` is shorter (the rest), each as ≤ 2 intervals in increasing order.
+struct Order {
+  std::array<Interval, 2> covered, shorter;
+  int n_covered = 0, n_shorter = 0;
+};
+
+/// covered_parts and its complement in one root finding.
+void compare(const EdgeWindow& w, const EdgeWindow& s, double lo, double hi, Order& order);
 
 /// Removes `cut` from the disjoint intervals `pieces`, splitting one where needed.
 void subtract(std::vector<Interval>& pieces, const Interval& cut);

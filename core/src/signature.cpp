@@ -109,12 +109,16 @@ double signature_distance_directed(const Signature& x, const Signature& y,
     const double r = x.radii[i];
     if (r > limit) break;
     while (j < m && y.radii[j] < r) ++j;
+    // A y radius within rounding of r (copies of one field whose radii differ in the last
+    // bits, d_max included) is read directly, never interpolated: interpolating from a zero
+    // length towards a non-zero one would compare x's 0 with a tiny length, a term of 1.
+    const double tolerance = 1e-9 * r;
     double ly;
-    // r == d_max(y) up to rounding: read y's last sample (0 at d_max), never interpolate
-    // towards it, or two copies of one signature whose d_max differ in the last bits compare
-    // 0 with a tiny length, a term of 1.
-    const double top = y.radii[m - 1];
-    if (j == m || (j == m - 1 && r >= top - 1e-9 * top)) {
+    if (j < m && y.radii[j] - r <= tolerance) {
+      ly = y.lengths[j];
+    } else if (j > 0 && r - y.radii[j - 1] <= tolerance) {
+      ly = y.lengths[j - 1];
+    } else if (j == m) {
       ly = y.lengths[m - 1];
     } else {
       const double r0 = j > 0 ? y.radii[j - 1] : 0.0;

@@ -141,5 +141,24 @@ TEST(SignatureDistance, DmaxDifferingByRoundingGivesZero) {
   EXPECT_LT(signature_distance(x, y), 1e-9);
 }
 
+TEST(SignatureDistance, ZeroLeadingLengthsDifferingByRoundingGiveZero) {
+  // A curve source off the vertices has l(r) = 0 below its nearest vertex's distance. On a
+  // rigidly moved copy the radii differ in the last bits, so x's last zero sample falls just
+  // past y's and interpolating towards y's first non-zero length gives ~1e-20: a term of 1
+  // against x's 0. Samples within rounding of each other must compare directly.
+  Signature x = analytic_sphere(1.0, {.samples = 20});
+  for (int i = 0; i < 5; ++i) x.lengths[i] = 0.0;
+  for (const double scale : {1.0 + 1e-15, 1.0 - 1e-15}) {
+    Signature y = x;
+    y.dmax *= scale;
+    y.radii *= scale;
+    EXPECT_LT(signature_distance(x, y), 1e-9) << scale;
+  }
+  // A real difference in where the lengths start still counts.
+  Signature z = x;
+  z.lengths[4] = 0.5 * z.lengths[5];
+  EXPECT_GT(signature_distance(x, z), 0.4);
+}
+
 }  // namespace
 }  // namespace gics
