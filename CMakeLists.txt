@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.25)
 project(gics VERSION 0.1.0 DESCRIPTION "Geodesic Iso-Curve Signature studio" LANGUAGES CXX)
 
 option(GICS_BUILD_RENDER "Build gics::render (OpenGL) and `gics render`" ON)
-option(GICS_BUILD_VIEWER "Build gics-viewer (Qt6; needs GICS_BUILD_RENDER)" OFF)
+option(GICS_BUILD_VIEWER "Build gics-viewer (Qt6; needs GICS_BUILD_RENDER)" ON)
 option(GICS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GICS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GICS_WERROR "Treat compiler warnings as errors" OFF)

@@ -14,5 +14,5 @@ target_link_libraries(gics PRIVATE gics::core CLI11::CLI11 nlohmann_json::nlohma
 gics_target_options(gics)
 
 if(GICS_BUILD_VIEWER)
-  message(FATAL_ERROR "GICS_BUILD_VIEWER: gics-viewer is not part of this version yet")
+  add_subdirectory(viewer)
 endif()

@@ -18,6 +18,8 @@
 #   libglm-dev         GLM               camera matrices, projections, picking rays
 #   libimgui-dev       Dear ImGui 1.86   overlays (colorbar, labels, plots) drawn into the frame
 #   libstb-dev         stb               PNG writing and reading
+# The viewer (GICS_BUILD_VIEWER):
+#   qt6-base-dev       Qt 6              main window, docks, dialogs, settings, QTest
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
@@ -57,6 +59,12 @@ if(GICS_BUILD_RENDER)
       set_target_properties(${_target} PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_dirs}")
     endif()
   endforeach()
+endif()
+if(GICS_BUILD_VIEWER)
+  if(NOT GICS_BUILD_RENDER)
+    message(FATAL_ERROR "GICS_BUILD_VIEWER needs GICS_BUILD_RENDER=ON")
+  endif()
+  find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent Test)
 endif()
 if(GICS_BUILD_TESTS)
   find_package(GTest REQUIRED)

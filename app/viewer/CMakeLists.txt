@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: MIT
+# gics-viewer: the Qt6 shell (DESIGN.md §5). Everything but main() is a library, so the QTest
+# suites drive the same windows the program shows.
+set(CMAKE_AUTOMOC ON)
+add_library(gics_viewer_lib STATIC
+  main_window.cpp
+  parameters_dock.cpp
+  plot_export.cpp
+  plot_widget.cpp
+  session.cpp
+  sketch.cpp
+  source_view_adapter.cpp
+  viewer_state.cpp
+  viewport.cpp
+)
+target_include_directories(gics_viewer_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gics_viewer_lib PUBLIC gics::core gics::render Qt6::Widgets Qt6::OpenGLWidgets
+                                             Qt6::Concurrent)
+gics_target_options(gics_viewer_lib)
+
+add_executable(gics-viewer main.cpp)
+target_link_libraries(gics-viewer PRIVATE gics_viewer_lib)
+target_compile_definitions(gics-viewer PRIVATE GICS_VIEWER_RESOURCES="${GICS_RESOURCES}")
+gics_target_options(gics-viewer)

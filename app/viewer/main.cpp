@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// gics-viewer MESH... [--pick SHAPE:S] [--screenshot FILE.png [--size WxH]] [--quit]
+// With no meshes it opens the bundled examples (spot and bob).
+#include "main_window.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QSurfaceFormat>
+
+#include <cstdio>
+
+#ifndef GICS_VIEWER_RESOURCES
+#define GICS_VIEWER_RESOURCES ""
+#endif
+
+namespace {
+
+// The bundled meshes: beside the executable when installed, else the source tree's resources/.
+QStringList example_meshes() {
+  for (const QString& dir : {QCoreApplication::applicationDirPath() + "/../share/gics/meshes",
+                             QString(GICS_VIEWER_RESOURCES) + "/meshes"}) {
+    const QString spot = dir + "/spot.obj", bob = dir + "/bob.obj";
+    if (QFileInfo::exists(spot) && QFileInfo::exists(bob)) return {spot, bob};
+  }
+  return {};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // gics::render needs an OpenGL 3.3 core context; ask before the application exists.
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setAlphaBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(format);
+
+  QApplication app(argc, argv);
+  QCoreApplication::setOrganizationName("gics");
+  QCoreApplication::setApplicationName("gics-viewer");
+  QCoreApplication::setApplicationVersion("0.1.0");
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "GICS Studio viewer: click a shape to see its geodesic isocontours, signature and the "
+      "descriptor-distance heatmap on every shape. With no MESH, opens the bundled examples.");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument("MESH", "mesh files (OBJ, OFF, PLY, STL)", "[MESH...]");
+  QCommandLineOption pick("pick",
+                          "pick a source once descriptors are ready: SHAPE:S with SHAPE "
+                          "an index or name and S as in `gics` (v:123, f:7:0.2,0.3, poly:FILE)",
+                          "SHAPE:S");
+  QCommandLineOption screenshot("screenshot", "write a PNG of the window's scene", "FILE.png");
+  QCommandLineOption size("size", "screenshot size", "WxH");
+  QCommandLineOption quit("quit", "quit when the scripted steps are done (exit 1 on any error)");
+  parser.addOptions({pick, screenshot, size, quit});
+  parser.process(app);
+
+  gics::viewer::Script script;
+  script.pick = parser.value(pick);
+  script.screenshot = parser.value(screenshot);
+  script.quit = parser.isSet(quit);
+  if (parser.isSet(size)) {
+    const auto m = QRegularExpression("^(\\d+)[xX](\\d+)$").match(parser.value(size));
+    if (!m.hasMatch() || m.captured(1).toInt() <= 0 || m.captured(2).toInt() <= 0) {
+      std::fprintf(stderr, "gics-viewer: --size %s: expected WxH, e.g. 1280x720\n",
+                   parser.value(size).toLocal8Bit().constData());
+      return 2;
+    }
+    script.width = m.captured(1).toInt();
+    script.height = m.captured(2).toInt();
+  }
+
+  QStringList meshes = parser.positionalArguments();
+  if (meshes.isEmpty()) meshes = example_meshes();
+
+  gics::viewer::MainWindow window;
+  const bool scripted = script.quit || !script.screenshot.isEmpty() || !script.pick.isEmpty();
+  if (script.quit) window.set_dialogs(false);
+  window.show();
+  window.open_files(meshes);
+  if (scripted) window.run_script(script);
+  return app.exec();
+}

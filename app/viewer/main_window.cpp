@@ -1,0 +1,546 @@
+// SPDX-License-Identifier: MIT
+#include "main_window.h"
+
+#include "parameters_dock.h"
+#include "plot_export.h"
+#include "plot_widget.h"
+#include "source_view_adapter.h"
+#include "viewport.h"
+
+#include "gics/core/atomic_file.h"
+#include "gics/render/image.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <cstdio>
+#include <fstream>
+
+namespace gics::viewer {
+namespace {
+
+const char* kMeshFilter = "Meshes (*.obj *.off *.ply *.stl);;All files (*)";
+
+// File → Export image: path, size, supersampling, background, overlays.
+class ExportDialog : public QDialog {
+ public:
+  ExportDialog(QWidget* parent, const QString& path, QSize size) : QDialog(parent) {
+    setWindowTitle("Export image");
+    setObjectName("export_dialog");
+    auto* form = new QFormLayout(this);
+    path_ = new QLineEdit(path);
+    path_->setObjectName("path");
+    auto* browse = new QPushButton("…");
+    connect(browse, &QPushButton::clicked, this, [this] {
+      const QString p =
+          QFileDialog::getSaveFileName(this, "Export image", path_->text(), "PNG (*.png)");
+      if (!p.isEmpty()) path_->setText(p);
+    });
+    auto* row = new QHBoxLayout;
+    row->addWidget(path_);
+    row->addWidget(browse);
+    form->addRow("file", row);
+    width_ = new QSpinBox;
+    height_ = new QSpinBox;
+    for (QSpinBox* s : {width_, height_}) s->setRange(16, 16384);
+    width_->setObjectName("width");
+    height_->setObjectName("height");
+    width_->setValue(size.width());
+    height_->setValue(size.height());
+    form->addRow("width", width_);
+    form->addRow("height", height_);
+    supersample_ = new QComboBox;
+    supersample_->addItems({"1×", "2×", "3×", "4×"});
+    supersample_->setCurrentIndex(1);
+    form->addRow("supersampling", supersample_);
+    transparent_ = new QCheckBox("transparent background");
+    overlays_ = new QCheckBox("overlays (colorbar, labels, plot)");
+    overlays_->setChecked(true);
+    form->addRow(transparent_);
+    form->addRow(overlays_);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Cancel);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    form->addRow(buttons);
+  }
+  QString path() const { return path_->text(); }
+  render::ExportOptions options() const {
+    render::ExportOptions o;
+    o.width = width_->value();
+    o.height = height_->value();
+    o.supersample = supersample_->currentIndex() + 1;
+    o.transparent = transparent_->isChecked();
+    o.overlays = overlays_->isChecked();
+    return o;
+  }
+
+ private:
+  QLineEdit* path_;
+  QSpinBox* width_;
+  QSpinBox* height_;
+  QComboBox* supersample_;
+  QCheckBox* transparent_;
+  QCheckBox* overlays_;
+};
+
+}  // namespace
+
+MainWindow::MainWindow(bool use_settings, QWidget* parent)
+    : QMainWindow(parent), use_settings_(use_settings) {
+  setWindowTitle("GICS Studio");
+  setAcceptDrops(true);
+  viewport_ = new Viewport(session_, this);
+  setCentralWidget(viewport_);
+  build_docks();
+  build_menus();
+  build_status_bar();
+  connect(&session_, &Session::error, this, &MainWindow::show_error);
+  connect(&session_, &Session::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 5000); });
+  connect(&session_, &Session::shapes_changed, this, &MainWindow::refresh_shape_list);
+  connect(&session_, &Session::changed, this, &MainWindow::refresh_plot);
+  connect(&session_, &Session::descriptor_progress, this, &MainWindow::on_progress);
+  connect(&session_, &Session::descriptors_idle, this, [this] {
+    progress_->hide();
+    cancel_button_->hide();
+  });
+  connect(viewport_, &Viewport::hovered, hover_label_, &QLabel::setText);
+  connect(viewport_, &Viewport::gl_failed, this, &MainWindow::show_error);
+  resize(1280, 800);
+  if (use_settings_) load_settings();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::build_docks() {
+  // shapes
+  auto* shapes = new QWidget;
+  auto* sl = new QVBoxLayout(shapes);
+  shape_list_ = new QListWidget;
+  shape_list_->setObjectName("shape_list");
+  sl->addWidget(shape_list_);
+  auto* buttons = new QHBoxLayout;
+  const auto button = [&](const QString& text, const QString& tip, auto slot) {
+    auto* b = new QToolButton;
+    b->setText(text);
+    b->setToolTip(tip);
+    connect(b, &QToolButton::clicked, this, slot);
+    buttons->addWidget(b);
+  };
+  button("↑", "move the shape up (earlier in the grid)", [this] {
+    const int r = shape_list_->currentRow();
+    if (r > 0) {
+      session_.move_shape(static_cast<std::size_t>(r), static_cast<std::size_t>(r - 1));
+      shape_list_->setCurrentRow(r - 1);
+    }
+  });
+  button("↓", "move the shape down", [this] {
+    const int r = shape_list_->currentRow();
+    if (r >= 0 && r + 1 < shape_list_->count()) {
+      session_.move_shape(static_cast<std::size_t>(r), static_cast<std::size_t>(r + 1));
+      shape_list_->setCurrentRow(r + 1);
+    }
+  });
+  button("Close", "close the selected shape", [this] {
+    const int r = shape_list_->currentRow();
+    if (r >= 0) session_.close_shape(static_cast<std::size_t>(r));
+  });
+  button("Descriptors", "compute the descriptors that are missing or were cancelled",
+         [this] { session_.compute_missing_descriptors(); });
+  buttons->addStretch(1);
+  sl->addLayout(buttons);
+  auto* shape_dock = new QDockWidget("Shapes", this);
+  shape_dock->setObjectName("shapes_dock");
+  shape_dock->setWidget(shapes);
+  addDockWidget(Qt::LeftDockWidgetArea, shape_dock);
+
+  // parameters
+  parameters_ = new ParametersWidget;
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(parameters_);
+  scroll->setWidgetResizable(true);
+  auto* param_dock = new QDockWidget("Parameters", this);
+  param_dock->setObjectName("parameters_dock");
+  param_dock->setWidget(scroll);
+  addDockWidget(Qt::LeftDockWidgetArea, param_dock);
+  connect(parameters_, &ParametersWidget::params_changed, &session_, &Session::set_params);
+
+  // signature plot
+  auto* plot_box = new QWidget;
+  auto* pl = new QVBoxLayout(plot_box);
+  plot_ = new PlotWidget;
+  plot_->setObjectName("signature_plot");
+  pl->addWidget(plot_, 1);
+  auto* pb = new QHBoxLayout;
+  const auto plot_button = [&](const QString& text, auto slot) {
+    auto* b = new QPushButton(text);
+    connect(b, &QPushButton::clicked, this, slot);
+    pb->addWidget(b);
+  };
+  plot_button("Pin", [this] { session_.pin_source(); });
+  plot_button("Clear pins", [this] { session_.clear_pins(); });
+  plot_button("CSV…", [this] { on_export_plot("csv"); });
+  plot_button("SVG…", [this] { on_export_plot("svg"); });
+  pl->addLayout(pb);
+  auto* plot_dock = new QDockWidget("Signature", this);
+  plot_dock->setObjectName("signature_dock");
+  plot_dock->setWidget(plot_box);
+  addDockWidget(Qt::RightDockWidgetArea, plot_dock);
+}
+
+void MainWindow::build_menus() {
+  QMenu* file = menuBar()->addMenu("&File");
+  open_action_ = file->addAction("&Open…", QKeySequence::Open, this, &MainWindow::on_open);
+  file->addSeparator();
+  export_action_ = file->addAction("&Export image…", this, &MainWindow::on_export_image);
+  quick_save_action_ =
+      file->addAction("&Quick save image", QKeySequence::Save, this, &MainWindow::on_quick_save);
+  file->addAction("Export signature plot as &CSV…", this, [this] { on_export_plot("csv"); });
+  file->addAction("Export signature plot as S&VG…", this, [this] { on_export_plot("svg"); });
+  file->addSeparator();
+  file->addAction("&Close shape", QKeySequence::Close, this, [this] {
+    const int r = shape_list_->currentRow();
+    if (r >= 0) session_.close_shape(static_cast<std::size_t>(r));
+  });
+  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* view = menuBar()->addMenu("&View");
+  view->addAction("&Fit all", QKeySequence(Qt::Key_F), this, [this] {
+    session_.scene().fit_all();
+    viewport_->update();
+  });
+  QMenu* standard = view->addMenu("&Standard view");
+  for (const char* name : {"front", "back", "left", "right", "top", "bottom"})
+    standard->addAction(name, this, [this, name] {
+      const auto v = render::parse_standard_view(name);
+      session_.scene().camera.set_view(v);
+      for (auto& c : session_.scene().cell_cameras) c.set_view(v);
+      viewport_->update();
+    });
+  QMenu* layout = view->addMenu("&Layout");
+  auto* group = new QActionGroup(this);
+  const std::pair<const char*, int> layouts[] = {{"automatic", 0}, {"1 column", 1},
+                                                 {"1×2", 2},       {"2×2", 2},
+                                                 {"3 columns", 3}, {"4 columns", 4}};
+  for (const auto& [name, cols] : layouts) {
+    QAction* a = layout->addAction(name, this, [this, c = cols] { set_columns(c); });
+    a->setCheckable(true);
+    a->setChecked(cols == 0 && std::string(name) == "automatic");
+    group->addAction(a);
+  }
+  shared_camera_action_ = view->addAction("Shared &camera");
+  shared_camera_action_->setCheckable(true);
+  shared_camera_action_->setChecked(true);
+  connect(shared_camera_action_, &QAction::toggled, this,
+          [this](bool on) { session_.set_layout(session_.scene().columns, on); });
+  trackball_action_ = view->addAction("&Trackball rotation");
+  trackball_action_->setCheckable(true);
+  connect(trackball_action_, &QAction::toggled, this,
+          [this](bool on) { viewport_->set_trackball(on); });
+  QAction* ortho = view->addAction("&Orthographic");
+  ortho->setCheckable(true);
+  connect(ortho, &QAction::toggled, this, [this](bool on) {
+    session_.scene().camera.set_orthographic(on);
+    for (auto& c : session_.scene().cell_cameras) c.set_orthographic(on);
+    viewport_->update();
+  });
+
+  QMenu* source = menuBar()->addMenu("&Source");
+  source->addAction("&Pin signature", QKeySequence(Qt::Key_P), this,
+                    [this] { session_.pin_source(); });
+  source->addAction("C&lear pinned signatures", this, [this] { session_.clear_pins(); });
+  source->addAction("Clear &source", this, [this] { session_.clear_source(); });
+  source->addSeparator();
+  source->addAction("&Finish sketch (Enter)", this, [this] { session_.sketch_finish(); });
+  source->addAction("&Undo sketch point (Backspace)", this, [this] { session_.sketch_undo(); });
+  source->addSeparator();
+  source->addAction("Compute &descriptors", this,
+                    [this] { session_.compute_missing_descriptors(); });
+  cancel_action_ =
+      source->addAction("&Cancel descriptors", this, [this] { session_.cancel_descriptors(); });
+}
+
+void MainWindow::build_status_bar() {
+  hover_label_ = new QLabel;
+  hover_label_->setObjectName("hover_readout");
+  statusBar()->addPermanentWidget(hover_label_, 1);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(220);
+  progress_->setTextVisible(true);
+  progress_->hide();
+  statusBar()->addPermanentWidget(progress_);
+  cancel_button_ = new QPushButton("Cancel");
+  cancel_button_->setObjectName("cancel_descriptors");
+  cancel_button_->hide();
+  connect(cancel_button_, &QPushButton::clicked, this, [this] { session_.cancel_descriptors(); });
+  statusBar()->addPermanentWidget(cancel_button_);
+}
+
+void MainWindow::show_error(const QString& message) {
+  last_error_ = message;
+  ++error_count_;
+  statusBar()->showMessage("error: " + message, 10000);
+  std::fprintf(stderr, "gics-viewer: %s\n", message.toLocal8Bit().constData());
+  if (!dialogs_) return;
+  auto* box = new QMessageBox(QMessageBox::Warning, "GICS Studio", message, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();  // not modal to the event loop: work in the background goes on
+}
+
+void MainWindow::on_progress(double fraction, const QString& shape, int queued) {
+  progress_->show();
+  cancel_button_->show();
+  progress_->setValue(static_cast<int>(fraction * 1000.0));
+  progress_->setFormat(queued > 0 ? QString("descriptors %1: %p% (%2 more)").arg(shape).arg(queued)
+                                  : QString("descriptors %1: %p%").arg(shape));
+}
+
+void MainWindow::refresh_shape_list() {
+  const int row = shape_list_->currentRow();
+  shape_list_->clear();
+  for (const ViewerShape& s : session_.state().shapes)
+    shape_list_->addItem(QString("%1 — %2 vertices, %3 faces — descriptors %4")
+                             .arg(QString::fromStdString(s.name()))
+                             .arg(s.mesh->n_vertices())
+                             .arg(s.mesh->n_faces())
+                             .arg(to_string(s.descriptor_status)));
+  if (row >= 0 && row < shape_list_->count()) shape_list_->setCurrentRow(row);
+}
+
+void MainWindow::refresh_plot() {
+  std::vector<render::PlotSeries> series;
+  for (const PlottedSignature& s : session_.plotted())
+    series.push_back(plot_series(s.signature, s.label, s.color));
+  const bool normalized = session_.state().params.normalized;
+  plot_->set_series(std::move(series), normalized ? "radius / d_max" : "radius",
+                    normalized ? "length / d_max" : "isocontour length");
+}
+
+QString MainWindow::last_dir() const {
+  return last_dir_.isEmpty() ? QDir::currentPath() : last_dir_;
+}
+
+int MainWindow::open_files(const QStringList& paths) {
+  if (!paths.isEmpty()) last_dir_ = QFileInfo(paths.back()).absolutePath();
+  return session_.load_files(paths);
+}
+
+void MainWindow::on_open() {
+  const QStringList paths =
+      QFileDialog::getOpenFileNames(this, "Open meshes", last_dir(), kMeshFilter);
+  if (!paths.isEmpty()) open_files(paths);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) paths << url.toLocalFile();
+  if (!paths.isEmpty()) open_files(paths);
+  event->acceptProposedAction();
+}
+
+bool MainWindow::export_image(const QString& path, const render::ExportOptions& options) {
+  try {
+    const render::Image image = viewport_->render_image(options);
+    render::write_png(image, path.toStdString());
+  } catch (const std::exception& e) {
+    show_error(QString("exporting %1 failed: %2").arg(path, e.what()));
+    return false;
+  }
+  statusBar()->showMessage(
+      QString("wrote %1 (%2×%3)").arg(path).arg(options.width).arg(options.height), 5000);
+  return true;
+}
+
+void MainWindow::on_export_image() {
+  ExportDialog dialog(this, QDir(last_dir()).filePath("gics.png"), viewport_->size());
+  if (dialog.exec() != QDialog::Accepted) return;
+  last_dir_ = QFileInfo(dialog.path()).absolutePath();
+  export_image(dialog.path(), dialog.options());
+}
+
+void MainWindow::on_quick_save() {
+  const QString name = "gics-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss") + ".png";
+  render::ExportOptions o;
+  o.width = viewport_->frame_width();
+  o.height = viewport_->frame_height();
+  o.supersample = 2;
+  export_image(QDir(last_dir()).filePath(name), o);
+}
+
+bool MainWindow::export_plot(const QString& path) {
+  std::vector<render::PlotSeries> series = plot_->series();
+  const std::string text =
+      path.endsWith(".svg", Qt::CaseInsensitive)
+          ? plot_svg(series, plot_->x_label().toStdString(), plot_->y_label().toStdString())
+          : plot_csv(series);
+  try {
+    write_file_atomically(path.toStdString(), [&](std::ostream& out) { out << text; });
+  } catch (const std::exception& e) {
+    show_error(QString("exporting the plot failed: %1").arg(e.what()));
+    return false;
+  }
+  statusBar()->showMessage("wrote " + path, 5000);
+  return true;
+}
+
+void MainWindow::on_export_plot(const QString& extension) {
+  const QString path = QFileDialog::getSaveFileName(
+      this, "Export signature plot", QDir(last_dir()).filePath("signature." + extension),
+      extension == "svg" ? "SVG (*.svg)" : "CSV (*.csv)");
+  if (!path.isEmpty()) export_plot(path);
+}
+
+void MainWindow::set_columns(int columns) {
+  session_.set_layout(columns, shared_camera_action_->isChecked());
+}
+
+void MainWindow::load_settings() {
+  QSettings s;
+  last_dir_ = s.value("last_dir").toString();
+  if (s.contains("geometry")) restoreGeometry(s.value("geometry").toByteArray());
+  if (s.contains("window_state")) restoreState(s.value("window_state").toByteArray());
+  shared_camera_action_->setChecked(s.value("shared_camera", true).toBool());
+  trackball_action_->setChecked(s.value("trackball", false).toBool());
+  session_.set_layout(s.value("columns", 0).toInt(), shared_camera_action_->isChecked());
+  ViewerParams p;
+  s.beginGroup("params");
+  p.samples = s.value("samples", p.samples).toInt();
+  p.sampling_exponent = s.value("sampling_exponent", p.sampling_exponent).toDouble();
+  p.ls = s.value("ls", p.ls).toDouble();
+  try {
+    p.method = parse_method(s.value("method", "heat").toString().toStdString());
+    p.colormap = render::parse_colormap(s.value("colormap", "viridis").toString().toStdString());
+  } catch (const std::exception&) {
+  }
+  p.normalized = s.value("normalized", p.normalized).toBool();
+  p.isocontour_count = s.value("isocontours", p.isocontour_count).toInt();
+  p.best_matches = s.value("best_matches", p.best_matches).toInt();
+  s.endGroup();
+  session_.set_params(p);
+  parameters_->set_params(p);
+}
+
+void MainWindow::save_settings() const {
+  QSettings s;
+  s.setValue("last_dir", last_dir_);
+  s.setValue("geometry", saveGeometry());
+  s.setValue("window_state", saveState());
+  s.setValue("shared_camera", shared_camera_action_->isChecked());
+  s.setValue("trackball", trackball_action_->isChecked());
+  s.setValue("columns", session_.scene().columns);
+  const ViewerParams& p = session_.state().params;
+  s.beginGroup("params");
+  s.setValue("samples", p.samples);
+  s.setValue("sampling_exponent", p.sampling_exponent);
+  s.setValue("ls", p.ls);
+  s.setValue("method", QString::fromStdString(std::string(to_string(p.method))));
+  s.setValue("colormap", QString::fromStdString(std::string(render::colormap_name(p.colormap))));
+  s.setValue("normalized", p.normalized);
+  s.setValue("isocontours", p.isocontour_count);
+  s.setValue("best_matches", p.best_matches);
+  s.endGroup();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (use_settings_) save_settings();
+  QMainWindow::closeEvent(event);
+}
+
+// --- scripted use ------------------------------------------------------------------------
+
+void MainWindow::run_script(const Script& script) {
+  script_ = script;
+  script_picked_ = false;
+  QTimer::singleShot(0, this, &MainWindow::script_step);
+}
+
+void MainWindow::script_step() {
+  if (!script_) return;
+  // wait for GL and for the descriptors (the heatmap needs them)
+  if (!viewport_->ready() || session_.descriptors_busy()) {
+    if (!viewport_->gl_error().isEmpty()) {
+      emit script_finished(1);
+      return;
+    }
+    QTimer::singleShot(50, this, &MainWindow::script_step);
+    return;
+  }
+  int status = error_count_ > 0 ? 1 : 0;
+  if (!script_->pick.isEmpty() && !script_picked_) {
+    script_picked_ = true;
+    const QString spec = script_->pick;
+    const auto colon = spec.indexOf(':');
+    const QString shape = spec.left(colon);
+    const auto& shapes = session_.state().shapes;
+    std::optional<std::size_t> index;
+    bool numeric = false;
+    const int n = shape.toInt(&numeric);
+    if (numeric && n >= 0 && static_cast<std::size_t>(n) < shapes.size())
+      index = static_cast<std::size_t>(n);
+    for (std::size_t i = 0; !index && i < shapes.size(); ++i)
+      if (QString::fromStdString(shapes[i].name()) == shape) index = i;
+    if (colon < 0 || !index) {
+      show_error(
+          QString("--pick %1: expected SHAPE:SOURCE with SHAPE a loaded shape's index or name")
+              .arg(spec));
+      status = 1;
+    } else {
+      try {
+        const std::string source = spec.mid(colon + 1).toStdString();
+        const Source s = parse_source(source, *shapes[*index].mesh);
+        if (!session_.set_source(*index, s, shapes[*index].name() + " " + source)) status = 1;
+      } catch (const std::exception& e) {
+        show_error(QString("--pick %1: %2").arg(spec, e.what()));
+        status = 1;
+      }
+    }
+  }
+  if (!script_->screenshot.isEmpty()) {
+    render::ExportOptions o;
+    o.width = script_->width > 0 ? script_->width : viewport_->frame_width();
+    o.height = script_->height > 0 ? script_->height : viewport_->frame_height();
+    if (!export_image(script_->screenshot, o)) status = 1;
+  }
+  const bool quit = script_->quit;
+  script_.reset();
+  emit script_finished(status);
+  if (quit) QApplication::exit(status);
+}
+
+}  // namespace gics::viewer

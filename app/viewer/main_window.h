@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// The viewer's main window: menus, the viewport, the shape list, parameters and signature plot
+// docks, the status bar with the descriptor progress and its Cancel button, drag and drop,
+// settings, error reporting and the scripted steps of the command line.
+#pragma once
+
+#include "session.h"
+
+#include "gics/render/renderer.h"
+
+#include <QMainWindow>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+class QAction;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+
+namespace gics::viewer {
+
+class ParametersWidget;
+class PlotWidget;
+class Viewport;
+
+/// What the command line asks for once the shapes are loaded.
+struct Script {
+  QString pick;        ///< "SHAPE:SOURCE": a shape index or name, then v:…, f:… or poly:…
+  QString screenshot;  ///< PNG written once descriptors are ready and the pick is shown
+  int width = 0, height = 0;  ///< screenshot size; 0: the viewport's
+  bool quit = false;          ///< quit when done (exit code 1 after an error)
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  /// `use_settings`: read and write QSettings (off in tests).
+  explicit MainWindow(bool use_settings = true, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Session& session() { return session_; }
+  Viewport& viewport() { return *viewport_; }
+  PlotWidget& plot() { return *plot_; }
+  ParametersWidget& parameters() { return *parameters_; }
+  QListWidget& shape_list() { return *shape_list_; }
+
+  /// Opens mesh files: what File → Open, drag and drop and the command line all call.
+  int open_files(const QStringList& paths);
+  /// Writes a PNG of the scene. Returns false (after reporting) on failure.
+  bool export_image(const QString& path, const render::ExportOptions& options);
+  bool export_plot(const QString& path);  ///< .csv or .svg by extension
+  /// Runs the command line's steps (pick, screenshot, quit) once descriptors are ready.
+  void run_script(const Script& script);
+
+  /// Modal error dialogs on (default) or off (scripted runs, tests): errors still go to the
+  /// status bar, stderr and last_error().
+  void set_dialogs(bool on) { dialogs_ = on; }
+  QString last_error() const { return last_error_; }
+  int error_count() const { return error_count_; }
+
+  QAction* open_action() const { return open_action_; }
+  QAction* export_action() const { return export_action_; }
+  QAction* quick_save_action() const { return quick_save_action_; }
+  QAction* cancel_action() const { return cancel_action_; }
+
+ signals:
+  void script_finished(int exit_code);
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void build_menus();
+  void build_docks();
+  void build_status_bar();
+  void show_error(const QString& message);
+  void refresh_shape_list();
+  void refresh_plot();
+  void on_open();
+  void on_export_image();
+  void on_quick_save();
+  void on_export_plot(const QString& extension);
+  void on_progress(double fraction, const QString& shape, int queued);
+  void set_columns(int columns);
+  void load_settings();
+  void save_settings() const;
+  void script_step();
+  QString last_dir() const;
+
+  Session session_;
+  Viewport* viewport_ = nullptr;
+  ParametersWidget* parameters_ = nullptr;
+  PlotWidget* plot_ = nullptr;
+  QListWidget* shape_list_ = nullptr;
+  QLabel* hover_label_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QPushButton* cancel_button_ = nullptr;
+  QAction* open_action_ = nullptr;
+  QAction* export_action_ = nullptr;
+  QAction* quick_save_action_ = nullptr;
+  QAction* cancel_action_ = nullptr;
+  QAction* shared_camera_action_ = nullptr;
+  QAction* trackball_action_ = nullptr;
+  bool use_settings_ = true;
+  bool dialogs_ = true;
+  QString last_error_;
+  int error_count_ = 0;
+  QString last_dir_;
+  std::optional<Script> script_;
+  bool script_picked_ = false;
+};
+
+}  // namespace gics::viewer

@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: MIT
+#include "parameters_dock.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <array>
+#include <cmath>
+
+namespace gics::viewer {
+namespace {
+
+// The sampling combo: the paper's three functions, then a free exponent.
+constexpr std::array<double, 3> kExponents = {1.0, 2.0, 4.0};
+
+QDoubleSpinBox* spin(double lo, double hi, double step, int decimals) {
+  auto* s = new QDoubleSpinBox;
+  s->setRange(lo, hi);
+  s->setSingleStep(step);
+  s->setDecimals(decimals);
+  return s;
+}
+
+QComboBox* colormap_combo() {
+  auto* c = new QComboBox;
+  for (const render::Colormap m : render::kColormaps)
+    c->addItem(QString::fromUtf8(render::colormap_name(m).data(),
+                                 static_cast<int>(render::colormap_name(m).size())));
+  return c;
+}
+
+}  // namespace
+
+ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  auto* computation = new QGroupBox("Signature");
+  auto* cf = new QFormLayout(computation);
+  samples_ = new QSpinBox;
+  samples_->setRange(2, 1000);
+  samples_->setToolTip("n, the number of radii of a signature");
+  cf->addRow("samples n", samples_);
+  sampling_ = new QComboBox;
+  sampling_->addItems({"x", "x²", "x⁴", "x^p"});
+  cf->addRow("sampling f", sampling_);
+  exponent_ = spin(0.1, 16.0, 0.5, 2);
+  cf->addRow("exponent p", exponent_);
+  ls_ = spin(0.01, 100.0, 0.25, 2);
+  ls_->setToolTip("l_s: radii r_i = f(i·l_s/n)·d_max/f(l_s)");
+  cf->addRow("l_s", ls_);
+  method_ = new QComboBox;
+  for (const Method m : {Method::heat, Method::exact, Method::fmm, Method::dijkstra})
+    method_->addItem(QString::fromUtf8(to_string(m).data(), static_cast<int>(to_string(m).size())),
+                     static_cast<int>(m));
+  cf->addRow("geodesics", method_);
+  normalized_ = new QCheckBox("normalized by d_max");
+  cf->addRow(normalized_);
+  snap_ = new QCheckBox("click picks the nearest vertex");
+  cf->addRow(snap_);
+  matches_ = new QSpinBox;
+  matches_->setRange(0, 100);
+  cf->addRow("best matches", matches_);
+  layout->addWidget(computation);
+
+  auto* style = new QGroupBox("Style");
+  auto* sf = new QFormLayout(style);
+  colormap_ = colormap_combo();
+  sf->addRow("colormap", colormap_);
+  auto_range_ = new QCheckBox("automatic range");
+  sf->addRow(auto_range_);
+  range_min_ = spin(-1e9, 1e9, 0.1, 4);
+  range_max_ = spin(-1e9, 1e9, 0.1, 4);
+  sf->addRow("range min", range_min_);
+  sf->addRow("range max", range_max_);
+  contours_ = new QSpinBox;
+  contours_->setRange(0, 1000);
+  contours_->setToolTip("geometric isocontours drawn on the source shape");
+  sf->addRow("isocontours", contours_);
+  curve_colormap_ = colormap_combo();
+  sf->addRow("isocontour colors", curve_colormap_);
+  curve_width_ = spin(0.5, 20.0, 0.5, 1);
+  sf->addRow("isocontour width", curve_width_);
+  isoline_width_ = spin(0.5, 20.0, 0.5, 1);
+  sf->addRow("isoline width", isoline_width_);
+  layout->addWidget(style);
+
+  auto* layers = new QGroupBox("Layers");
+  auto* lf = new QVBoxLayout(layers);
+  heatmap_ = new QCheckBox("D_GICS heatmap (else distance field)");
+  isolines_ = new QCheckBox("isolines at the signature radii");
+  curves_ = new QCheckBox("isocontours");
+  markers_ = new QCheckBox("source and best matches");
+  overlays_ = new QCheckBox("colorbar and labels");
+  plot_overlay_ = new QCheckBox("signature plot in the viewport");
+  wireframe_ = new QCheckBox("wireframe");
+  for (QCheckBox* c :
+       {heatmap_, isolines_, curves_, markers_, overlays_, plot_overlay_, wireframe_})
+    lf->addWidget(c);
+  layout->addWidget(layers);
+  layout->addStretch(1);
+
+  debounce_.setSingleShot(true);
+  debounce_.setInterval(200);
+  connect(&debounce_, &QTimer::timeout, this, [this] { emit params_changed(params()); });
+  for (QSpinBox* s : {samples_, matches_, contours_})
+    connect(s, &QSpinBox::valueChanged, this, &ParametersWidget::on_edit);
+  for (QDoubleSpinBox* s : {exponent_, ls_, range_min_, range_max_, isoline_width_, curve_width_})
+    connect(s, &QDoubleSpinBox::valueChanged, this, &ParametersWidget::on_edit);
+  for (QComboBox* c : {sampling_, method_, colormap_, curve_colormap_})
+    connect(c, &QComboBox::currentIndexChanged, this, &ParametersWidget::on_edit);
+  for (QCheckBox* c : {normalized_, snap_, auto_range_, heatmap_, isolines_, curves_, markers_,
+                       overlays_, plot_overlay_, wireframe_})
+    connect(c, &QCheckBox::toggled, this, &ParametersWidget::on_edit);
+  set_params(ViewerParams{});
+}
+
+void ParametersWidget::on_edit() {
+  update_enabled();
+  debounce_.start();
+}
+
+void ParametersWidget::update_enabled() {
+  exponent_->setEnabled(sampling_->currentIndex() == 3);
+  range_min_->setEnabled(!auto_range_->isChecked());
+  range_max_->setEnabled(!auto_range_->isChecked());
+}
+
+void ParametersWidget::set_params(const ViewerParams& p) {
+  const QSignalBlocker blockers[] = {
+      QSignalBlocker(samples_),       QSignalBlocker(sampling_),
+      QSignalBlocker(exponent_),      QSignalBlocker(ls_),
+      QSignalBlocker(method_),        QSignalBlocker(normalized_),
+      QSignalBlocker(snap_),          QSignalBlocker(matches_),
+      QSignalBlocker(colormap_),      QSignalBlocker(curve_colormap_),
+      QSignalBlocker(auto_range_),    QSignalBlocker(range_min_),
+      QSignalBlocker(range_max_),     QSignalBlocker(contours_),
+      QSignalBlocker(isoline_width_), QSignalBlocker(curve_width_),
+      QSignalBlocker(heatmap_),       QSignalBlocker(isolines_),
+      QSignalBlocker(curves_),        QSignalBlocker(markers_),
+      QSignalBlocker(overlays_),      QSignalBlocker(plot_overlay_),
+      QSignalBlocker(wireframe_)};
+  samples_->setValue(p.samples);
+  int sampling = 3;
+  for (int i = 0; i < 3; ++i)
+    if (p.sampling_exponent == kExponents[static_cast<std::size_t>(i)]) sampling = i;
+  sampling_->setCurrentIndex(sampling);
+  exponent_->setValue(p.sampling_exponent);
+  ls_->setValue(p.ls);
+  method_->setCurrentIndex(method_->findData(static_cast<int>(p.method)));
+  normalized_->setChecked(p.normalized);
+  snap_->setChecked(p.snap_to_vertex);
+  matches_->setValue(p.best_matches);
+  colormap_->setCurrentIndex(static_cast<int>(p.colormap));
+  curve_colormap_->setCurrentIndex(static_cast<int>(p.curve_colormap));
+  auto_range_->setChecked(p.auto_range);
+  range_min_->setValue(p.range_min);
+  range_max_->setValue(p.range_max);
+  contours_->setValue(p.isocontour_count);
+  isoline_width_->setValue(p.isoline_width_px);
+  curve_width_->setValue(p.curve_width_px);
+  heatmap_->setChecked(p.show_heatmap);
+  isolines_->setChecked(p.show_isolines);
+  curves_->setChecked(p.show_curves);
+  markers_->setChecked(p.show_markers);
+  overlays_->setChecked(p.show_overlays);
+  plot_overlay_->setChecked(p.show_plot_overlay);
+  wireframe_->setChecked(p.wireframe);
+  update_enabled();
+}
+
+ViewerParams ParametersWidget::params() const {
+  ViewerParams p;
+  p.samples = samples_->value();
+  const int sampling = sampling_->currentIndex();
+  p.sampling_exponent =
+      sampling < 3 ? kExponents[static_cast<std::size_t>(sampling)] : exponent_->value();
+  p.ls = ls_->value();
+  p.method = static_cast<Method>(method_->currentData().toInt());
+  p.normalized = normalized_->isChecked();
+  p.snap_to_vertex = snap_->isChecked();
+  p.best_matches = matches_->value();
+  p.colormap = render::kColormaps[static_cast<std::size_t>(std::max(0, colormap_->currentIndex()))];
+  p.curve_colormap =
+      render::kColormaps[static_cast<std::size_t>(std::max(0, curve_colormap_->currentIndex()))];
+  p.auto_range = auto_range_->isChecked();
+  p.range_min = static_cast<float>(range_min_->value());
+  p.range_max = static_cast<float>(range_max_->value());
+  p.isocontour_count = contours_->value();
+  p.isoline_width_px = static_cast<float>(isoline_width_->value());
+  p.curve_width_px = static_cast<float>(curve_width_->value());
+  p.show_heatmap = heatmap_->isChecked();
+  p.show_isolines = isolines_->isChecked();
+  p.show_curves = curves_->isChecked();
+  p.show_markers = markers_->isChecked();
+  p.show_overlays = overlays_->isChecked();
+  p.show_plot_overlay = plot_overlay_->isChecked();
+  p.wireframe = wireframe_->isChecked();
+  return p;
+}
+
+}  // namespace gics::viewer

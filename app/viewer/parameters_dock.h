@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// The parameters dock: signature options (n, sampling f, l_s, method, normalized), picking,
+// style (colormap, range, isocontours, isoline width) and layers. Edits are debounced and
+// handed on as a whole ViewerParams; the Session recomputes only what depends on them.
+#pragma once
+
+#include "viewer_state.h"
+
+#include <QTimer>
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QSpinBox;
+
+namespace gics::viewer {
+
+class ParametersWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ParametersWidget(QWidget* parent = nullptr);
+
+  /// Shows `params` without emitting params_changed().
+  void set_params(const ViewerParams& params);
+  ViewerParams params() const;
+
+ signals:
+  void params_changed(const ViewerParams& params);
+
+ private:
+  void on_edit();
+  void update_enabled();
+
+  QSpinBox* samples_;
+  QComboBox* sampling_;
+  QDoubleSpinBox* exponent_;
+  QDoubleSpinBox* ls_;
+  QComboBox* method_;
+  QCheckBox* normalized_;
+  QCheckBox* snap_;
+  QSpinBox* matches_;
+  QComboBox* colormap_;
+  QComboBox* curve_colormap_;
+  QCheckBox* auto_range_;
+  QDoubleSpinBox* range_min_;
+  QDoubleSpinBox* range_max_;
+  QSpinBox* contours_;
+  QDoubleSpinBox* isoline_width_;
+  QDoubleSpinBox* curve_width_;
+  QCheckBox* heatmap_;
+  QCheckBox* isolines_;
+  QCheckBox* curves_;
+  QCheckBox* markers_;
+  QCheckBox* overlays_;
+  QCheckBox* plot_overlay_;
+  QCheckBox* wireframe_;
+  QTimer debounce_;
+};
+
+}  // namespace gics::viewer

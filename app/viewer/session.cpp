@@ -1,0 +1,562 @@
+// SPDX-License-Identifier: MIT
+#include "session.h"
+
+#include "sketch.h"
+#include "source_view_adapter.h"
+
+#include "gics/core/descriptor_io.h"
+#include "gics/core/error.h"
+#include "gics/core/mesh_io.h"
+
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace gics::viewer {
+namespace {
+
+// Colours of pinned signature curves (the current source's curve is always the first).
+const render::Rgba kSeriesColors[] = {{0.10f, 0.30f, 0.90f, 1.0f}, {0.85f, 0.33f, 0.10f, 1.0f},
+                                      {0.20f, 0.63f, 0.17f, 1.0f}, {0.58f, 0.40f, 0.74f, 1.0f},
+                                      {0.55f, 0.34f, 0.29f, 1.0f}, {0.89f, 0.47f, 0.76f, 1.0f},
+                                      {0.50f, 0.50f, 0.50f, 1.0f}, {0.74f, 0.74f, 0.13f, 1.0f}};
+const render::Rgba kCurrentColor = {0.05f, 0.05f, 0.05f, 1.0f};
+const render::Rgba kSketchColor = {0.05f, 0.05f, 0.05f, 1.0f};
+const render::Rgba kMatchColor = {0.0f, 0.85f, 1.0f, 1.0f};
+
+std::string format_bary(const Eigen::Vector3d& b) {
+  std::ostringstream s;
+  s.precision(3);
+  s << b[0] << "," << b[1];
+  return s.str();
+}
+
+}  // namespace
+
+struct JobResult {
+  std::shared_ptr<const Descriptors> descriptors;
+  std::string error;
+  bool cancelled = false;
+};
+
+struct Session::Job {
+  std::uint64_t shape_id = 0;
+  std::uint64_t generation = 0;
+  std::string name;
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+  std::shared_ptr<std::atomic<double>> progress = std::make_shared<std::atomic<double>>(0.0);
+  QFutureWatcher<JobResult> watcher;
+};
+
+Session::Session(QObject* parent) : QObject(parent), cache_dir_(default_cache_dir()) {
+  progress_timer_.setInterval(100);
+  connect(&progress_timer_, &QTimer::timeout, this, &Session::poll_progress);
+  state_.scene.background = {1.0f, 1.0f, 1.0f, 1.0f};
+}
+
+Session::~Session() {
+  queue_.clear();
+  if (job_) {
+    job_->cancel->store(true);
+    job_->watcher.disconnect();
+    job_->watcher.waitForFinished();
+  }
+}
+
+ViewerShape* Session::shape_by_id(std::uint64_t id) {
+  for (ViewerShape& s : state_.shapes)
+    if (s.id() == id) return &s;
+  return nullptr;
+}
+
+int Session::load_files(const QStringList& paths) {
+  int loaded = 0;
+  const bool first = state_.shapes.empty();
+  for (const QString& path : paths) {
+    const std::string p = path.toStdString();
+    try {
+      BuiltMesh built = load_mesh(p);
+      ViewerShape shape;
+      shape.path = p;
+      auto mesh = std::make_shared<const Mesh>(std::move(built.mesh));
+      shape.mesh = mesh;
+      shape.solver =
+          std::shared_ptr<const GeodesicSolver>(make_solver(*mesh, state_.params.method));
+      shape.view = std::make_shared<render::ShapeView>(
+          QFileInfo(path).completeBaseName().toStdString(), *mesh);
+      state_.shapes.push_back(std::move(shape));
+      state_.scene.shapes.push_back(state_.shapes.back().view);
+      state_.scene.cell_cameras.push_back(state_.scene.camera);
+      state_.scene.cell_cameras.back().fit(glm::vec3(0.0f), state_.shapes.back().view->radius());
+      queue_.push_back(state_.shapes.back().id());
+      state_.shapes.back().descriptor_status = DescriptorStatus::queued;
+      ++loaded;
+    } catch (const std::exception& e) {
+      emit error(QString::fromStdString(e.what()));
+    }
+  }
+  if (loaded == 0) return 0;
+  if (first) state_.scene.fit_all();  // later shapes keep the camera the user has set
+  emit message(QString("loaded %1 shape%2").arg(loaded).arg(loaded == 1 ? "" : "s"));
+  refresh_scene();
+  emit shapes_changed();
+  emit changed();
+  start_next_job();
+  return loaded;
+}
+
+void Session::close_shape(std::size_t index) {
+  if (index >= state_.shapes.size()) return;
+  const std::uint64_t id = state_.shapes[index].id();
+  std::erase(queue_, id);
+  if (job_ && job_->shape_id == id) job_->cancel->store(true);
+  if (state_.source && state_.source->shape_id == id) state_.source.reset();
+  if (state_.sketch && state_.sketch->shape_id == id) state_.sketch.reset();
+  state_.shapes.erase(state_.shapes.begin() + static_cast<std::ptrdiff_t>(index));
+  state_.scene.shapes.erase(state_.scene.shapes.begin() + static_cast<std::ptrdiff_t>(index));
+  if (index < state_.scene.cell_cameras.size())
+    state_.scene.cell_cameras.erase(state_.scene.cell_cameras.begin() +
+                                    static_cast<std::ptrdiff_t>(index));
+  if (!state_.source)
+    for (ViewerShape& s : state_.shapes) s.heatmap.resize(0);
+  recompute_heatmaps();
+  refresh_scene();
+  emit shapes_changed();
+  emit changed();
+}
+
+void Session::move_shape(std::size_t from, std::size_t to) {
+  const std::size_t n = state_.shapes.size();
+  if (from >= n || to >= n || from == to) return;
+  auto rotate = [&](auto& v) {
+    if (from < to)
+      std::rotate(v.begin() + static_cast<std::ptrdiff_t>(from),
+                  v.begin() + static_cast<std::ptrdiff_t>(from + 1),
+                  v.begin() + static_cast<std::ptrdiff_t>(to + 1));
+    else
+      std::rotate(v.begin() + static_cast<std::ptrdiff_t>(to),
+                  v.begin() + static_cast<std::ptrdiff_t>(from),
+                  v.begin() + static_cast<std::ptrdiff_t>(from + 1));
+  };
+  rotate(state_.shapes);
+  rotate(state_.scene.shapes);
+  if (state_.scene.cell_cameras.size() == n) rotate(state_.scene.cell_cameras);
+  emit shapes_changed();
+  emit changed();
+}
+
+void Session::pick(std::size_t shape, int face, const Eigen::Vector3d& bary, int nearest_vertex) {
+  if (shape >= state_.shapes.size()) return;
+  const std::string& name = state_.shapes[shape].name();
+  if (state_.params.snap_to_vertex) {
+    set_source(shape, Source::vertex(nearest_vertex),
+               name + " v:" + std::to_string(nearest_vertex));
+  } else {
+    SurfacePoint p{face, bary};
+    set_source(shape, Source::point(p),
+               name + " f:" + std::to_string(face) + ":" + format_bary(bary));
+  }
+}
+
+bool Session::set_source(std::size_t shape, const Source& source, std::string label) {
+  if (shape >= state_.shapes.size()) return false;
+  const ViewerShape& s = state_.shapes[shape];
+  try {
+    validate(source, *s.mesh);
+    SourceState next = compute_source_state(*s.mesh, *s.solver, source, state_.params);
+    next.shape_id = s.id();
+    next.label = std::move(label);
+    if (source.elements.size() == 1)
+      if (const int* v = std::get_if<int>(&source.elements.front())) next.vertex = *v;
+    state_.source = std::move(next);
+  } catch (const std::exception& e) {
+    emit error(QString("cannot use %1 as the source: %2")
+                   .arg(QString::fromStdString(label), QString::fromStdString(e.what())));
+    return false;
+  }
+  recompute_heatmaps();
+  refresh_scene();
+  emit message(QString::fromStdString("source: " + state_.source->label));
+  emit changed();
+  return true;
+}
+
+void Session::recompute_source() {
+  if (!state_.source) return;
+  ViewerShape* s = shape_by_id(state_.source->shape_id);
+  if (!s) {
+    state_.source.reset();
+    return;
+  }
+  try {
+    SourceState next =
+        compute_source_state(*s->mesh, *s->solver, state_.source->source, state_.params);
+    next.shape_id = state_.source->shape_id;
+    next.label = state_.source->label;
+    next.vertex = state_.source->vertex;
+    state_.source = std::move(next);
+  } catch (const std::exception& e) {
+    emit error(QString("recomputing the source failed: %1").arg(e.what()));
+    state_.source.reset();
+  }
+}
+
+void Session::clear_source() {
+  state_.source.reset();
+  for (ViewerShape& s : state_.shapes) s.heatmap.resize(0);
+  state_.heatmap_max = 0.0f;
+  refresh_scene();
+  emit changed();
+}
+
+void Session::pin_source() {
+  if (!state_.source) return;
+  const render::Rgba color =
+      kSeriesColors[static_cast<std::size_t>(pinned_colors_++) % std::size(kSeriesColors)];
+  state_.pinned.push_back({state_.source->label, state_.source->signature, color});
+  refresh_scene();
+  emit changed();
+}
+
+void Session::clear_pins() {
+  state_.pinned.clear();
+  pinned_colors_ = 0;
+  refresh_scene();
+  emit changed();
+}
+
+void Session::sketch_add(std::size_t shape, int face, const Eigen::Vector3d& bary) {
+  if (shape >= state_.shapes.size()) return;
+  const std::uint64_t id = state_.shapes[shape].id();
+  if (!state_.sketch || state_.sketch->shape_id != id) state_.sketch = SketchState{id, {}};
+  state_.sketch->clicks.push_back(SurfacePoint{face, bary});
+  emit message(QString("sketch: %1 point%2 (Enter or double-click to finish, Backspace to undo)")
+                   .arg(state_.sketch->clicks.size())
+                   .arg(state_.sketch->clicks.size() == 1 ? "" : "s"));
+  refresh_scene();
+  emit changed();
+}
+
+void Session::sketch_undo() {
+  if (!state_.sketch) return;
+  state_.sketch->clicks.pop_back();
+  if (state_.sketch->clicks.empty()) state_.sketch.reset();
+  refresh_scene();
+  emit changed();
+}
+
+void Session::sketch_cancel() {
+  state_.sketch.reset();
+  refresh_scene();
+  emit changed();
+}
+
+bool Session::sketch_finish() {
+  if (!state_.sketch) return false;
+  const auto index = state_.index_of(state_.sketch->shape_id);
+  if (!index) return false;
+  const ViewerShape& s = state_.shapes[*index];
+  SurfacePolyline line = sketch_polyline(*s.mesh, state_.sketch->clicks);
+  if (line.points.size() < 2) {
+    emit error("a polyline needs two distinct points on one connected piece of the surface");
+    return false;
+  }
+  const std::size_t clicks = state_.sketch->clicks.size();
+  state_.sketch.reset();
+  return set_source(*index, Source::polyline(std::move(line)),
+                    s.name() + " polyline (" + std::to_string(clicks) + " clicks)");
+}
+
+void Session::set_params(const ViewerParams& params) {
+  const bool computation = params.computation_differs(state_.params);
+  const bool method = params.method != state_.params.method;
+  state_.params = params;
+  if (method) rebuild_solvers();
+  if (computation) {
+    // Descriptors of the old options no longer match: drop them (nothing stale is shown) and
+    // compute the new ones; the running job is cancelled.
+    ++generation_;
+    if (job_) job_->cancel->store(true);
+    queue_.clear();
+    for (ViewerShape& s : state_.shapes) {
+      s.descriptors.reset();
+      s.heatmap.resize(0);
+      s.descriptor_status = DescriptorStatus::queued;
+      queue_.push_back(s.id());
+    }
+    recompute_source();
+    recompute_heatmaps();
+    emit shapes_changed();
+    if (!job_) start_next_job();
+  }
+  refresh_scene();
+  emit changed();
+}
+
+void Session::rebuild_solvers() {
+  for (ViewerShape& s : state_.shapes) {
+    try {
+      s.solver = std::shared_ptr<const GeodesicSolver>(make_solver(*s.mesh, state_.params.method));
+    } catch (const std::exception& e) {
+      emit error(QString("%1: %2 solver: %3")
+                     .arg(QString::fromStdString(s.name()),
+                          QString::fromStdString(std::string(to_string(state_.params.method))),
+                          e.what()));
+    }
+  }
+}
+
+void Session::set_layout(int columns, bool shared_camera) {
+  state_.scene.columns = columns;
+  state_.scene.shared_camera = shared_camera;
+  emit changed();
+}
+
+void Session::set_readout(std::vector<std::string> lines) {
+  hover_lines_ = std::move(lines);
+  refresh_overlays();
+  emit changed();
+}
+
+// --- descriptors -------------------------------------------------------------------------
+
+bool Session::descriptors_busy() const {
+  return job_ != nullptr || !queue_.empty();
+}
+
+void Session::compute_missing_descriptors() {
+  for (ViewerShape& s : state_.shapes)
+    if (!s.descriptors && s.descriptor_status != DescriptorStatus::computing &&
+        std::find(queue_.begin(), queue_.end(), s.id()) == queue_.end()) {
+      s.descriptor_status = DescriptorStatus::queued;
+      queue_.push_back(s.id());
+    }
+  emit shapes_changed();
+  start_next_job();
+}
+
+void Session::cancel_descriptors() {
+  for (const std::uint64_t id : queue_)
+    if (ViewerShape* s = shape_by_id(id)) s->descriptor_status = DescriptorStatus::cancelled;
+  queue_.clear();
+  if (job_) job_->cancel->store(true);
+  emit shapes_changed();
+}
+
+void Session::start_next_job() {
+  if (job_) return;
+  while (!queue_.empty()) {
+    const std::uint64_t id = queue_.front();
+    queue_.erase(queue_.begin());
+    ViewerShape* s = shape_by_id(id);
+    if (!s || s->descriptors || !s->solver) continue;
+    s->descriptor_status = DescriptorStatus::computing;
+    job_ = std::make_unique<Job>();
+    job_->shape_id = id;
+    job_->generation = generation_;
+    job_->name = s->name();
+    DescriptorOptions options;
+    options.signature = state_.params.signature_options();
+    options.signature.components = false;
+    auto cancel = job_->cancel;
+    auto progress = job_->progress;
+    options.progress = [cancel, progress](double fraction) {
+      progress->store(fraction);
+      return !cancel->load();
+    };
+    connect(&job_->watcher, &QFutureWatcher<JobResult>::finished, this, &Session::job_finished);
+    job_->watcher.setFuture(QtConcurrent::run(
+        [solver = s->solver, mesh = s->mesh, options, dir = cache_dir_, cancel]() -> JobResult {
+          JobResult result;
+          try {
+            result.descriptors =
+                std::make_shared<const Descriptors>(cached_descriptors(*solver, options, dir));
+            if (cancel->load()) result = JobResult{nullptr, "", true};
+          } catch (const Cancelled&) {
+            result.cancelled = true;
+          } catch (const std::exception& e) {
+            result.error = e.what();
+          }
+          return result;
+        }));
+    progress_timer_.start();
+    emit shapes_changed();
+    emit descriptor_progress(0.0, QString::fromStdString(job_->name),
+                             static_cast<int>(queue_.size()));
+    return;
+  }
+  progress_timer_.stop();
+  emit descriptors_idle();
+}
+
+void Session::poll_progress() {
+  if (job_)
+    emit descriptor_progress(job_->progress->load(), QString::fromStdString(job_->name),
+                             static_cast<int>(queue_.size()));
+}
+
+void Session::job_finished() {
+  std::unique_ptr<Job> job = std::move(job_);
+  const JobResult result = job->watcher.result();
+  ViewerShape* s = shape_by_id(job->shape_id);
+  if (s && job->generation == generation_) {
+    if (result.descriptors) {
+      s->descriptors = result.descriptors;
+      s->descriptor_status = DescriptorStatus::ready;
+      recompute_heatmaps();
+      refresh_scene();
+      emit changed();
+    } else if (result.cancelled) {
+      s->descriptor_status = DescriptorStatus::cancelled;
+      emit message(QString::fromStdString("descriptors of " + s->name() + " cancelled"));
+    } else {
+      s->descriptor_status = DescriptorStatus::failed;
+      s->descriptor_error = result.error;
+      emit error(QString::fromStdString("descriptors of " + s->name() + ": " + result.error));
+    }
+  } else if (s && s->descriptor_status == DescriptorStatus::computing) {
+    s->descriptor_status = DescriptorStatus::queued;  // superseded by new options; re-queued
+  }
+  emit shapes_changed();
+  start_next_job();
+}
+
+// --- quantities into the scene -----------------------------------------------------------
+
+void Session::recompute_heatmaps() {
+  state_.heatmap_max = 0.0f;
+  for (ViewerShape& s : state_.shapes) {
+    s.heatmap.resize(0);
+    if (!state_.source || !s.descriptors) continue;
+    try {
+      s.heatmap = distance_map(state_.source->signature, *s.descriptors);
+    } catch (const std::exception& e) {
+      emit error(QString::fromStdString("heatmap of " + s.name() + ": " + e.what()));
+      continue;
+    }
+    for (Eigen::Index i = 0; i < s.heatmap.size(); ++i)
+      if (std::isfinite(s.heatmap[i]))
+        state_.heatmap_max = std::max(state_.heatmap_max, static_cast<float>(s.heatmap[i]));
+  }
+}
+
+std::vector<PlottedSignature> Session::plotted() const {
+  std::vector<PlottedSignature> out = state_.pinned;
+  if (state_.source) out.push_back({state_.source->label, state_.source->signature, kCurrentColor});
+  return out;
+}
+
+QString Session::readout(std::size_t shape, int vertex) const {
+  if (shape >= state_.shapes.size()) return {};
+  const ViewerShape& s = state_.shapes[shape];
+  QString text = QString("%1  vertex %2").arg(QString::fromStdString(s.name())).arg(vertex);
+  if (state_.source && state_.source->shape_id == s.id() && vertex < state_.source->field.size())
+    text += QString("  geodesic distance %1").arg(state_.source->field[vertex], 0, 'g', 5);
+  if (vertex < s.heatmap.size())
+    text += QString("  D_GICS %1").arg(s.heatmap[vertex], 0, 'g', 5);
+  else if (state_.source && !s.descriptors)
+    text += QString("  D_GICS: descriptors %1").arg(to_string(s.descriptor_status));
+  return text;
+}
+
+void Session::refresh_scene() {
+  render::Scene& scene = state_.scene;
+  const ViewerParams& p = state_.params;
+  const bool heat_mode = p.show_heatmap && state_.source &&
+                         std::any_of(state_.shapes.begin(), state_.shapes.end(),
+                                     [](const ViewerShape& s) { return s.heatmap.size() > 0; });
+  for (ViewerShape& s : state_.shapes) {
+    const bool is_source = state_.source && state_.source->shape_id == s.id();
+    // scalar: D_GICS in heat mode, else the source's distance field on its own shape
+    const Eigen::VectorXd* values = nullptr;
+    if (heat_mode && s.heatmap.size() > 0)
+      values = &s.heatmap;
+    else if (!heat_mode && is_source)
+      values = &state_.source->field;
+    if (values) {
+      std::vector<float> scalar(static_cast<std::size_t>(values->size()));
+      for (Eigen::Index i = 0; i < values->size(); ++i)
+        scalar[static_cast<std::size_t>(i)] = std::isfinite((*values)[i])
+                                                  ? static_cast<float>((*values)[i])
+                                                  : std::numeric_limits<float>::infinity();
+      if (scalar != s.view->scalar()) s.view->set_scalar(std::move(scalar));
+    } else if (s.view->has_scalar()) {
+      s.view->clear_scalar();
+    }
+    // curves: isocontours on the source shape, the sketch being drawn
+    std::vector<render::Curve> curves;
+    if (is_source && p.show_curves) curves = state_.source->curves;
+    if (state_.sketch && state_.sketch->shape_id == s.id() && !state_.sketch->clicks.empty()) {
+      const SurfacePolyline line = sketch_polyline(*s.mesh, state_.sketch->clicks);
+      render::Curve c;
+      c.color = kSketchColor;
+      for (const SurfacePoint& q : line.points)
+        c.points.push_back(position(*s.mesh, q).cast<float>());
+      if (c.points.size() >= 2) curves.push_back(std::move(c));
+    }
+    s.view->set_curves(std::move(curves));
+    // markers: the source, the best matches, the sketch's clicks
+    std::vector<render::Marker> markers;
+    if (p.show_markers) {
+      if (s.heatmap.size() > 0 && p.best_matches > 0)
+        markers = best_matches(*s.mesh, s.heatmap, p.best_matches, kMatchColor);
+      if (is_source)
+        markers.insert(markers.end(), state_.source->markers.begin(), state_.source->markers.end());
+    }
+    if (state_.sketch && state_.sketch->shape_id == s.id())
+      for (const SurfacePoint& q : state_.sketch->clicks)
+        markers.push_back({position(*s.mesh, q).cast<float>(), kSketchColor, 9.0f});
+    s.view->set_markers(std::move(markers));
+  }
+  // one style for every shape, so one colorbar reads them all
+  render::ScalarStyle& style = scene.scalar;
+  style.colormap = p.colormap;
+  style.isoline_width_px = p.isoline_width_px;
+  style.isolines = false;
+  style.isoline_levels.clear();
+  float max = 1.0f;
+  if (heat_mode) {
+    max = state_.heatmap_max;
+    scene.overlays.colorbar_label = "D_GICS";
+  } else if (state_.source) {
+    max = static_cast<float>(state_.source->signature.dmax);
+    scene.overlays.colorbar_label = "geodesic distance";
+    if (p.show_isolines) {
+      style.isolines = true;
+      const auto& r = state_.source->signature.radii;
+      const Eigen::Index step = std::max<Eigen::Index>(1, (r.size() + 127) / 128);
+      for (Eigen::Index i = 0; i < r.size(); i += step)
+        style.isoline_levels.push_back(static_cast<float>(r[i]));
+    }
+  }
+  style.min = p.auto_range ? 0.0f : p.range_min;
+  style.max = p.auto_range ? std::max(max, 1e-12f) : p.range_max;
+  if (style.max <= style.min) style.max = style.min + 1e-6f;
+  scene.curve_width_px = p.curve_width_px;
+  scene.wireframe = p.wireframe;
+  refresh_overlays();
+}
+
+void Session::refresh_overlays() {
+  render::Overlays& o = state_.scene.overlays;
+  const ViewerParams& p = state_.params;
+  o.enabled = p.show_overlays;
+  o.text.clear();
+  if (state_.source) o.text.push_back("source: " + state_.source->label);
+  o.text.insert(o.text.end(), hover_lines_.begin(), hover_lines_.end());
+  o.plot = p.show_plot_overlay;
+  o.plot_title = "signature";
+  o.plot_x_label = p.normalized ? "radius / d_max" : "radius";
+  o.plot_y_label = "length";
+  o.plot_series.clear();
+  for (const PlottedSignature& s : plotted())
+    o.plot_series.push_back(plot_series(s.signature, s.label, s.color));
+}
+
+}  // namespace gics::viewer

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// gics::viewer::Session: owns the AppState and every change to it — loading shapes, picking a
+// source, sketching, parameters — and the background descriptor jobs. Widgets call it and
+// repaint on changed(); it never touches GL, so it runs under QT_QPA_PLATFORM=offscreen.
+#pragma once
+
+#include "viewer_state.h"
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <QTimer>
+
+#include <filesystem>
+#include <memory>
+
+namespace gics::viewer {
+
+class Session : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Session(QObject* parent = nullptr);
+  ~Session() override;  // cancels descriptor jobs and waits for them
+
+  const AppState& state() const { return state_; }
+  render::Scene& scene() { return state_.scene; }
+  const render::Scene& scene() const { return state_.scene; }
+
+  /// Loads mesh files (OFF, OBJ, PLY, STL). Each failure is reported through error() and keeps
+  /// the shapes already loaded. Returns how many loaded. Queues their descriptors.
+  int load_files(const QStringList& paths);
+  void close_shape(std::size_t index);
+  /// Moves shape `from` to position `to` (grid order).
+  void move_shape(std::size_t from, std::size_t to);
+
+  /// A click on shape `shape` at a face and barycentric point: the new source (its nearest
+  /// vertex when ViewerParams::snap_to_vertex).
+  void pick(std::size_t shape, int face, const Eigen::Vector3d& bary, int nearest_vertex);
+  /// Makes `source` on shape `shape` the current source. Returns false (and reports error())
+  /// when it cannot be solved.
+  bool set_source(std::size_t shape, const Source& source, std::string label);
+  void clear_source();
+  /// Keeps the current source's signature in the plot.
+  void pin_source();
+  void clear_pins();
+
+  /// Shift-click: adds a point to the polyline being sketched (a new sketch when on another
+  /// shape); the points are joined along the surface.
+  void sketch_add(std::size_t shape, int face, const Eigen::Vector3d& bary);
+  void sketch_undo();
+  /// Makes the sketched polyline the source (needs two points). Returns whether it did.
+  bool sketch_finish();
+  void sketch_cancel();
+
+  void set_params(const ViewerParams& params);
+  /// Grid columns (0 = automatic) and whether one camera serves every cell.
+  void set_layout(int columns, bool shared_camera);
+  void set_readout(std::vector<std::string> lines);
+
+  /// Descriptors: where they are cached, (re)start those missing, cancel the running ones.
+  void set_cache_dir(std::filesystem::path dir) { cache_dir_ = std::move(dir); }
+  const std::filesystem::path& cache_dir() const { return cache_dir_; }
+  void compute_missing_descriptors();
+  void cancel_descriptors();
+  bool descriptors_busy() const;
+
+  /// The signatures the plot shows: pinned ones, then the current source's.
+  std::vector<PlottedSignature> plotted() const;
+  /// Hover readout of vertex v of shape `shape`: id, geodesic and descriptor distances.
+  QString readout(std::size_t shape, int vertex) const;
+
+ signals:
+  void changed();         ///< anything drawn changed: repaint
+  void shapes_changed();  ///< shapes added, removed, reordered, or their descriptor status
+  void error(const QString& message);
+  void message(const QString& message);
+  /// Descriptor work: fraction of the running job, the shape's name, shapes still queued.
+  void descriptor_progress(double fraction, const QString& shape, int queued);
+  void descriptors_idle();
+
+ private:
+  struct Job;
+  void rebuild_solvers();
+  void start_next_job();
+  void job_finished();
+  void poll_progress();
+  void recompute_source();
+  void recompute_heatmaps();
+  void refresh_scene();  // quantities and style into the render::Scene
+  void refresh_overlays();
+  ViewerShape* shape_by_id(std::uint64_t id);
+
+  AppState state_;
+  std::filesystem::path cache_dir_;
+  std::unique_ptr<Job> job_;
+  std::vector<std::uint64_t> queue_;
+  QTimer progress_timer_;
+  std::uint64_t generation_ = 0;  // bumped when descriptor options change
+  int pinned_colors_ = 0;
+  std::vector<std::string> hover_lines_;
+};
+
+}  // namespace gics::viewer

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// Feature polylines sketched by clicks: consecutive clicked points are joined along the surface by
+// the shortest path on the mesh's edge graph (Dijkstra), so the result is a valid
+// SurfacePolyline (every two consecutive points share a face).
+#pragma once
+
+#include "gics/core/mesh.h"
+#include "gics/core/source.h"
+
+#include <vector>
+
+namespace gics::viewer {
+
+/// The polyline through `clicks` (≥ 1 point, in order): each click, its face's corner nearest to
+/// it, the edge path to the next click's nearest corner, and so on. Repeated points are dropped.
+/// Fewer than two distinct points give an empty polyline.
+SurfacePolyline sketch_polyline(const Mesh& mesh, const std::vector<SurfacePoint>& clicks);
+
+/// Vertex ids of a shortest edge path from a to b (both included; {a} when a == b).
+std::vector<int> edge_path(const Mesh& mesh, int a, int b);
+
+}  // namespace gics::viewer

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+#include "viewer_state.h"
+
+#include <sstream>
+
+namespace gics::viewer {
+
+SignatureOptions ViewerParams::signature_options() const {
+  SignatureOptions o;
+  o.samples = samples;
+  o.ls = ls;
+  o.sampling = Sampling::power(sampling_exponent);
+  o.normalized = normalized;
+  return o;
+}
+
+bool ViewerParams::computation_differs(const ViewerParams& other) const {
+  return samples != other.samples || sampling_exponent != other.sampling_exponent ||
+         ls != other.ls || method != other.method || normalized != other.normalized;
+}
+
+const char* to_string(DescriptorStatus status) {
+  switch (status) {
+    case DescriptorStatus::missing:
+      return "missing";
+    case DescriptorStatus::queued:
+      return "queued";
+    case DescriptorStatus::computing:
+      return "computing";
+    case DescriptorStatus::ready:
+      return "ready";
+    case DescriptorStatus::cancelled:
+      return "cancelled";
+    case DescriptorStatus::failed:
+      return "failed";
+  }
+  return "?";
+}
+
+std::optional<std::size_t> AppState::index_of(std::uint64_t shape_id) const {
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    if (shapes[i].id() == shape_id) return i;
+  return std::nullopt;
+}
+
+}  // namespace gics::viewer

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+// The viewer's one explicit state object (STYLE.md §11, §14): the loaded shapes with their named
+// quantities (distance field, heatmap, isocontours, markers), the source, the pinned signatures
+// and the parameters. Widgets read it and ask the Session to change it; nothing else holds state.
+#pragma once
+
+#include "gics/core/descriptors.h"
+#include "gics/core/geodesic.h"
+#include "gics/core/mesh.h"
+#include "gics/core/signature.h"
+#include "gics/core/source.h"
+#include "gics/render/scene.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gics::viewer {
+
+/// What the parameters dock edits. Signature-side fields invalidate descriptors and the source's
+/// field; style-side fields only restyle.
+struct ViewerParams {
+  // computation
+  int samples = 100;               ///< n, radii per signature
+  double sampling_exponent = 4.0;  ///< f(x) = x^p (the paper's x, x², x⁴ are 1, 2, 4)
+  double ls = 2.0;                 ///< l_s, the sampling domain [0, l_s]
+  Method method = Method::heat;    ///< geodesic method of fields and descriptors
+  bool normalized = false;         ///< radii and lengths divided by d_max
+  bool snap_to_vertex = true;      ///< a click picks the nearest vertex, else the surface point
+  int best_matches = 5;            ///< markers on each shape at the k smallest D_GICS
+  // style
+  render::Colormap colormap = render::Colormap::viridis;      ///< heatmap and distance field
+  render::Colormap curve_colormap = render::Colormap::magma;  ///< isocontours by radius
+  bool auto_range = true;         ///< range [0, largest finite value] over all shapes
+  float range_min = 0.0f;         ///< used when !auto_range
+  float range_max = 1.0f;         ///< used when !auto_range
+  int isocontour_count = 16;      ///< geometric curves drawn: every k-th signature radius
+  float isoline_width_px = 1.5f;  ///< shader isolines on the distance field
+  float curve_width_px = 2.5f;    ///< geometric isocontours
+  // layers
+  bool show_heatmap = true;        ///< D_GICS on every shape (else the source's distance field)
+  bool show_isolines = true;       ///< shader isolines at the signature radii (distance field)
+  bool show_curves = true;         ///< geometric isocontours on the source shape
+  bool show_markers = true;        ///< source and best-match markers
+  bool show_overlays = true;       ///< colorbar, labels and readout drawn in the viewport
+  bool show_plot_overlay = false;  ///< the signature plot drawn in the viewport too
+  bool wireframe = false;
+
+  SignatureOptions signature_options() const;
+  /// Whether a change from `other` to this needs new fields, signatures and descriptors.
+  bool computation_differs(const ViewerParams& other) const;
+};
+
+/// Where a shape's all-vertex descriptors are.
+enum class DescriptorStatus { missing, queued, computing, ready, cancelled, failed };
+const char* to_string(DescriptorStatus status);
+
+/// One loaded shape and its quantities.
+struct ViewerShape {
+  std::string path;  ///< the file it came from
+  std::shared_ptr<const Mesh> mesh;
+  std::shared_ptr<const GeodesicSolver> solver;  ///< for ViewerParams::method
+  std::shared_ptr<render::ShapeView> view;       ///< what the renderer draws
+  DescriptorStatus descriptor_status = DescriptorStatus::missing;
+  std::shared_ptr<const Descriptors> descriptors;  ///< null unless ready: nothing partial
+  std::string descriptor_error;
+  Eigen::VectorXd heatmap;  ///< D_GICS from the source to every vertex; empty when not known
+
+  std::uint64_t id() const { return view->id(); }
+  const std::string& name() const { return view->name(); }
+};
+
+/// A signature kept in the plot (the current source's, or a pinned one).
+struct PlottedSignature {
+  std::string label;  ///< e.g. "spot v:1000"
+  Signature signature;
+  render::Rgba color;
+};
+
+/// The current source and what it gives.
+struct SourceState {
+  std::uint64_t shape_id = 0;  ///< ShapeView id of the shape it lies on
+  Source source;
+  std::string label;          ///< "spot v:1000", "bob f:12:0.2,0.3", "spot polyline (7 points)"
+  std::optional<int> vertex;  ///< when the source is a single vertex
+  Eigen::VectorXd field;      ///< #V geodesic distances on the source shape
+  Signature signature;
+  std::vector<render::Curve> curves;    ///< isocontours at the drawn radii
+  std::vector<render::Marker> markers;  ///< the source's own markers
+};
+
+/// A polyline being sketched with shift-clicks.
+struct SketchState {
+  std::uint64_t shape_id = 0;
+  std::vector<SurfacePoint> clicks;  ///< the points clicked, in order
+};
+
+struct AppState {
+  std::vector<ViewerShape> shapes;
+  std::optional<SourceState> source;
+  std::vector<PlottedSignature> pinned;
+  std::optional<SketchState> sketch;
+  ViewerParams params;
+  render::Scene scene;
+  float heatmap_max = 0.0f;  ///< largest finite D_GICS over all shapes (auto range)
+
+  /// Index of the shape with this id, or nothing.
+  std::optional<std::size_t> index_of(std::uint64_t shape_id) const;
+};
+
+}  // namespace gics::viewer

@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: MIT
+#include "viewport.h"
+
+#include "session.h"
+
+#include "gics/render/context.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace gics::viewer {
+namespace {
+
+constexpr int kClickSlopPx = 3;  // a press that moves less than this is a click
+constexpr float kRadiansPerPixel = 0.008f;
+
+}  // namespace
+
+Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), session_(session) {
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 240);
+  connect(&session_, &Session::changed, this, qOverload<>(&QWidget::update));
+}
+
+Viewport::~Viewport() {
+  release_gl();
+}
+
+void Viewport::release_gl() {
+  if (!renderer_) return;
+  makeCurrent();
+  renderer_.reset();  // GL objects die with their context current
+  doneCurrent();
+}
+
+void Viewport::initializeGL() {
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::release_gl,
+          Qt::UniqueConnection);
+  try {
+    renderer_ = std::make_unique<render::Renderer>();
+  } catch (const std::exception& e) {
+    gl_error_ = QString("OpenGL 3.3 renderer unavailable: %1").arg(e.what());
+    emit gl_failed(gl_error_);
+  }
+}
+
+int Viewport::frame_width() const {
+  return static_cast<int>(std::lround(width() * devicePixelRatioF()));
+}
+int Viewport::frame_height() const {
+  return static_cast<int>(std::lround(height() * devicePixelRatioF()));
+}
+
+void Viewport::paintGL() {
+  if (!renderer_) return;
+  try {
+    renderer_->draw(session_.scene(), frame_width(), frame_height(), defaultFramebufferObject(),
+                    static_cast<float>(devicePixelRatioF()));
+  } catch (const std::exception& e) {
+    gl_error_ = e.what();
+    emit gl_failed(gl_error_);
+  }
+}
+
+std::optional<render::PickHit> Viewport::pick_at(QPoint p) {
+  if (!renderer_ || session_.scene().shapes.empty()) return std::nullopt;
+  const double s = devicePixelRatioF();
+  makeCurrent();
+  auto hit = renderer_->pick(session_.scene(), frame_width(), frame_height(),
+                             static_cast<int>(p.x() * s), static_cast<int>(p.y() * s));
+  doneCurrent();
+  return hit;
+}
+
+std::optional<QPoint> Viewport::project(std::size_t shape, const Eigen::Vector3f& point) const {
+  if (!renderer_ || shape >= session_.scene().shapes.size()) return std::nullopt;
+  const auto px = renderer_->project(session_.scene(), frame_width(), frame_height(), shape, point);
+  if (!px) return std::nullopt;
+  const double s = devicePixelRatioF();
+  return QPoint(static_cast<int>(std::floor(px->x / s)), static_cast<int>(std::floor(px->y / s)));
+}
+
+render::Image Viewport::render_image(const render::ExportOptions& options) {
+  if (!renderer_)
+    throw render::RenderError(gl_error_.isEmpty() ? "no OpenGL context yet"
+                                                  : gl_error_.toStdString());
+  makeCurrent();
+  struct Done {
+    Viewport* v;
+    ~Done() { v->doneCurrent(); }
+  } done{this};
+  return renderer_->render_image(session_.scene(), options);
+}
+
+render::Camera& Viewport::camera_at(QPoint) {
+  render::Scene& scene = session_.scene();
+  if (scene.shared_camera || scene.shapes.empty()) return scene.camera;
+  scene.cell_cameras.resize(scene.shapes.size(), scene.camera);
+  return scene.cell_cameras[std::min(drag_cell_, scene.shapes.size() - 1)];
+}
+
+glm::vec2 Viewport::cell_coords(QPoint p) const {
+  const render::Scene& scene = session_.scene();
+  const double s = devicePixelRatioF();
+  render::CellRect r{0, 0, frame_width(), frame_height()};
+  if (!scene.shapes.empty())
+    r = render::Renderer::cell_rect(scene, frame_width(), frame_height(), drag_cell_);
+  const float x = static_cast<float>((p.x() * s - r.x) / std::max(1, r.width));
+  const float y = static_cast<float>((p.y() * s - r.y) / std::max(1, r.height));
+  return {2.0f * x - 1.0f, 1.0f - 2.0f * y};
+}
+
+std::size_t Viewport::cell_at(QPoint p) const {
+  const render::Scene& scene = session_.scene();
+  const double s = devicePixelRatioF(), x = p.x() * s, y = p.y() * s;
+  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    const auto r = render::Renderer::cell_rect(scene, frame_width(), frame_height(), i);
+    if (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height) return i;
+  }
+  return 0;
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event) {
+  press_pos_ = last_pos_ = event->position().toPoint();
+  button_ = event->button();
+  dragged_ = false;
+  drag_cell_ = cell_at(press_pos_);
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event) {
+  const QPoint pos = event->position().toPoint();
+  if (button_ == Qt::NoButton) {  // hover readout
+    if (auto hit = pick_at(pos))
+      emit hovered(session_.readout(hit->shape, static_cast<int>(hit->nearest_vertex)));
+    else
+      emit hovered(QString());
+    return;
+  }
+  if (!dragged_ && (pos - press_pos_).manhattanLength() < kClickSlopPx) return;
+  dragged_ = true;
+  const QPoint d = pos - last_pos_;
+  render::Camera& camera = camera_at(press_pos_);
+  const float h = static_cast<float>(std::max(1, height()));
+  if (button_ == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
+    if (trackball_)
+      camera.trackball(cell_coords(last_pos_), cell_coords(pos));
+    else
+      camera.turntable(-kRadiansPerPixel * static_cast<float>(d.x()),
+                       kRadiansPerPixel * static_cast<float>(d.y()));
+  } else if (button_ == Qt::RightButton || button_ == Qt::MiddleButton) {
+    const auto [cols, rows] = session_.scene().grid();
+    (void)cols;
+    const float cell_h = h / static_cast<float>(rows);
+    camera.pan({static_cast<float>(d.x()) / cell_h, -static_cast<float>(d.y()) / cell_h});
+  }
+  last_pos_ = pos;
+  update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+  const bool click = !dragged_ && event->button() == Qt::LeftButton && button_ == Qt::LeftButton;
+  button_ = Qt::NoButton;
+  if (!click) return;
+  const auto hit = pick_at(event->position().toPoint());
+  if (!hit) return;
+  const Eigen::Vector3d bary =
+      hit->barycentric.cast<double>() / hit->barycentric.cast<double>().sum();
+  if (event->modifiers() & Qt::ShiftModifier)
+    session_.sketch_add(hit->shape, static_cast<int>(hit->face), bary);
+  else
+    session_.pick(hit->shape, static_cast<int>(hit->face), bary,
+                  static_cast<int>(hit->nearest_vertex));
+}
+
+void Viewport::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (session_.state().sketch)
+    session_.sketch_finish();
+  else
+    QOpenGLWidget::mouseDoubleClickEvent(event);
+}
+
+void Viewport::wheelEvent(QWheelEvent* event) {
+  const float steps = static_cast<float>(event->angleDelta().y()) / 120.0f;
+  drag_cell_ = cell_at(event->position().toPoint());
+  camera_at(event->position().toPoint()).zoom(std::pow(0.85f, steps));
+  update();
+}
+
+void Viewport::keyPressEvent(QKeyEvent* event) {
+  switch (event->key()) {
+    case Qt::Key_Return:
+    case Qt::Key_Enter:
+      session_.sketch_finish();
+      return;
+    case Qt::Key_Backspace:
+      session_.sketch_undo();
+      return;
+    case Qt::Key_Escape:
+      session_.sketch_cancel();
+      return;
+    default:
+      QOpenGLWidget::keyPressEvent(event);
+  }
+}
+
+void Viewport::leaveEvent(QEvent* event) {
+  emit hovered(QString());
+  QOpenGLWidget::leaveEvent(event);
+}
+
+}  // namespace gics::viewer

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// The 3D viewport: one QOpenGLWidget that draws the Session's scene through gics::render into
+// Qt's framebuffer. Mouse: left-drag rotates (turntable, or trackball), right- or middle-drag
+// pans, the wheel zooms; a click picks the source, shift-click adds a sketch point, a
+// double-click or Enter finishes the sketch, Backspace undoes its last point.
+#pragma once
+
+#include "gics/render/renderer.h"
+
+#include <QOpenGLWidget>
+#include <QPoint>
+
+#include <memory>
+#include <optional>
+
+namespace gics::viewer {
+
+class Session;
+
+class Viewport : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit Viewport(Session& session, QWidget* parent = nullptr);
+  ~Viewport() override;
+
+  void set_trackball(bool on) { trackball_ = on; }
+  bool trackball() const { return trackball_; }
+
+  /// Frame size in device pixels (what the renderer draws and picks in).
+  int frame_width() const;
+  int frame_height() const;
+  /// What lies under widget pixel (x, y), in logical (widget) coordinates.
+  std::optional<render::PickHit> pick_at(QPoint widget_pos);
+  /// Widget position of a point of shape `shape` (for tests and scripts), or nothing.
+  std::optional<QPoint> project(std::size_t shape, const Eigen::Vector3f& point) const;
+  /// Renders the scene offscreen (screenshots). Throws gics::Error.
+  render::Image render_image(const render::ExportOptions& options);
+  /// Whether GL is up (initializeGL ran and the renderer was created).
+  bool ready() const { return renderer_ != nullptr; }
+  QString gl_error() const { return gl_error_; }
+
+ signals:
+  void hovered(const QString& readout);
+  void gl_failed(const QString& message);
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+ private:
+  render::Camera& camera_at(QPoint widget_pos);  // the camera of the cell pressed (drag_cell_)
+  std::size_t cell_at(QPoint widget_pos) const;
+  glm::vec2 cell_coords(QPoint widget_pos) const;  // [-1, 1]² in the cell under the press
+  void release_gl();
+
+  Session& session_;
+  std::unique_ptr<render::Renderer> renderer_;
+  QString gl_error_;
+  bool trackball_ = false;
+  QPoint press_pos_, last_pos_;
+  Qt::MouseButton button_ = Qt::NoButton;
+  bool dragged_ = false;
+  std::size_t drag_cell_ = 0;
+};
+
+}  // namespace gics::viewer

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: MIT
+// gics-viewer end to end, with GL (run under xvfb-run): the main window, loading through the
+// menu's code, clicking a vertex, the heatmap on every shape, sketching, export, bad files and
+// cancelling descriptors.
+#include "main_window.h"
+#include "plot_widget.h"
+#include "sketch.h"
+#include "viewport.h"
+
+#include "gics/core/descriptor_io.h"
+#include "gics/render/image.h"
+
+#include <QApplication>
+#include <QDialog>
+#include <QFile>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include <cmath>
+
+using namespace gics;
+using namespace gics::viewer;
+
+namespace {
+
+const QString kMeshes = QStringLiteral(GICS_RESOURCES "/meshes");
+constexpr int kSamples = 48;
+
+}  // namespace
+
+class ViewerTest : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir cache_;
+  std::unique_ptr<MainWindow> window_;
+
+  Session& session() { return window_->session(); }
+  // A visible vertex of shape `shape`: the one under its cell's centre.
+  int visible_vertex(std::size_t shape, QPoint offset = {}) {
+    const auto r = render::Renderer::cell_rect(session().scene(), window_->viewport().width(),
+                                               window_->viewport().height(), shape);
+    const auto hit =
+        window_->viewport().pick_at(QPoint(r.x + r.width / 2, r.y + r.height / 2) + offset);
+    return hit ? static_cast<int>(hit->nearest_vertex) : -1;
+  }
+  QPoint vertex_position(std::size_t shape, int v) {
+    const Eigen::Vector3f p = session().state().shapes[shape].view->positions().row(v).transpose();
+    const auto q = window_->viewport().project(shape, p);
+    return q ? *q : QPoint(-1, -1);
+  }
+  void wait_for_descriptors() { QTRY_VERIFY_WITH_TIMEOUT(!session().descriptors_busy(), 120000); }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(cache_.isValid());
+    window_ = std::make_unique<MainWindow>(false);
+    window_->set_dialogs(false);
+    session().set_cache_dir(cache_.path().toStdString());
+    ViewerParams p;
+    p.samples = kSamples;
+    session().set_params(p);
+    window_->resize(1000, 700);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QTRY_VERIFY(window_->viewport().ready());
+    QCOMPARE(window_->open_files({kMeshes + "/spot.obj", kMeshes + "/bob.obj"}), 2);
+    QCOMPARE(window_->shape_list().count(), 2);
+    wait_for_descriptors();
+    for (const ViewerShape& s : session().state().shapes)
+      QCOMPARE(s.descriptor_status, DescriptorStatus::ready);
+  }
+
+  void click_picks_the_vertex_under_the_mouse() {
+    const int v = visible_vertex(0);
+    QVERIFY(v >= 0);
+    const QPoint at = vertex_position(0, v);
+    QTest::mouseClick(&window_->viewport(), Qt::LeftButton, {}, at);
+    const AppState& state = session().state();
+    QVERIFY(state.source.has_value());
+    QVERIFY(state.source->vertex.has_value());
+    QCOMPARE(*state.source->vertex, v);
+    QCOMPARE(state.source->shape_id, state.shapes[0].id());
+    // the signature plot: one series of n points
+    QCOMPARE(window_->plot().series().size(), std::size_t{1});
+    QCOMPARE(window_->plot().series()[0].x.size(), std::size_t{kSamples});
+    // the heatmap on every shape, one range, the source at distance 0
+    for (const ViewerShape& s : state.shapes) {
+      QCOMPARE(s.heatmap.size(), Eigen::Index{s.mesh->n_vertices()});
+      QVERIFY(s.view->has_scalar());
+      QVERIFY(!s.view->markers().empty());  // best matches
+    }
+    QCOMPARE(state.shapes[0].heatmap[v], 0.0);
+    QCOMPARE(state.scene.scalar.min, 0.0f);
+    QVERIFY(state.scene.scalar.max >= static_cast<float>(state.shapes[1].heatmap.maxCoeff()));
+    QVERIFY(!state.shapes[0].view->curves().empty());  // isocontours on the source shape
+    // hovering reads the vertex out
+    QTest::mouseMove(&window_->viewport(), at);
+    QTRY_VERIFY(window_->findChild<QLabel*>("hover_readout")->text().contains("D_GICS"));
+  }
+
+  void sketched_polyline_becomes_the_source() {
+    std::vector<int> vertices;
+    for (const QPoint offset : {QPoint(-30, -10), QPoint(0, 10), QPoint(30, -5)}) {
+      vertices.push_back(visible_vertex(0, offset));
+      QVERIFY(vertices.back() >= 0);
+      QTest::mouseClick(&window_->viewport(), Qt::LeftButton, Qt::ShiftModifier,
+                        vertex_position(0, vertices.back()));
+    }
+    QVERIFY(session().state().sketch.has_value());
+    const std::vector<SurfacePoint> clicks = session().state().sketch->clicks;
+    QCOMPARE(clicks.size(), std::size_t{3});
+    QTest::keyClick(&window_->viewport(), Qt::Key_Return);
+    const AppState& state = session().state();
+    QVERIFY(!state.sketch.has_value());
+    QVERIFY(state.source.has_value());
+    QVERIFY(!state.source->vertex.has_value());
+    // its signature is core's signature of the same polyline
+    const ViewerShape& s = state.shapes[0];
+    const Source line = Source::polyline(sketch_polyline(*s.mesh, clicks));
+    const Signature expected = signature(*s.solver, line, state.params.signature_options());
+    QCOMPARE(state.source->signature.lengths.size(), Eigen::Index{kSamples});
+    QVERIFY((state.source->signature.lengths - expected.lengths).norm() <=
+            1e-9 * expected.lengths.norm());
+    QVERIFY(state.source->signature.dmax > 0.0);
+    for (const ViewerShape& shape : state.shapes)
+      QCOMPARE(shape.heatmap.size(), Eigen::Index{shape.mesh->n_vertices()});
+  }
+
+  void export_action_writes_the_png() {
+    const QString path = cache_.filePath("export.png");
+    QTimer::singleShot(100, this, [path] {
+      auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+      QVERIFY(dialog);
+      dialog->findChild<QLineEdit*>("path")->setText(path);
+      dialog->findChild<QSpinBox*>("width")->setValue(320);
+      dialog->findChild<QSpinBox*>("height")->setValue(200);
+      dialog->accept();
+    });
+    window_->export_action()->trigger();
+    QVERIFY(QFile::exists(path));
+    const render::Image image = render::read_png(path.toStdString());
+    QCOMPARE(image.width, 320);
+    QCOMPARE(image.height, 200);
+  }
+
+  void bad_file_is_reported_and_shapes_survive() {
+    const QString bad = cache_.filePath("broken.off");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("OFF\n3 1 0\n0 0 0\n1 0 0\n");  // truncated
+    f.close();
+    const int errors = window_->error_count();
+    QCOMPARE(window_->open_files({bad}), 0);
+    QCOMPARE(window_->error_count(), errors + 1);
+    QVERIFY2(window_->last_error().contains("broken.off"), qPrintable(window_->last_error()));
+    QCOMPARE(session().state().shapes.size(), std::size_t{2});
+    QCOMPARE(window_->shape_list().count(), 2);
+    QVERIFY(session().state().source.has_value());
+  }
+
+  void cancelled_descriptors_show_nothing_partial() {
+    ViewerParams p = session().state().params;
+    p.samples = kSamples + 1;  // new options: new descriptors
+    session().set_params(p);
+    QVERIFY(session().descriptors_busy());
+    window_->findChild<QPushButton*>("cancel_descriptors")->click();
+    wait_for_descriptors();
+    for (const ViewerShape& s : session().state().shapes) {
+      QCOMPARE(s.descriptor_status, DescriptorStatus::cancelled);
+      QVERIFY(!s.descriptors);
+      QCOMPARE(s.heatmap.size(), Eigen::Index{0});
+      QVERIFY(!std::filesystem::exists(
+          descriptor_cache_path(session().cache_dir(), *s.mesh, p.signature_options(), p.method)));
+    }
+    // the source still shows its distance field and signature of the new n
+    QVERIFY(session().state().source.has_value());
+    QCOMPARE(session().state().source->signature.radii.size(), Eigen::Index{kSamples + 1});
+    QCOMPARE(session().state().scene.overlays.colorbar_label, std::string("geodesic distance"));
+  }
+
+  void cleanupTestCase() { window_.reset(); }
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  QSurfaceFormat::setDefaultFormat(format);
+  QApplication app(argc, argv);
+  ViewerTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "viewer_test.moc"

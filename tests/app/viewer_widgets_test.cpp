@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+// The viewer's GL-free parts under QT_QPA_PLATFORM=offscreen: the Session (loading, picking,
+// heatmaps, errors), sketched polylines, the parameters dock and the plot's CSV and SVG.
+#include "parameters_dock.h"
+#include "plot_export.h"
+#include "session.h"
+#include "sketch.h"
+#include "source_view_adapter.h"
+
+#include "gics/core/mesh_io.h"
+
+#include <QApplication>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace gics;
+using namespace gics::viewer;
+
+namespace {
+const QString kMeshes = QStringLiteral(GICS_RESOURCES "/meshes");
+}
+
+class ViewerWidgetsTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void session_loads_picks_and_maps() {
+    QTemporaryDir cache;
+    Session session;
+    session.set_cache_dir(cache.path().toStdString());
+    ViewerParams p;
+    p.samples = 24;
+    session.set_params(p);
+    QSignalSpy errors(&session, &Session::error);
+    QCOMPARE(
+        session.load_files({kMeshes + "/spot.obj", kMeshes + "/missing.obj", kMeshes + "/bob.obj"}),
+        2);
+    QCOMPARE(errors.count(), 1);
+    QVERIFY(errors.front().front().toString().contains("missing.obj"));
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    const int v = 1000;
+    const Mesh& spot = *session.state().shapes[0].mesh;
+    const SurfacePoint at = vertex_point(spot, v);
+    session.pick(0, at.face, at.bary, v);
+    const AppState& s = session.state();
+    QVERIFY(s.source && s.source->vertex == v);
+    QCOMPARE(s.source->signature.radii.size(), Eigen::Index{24});
+    QCOMPARE(s.shapes[0].heatmap[v], 0.0);
+    QCOMPARE(s.shapes[1].heatmap.size(), Eigen::Index{s.shapes[1].mesh->n_vertices()});
+    QVERIFY(session.readout(0, v).contains("geodesic distance 0"));
+    // pinning keeps the signature in the plot
+    session.pin_source();
+    QCOMPARE(session.plotted().size(), std::size_t{2});
+    // closing a shape keeps the others and their heatmaps
+    session.close_shape(1);
+    QCOMPARE(s.shapes.size(), std::size_t{1});
+    QCOMPARE(s.scene.shapes.size(), std::size_t{1});
+    QCOMPARE(s.shapes[0].heatmap[v], 0.0);
+  }
+
+  void sketched_polylines_stay_on_the_surface() {
+    const Mesh mesh = load_mesh((kMeshes + "/spot.obj").toStdString()).mesh;
+    std::vector<SurfacePoint> clicks;
+    for (const int f : {10, 500, 2000, 4000}) clicks.push_back({f, Eigen::Vector3d(0.2, 0.3, 0.5)});
+    const SurfacePolyline line = sketch_polyline(mesh, clicks);
+    QVERIFY(line.points.size() > clicks.size());
+    validate(Source::polyline(line), mesh);  // throws if a segment left the surface
+    QCOMPARE(line.points.front().face, 10);
+    QCOMPARE(line.points.back().face, 4000);
+    const std::vector<int> path = edge_path(mesh, 0, 0);
+    QCOMPARE(path.size(), std::size_t{1});
+  }
+
+  void parameters_round_trip() {
+    ParametersWidget widget;
+    ViewerParams p;
+    p.samples = 37;
+    p.sampling_exponent = 2.0;
+    p.method = Method::fmm;
+    p.colormap = render::Colormap::turbo;
+    p.show_isolines = false;
+    widget.set_params(p);
+    const ViewerParams q = widget.params();
+    QCOMPARE(q.samples, 37);
+    QCOMPARE(q.sampling_exponent, 2.0);
+    QCOMPARE(q.method, Method::fmm);
+    QCOMPARE(q.colormap, render::Colormap::turbo);
+    QVERIFY(!q.show_isolines);
+    QVERIFY(!q.computation_differs(p));
+  }
+
+  void plot_exports() {
+    Signature sig;
+    sig.radii = Eigen::VectorXd::LinSpaced(4, 0.25, 1.0);
+    sig.lengths = Eigen::Vector4d(1.0, 2.0, 1.5, 0.0);
+    sig.components = Eigen::Vector4i(1, 2, 2, 0);
+    sig.dmax = 1.0;
+    const auto series = plot_series(sig, "spot v:1", {0, 0, 1, 1});
+    QCOMPARE(series.x.size(), std::size_t{4});
+    QCOMPARE(series.events.size(), std::size_t{2});  // 1→2 and 2→0 components
+    const std::string csv = plot_csv({series});
+    QCOMPARE(std::count(csv.begin(), csv.end(), '\n'), 5L);
+    QVERIFY(csv.rfind("series,index,radius,length,event\n", 0) == 0);
+    QVERIFY(csv.find("spot v:1,1,0.5,2,1") != std::string::npos);
+    const std::string svg = plot_svg({series}, "radius", "length <l>");
+    QVERIFY(svg.find("<svg") != std::string::npos);
+    QVERIFY(svg.find("<polyline") != std::string::npos);
+    QVERIFY(svg.find("length &lt;l&gt;") != std::string::npos);
+    QVERIFY(svg.find("</svg>") != std::string::npos);
+  }
+};
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  ViewerWidgetsTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "viewer_widgets_test.moc"
