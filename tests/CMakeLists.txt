@@ -75,3 +75,27 @@ add_dependencies(cli_signature_test gics)
 # Style: the tree keeps .clang-format's layout (STYLE.md §7).
 add_test(NAME clang_format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format)
 set_tests_properties(clang_format PROPERTIES LABELS style SKIP_RETURN_CODE 77)
+
+# app/viewer (QTest): GL-free widgets on the offscreen platform, the window under xvfb-run.
+if(GICS_BUILD_VIEWER)
+  function(gics_add_viewer_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;COMMAND;ENVIRONMENT" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${name} PRIVATE gics_viewer_lib Qt6::Test)
+    target_compile_definitions(${name} PRIVATE GICS_RESOURCES="${GICS_RESOURCES}")
+    gics_target_options(${name})
+    add_test(NAME ${name} COMMAND ${ARG_COMMAND} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name} PROPERTIES LABELS fast TIMEOUT 300 ENVIRONMENT
+                         "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer_config;${ARG_ENVIRONMENT}")
+  endfunction()
+  gics_add_viewer_test(viewer_widgets_test SOURCES app/viewer_widgets_test.cpp
+                       ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    gics_add_viewer_test(viewer_test SOURCES app/viewer_test.cpp
+                         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+  else()
+    message(STATUS "xvfb-run not found: viewer_test (GL, under xvfb-run) is not registered")
+  endif()
+endif()
