@@ -2,6 +2,7 @@
 // gics-viewer MESH... [--pick SHAPE:S] [--screenshot FILE.png [--size WxH]] [--quit]
 // With no meshes it opens the bundled examples (spot and bob).
 #include "main_window.h"
+#include "parameters_dock.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -57,8 +58,10 @@ int main(int argc, char** argv) {
                           "SHAPE:S");
   QCommandLineOption screenshot("screenshot", "write a PNG of the window's scene", "FILE.png");
   QCommandLineOption size("size", "screenshot size", "WxH");
+  QCommandLineOption plot("plot-overlay",
+                          "draw the signature plot in the viewport (and screenshots)");
   QCommandLineOption quit("quit", "quit when the scripted steps are done (exit 1 on any error)");
-  parser.addOptions({pick, screenshot, size, quit});
+  parser.addOptions({pick, screenshot, size, plot, quit});
   parser.process(app);
 
   gics::viewer::Script script;
@@ -82,6 +85,12 @@ int main(int argc, char** argv) {
   gics::viewer::MainWindow window;
   const bool scripted = script.quit || !script.screenshot.isEmpty() || !script.pick.isEmpty();
   if (script.quit) window.set_dialogs(false);
+  if (parser.isSet(plot)) {
+    gics::viewer::ViewerParams p = window.session().state().params;
+    p.show_plot_overlay = true;
+    window.session().set_params(p);
+    window.parameters().set_params(p);
+  }
   window.show();
   window.open_files(meshes);
   if (scripted) window.run_script(script);

@@ -8,6 +8,7 @@
 #include "gics/core/error.h"
 #include "gics/core/mesh_io.h"
 
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QtConcurrent/QtConcurrentRun>
@@ -166,6 +167,8 @@ void Session::pick(std::size_t shape, int face, const Eigen::Vector3d& bary, int
 
 bool Session::set_source(std::size_t shape, const Source& source, std::string label) {
   if (shape >= state_.shapes.size()) return false;
+  QElapsedTimer timer;
+  timer.start();
   const ViewerShape& s = state_.shapes[shape];
   try {
     validate(source, *s.mesh);
@@ -182,7 +185,10 @@ bool Session::set_source(std::size_t shape, const Source& source, std::string la
   }
   recompute_heatmaps();
   refresh_scene();
-  emit message(QString::fromStdString("source: " + state_.source->label));
+  last_source_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+  emit message(QString("source: %1 (%2 ms)")
+                   .arg(QString::fromStdString(state_.source->label))
+                   .arg(last_source_ms_, 0, 'f', 1));
   emit changed();
   return true;
 }

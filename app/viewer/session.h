@@ -65,6 +65,9 @@ class Session : public QObject {
   void cancel_descriptors();
   bool descriptors_busy() const;
 
+  /// Milliseconds the last set_source() took: field, signature, isocontours, every heatmap.
+  double last_source_ms() const { return last_source_ms_; }
+
   /// The signatures the plot shows: pinned ones, then the current source's.
   std::vector<PlottedSignature> plotted() const;
   /// Hover readout of vertex v of shape `shape`: id, geodesic and descriptor distances.
@@ -99,6 +102,7 @@ class Session : public QObject {
   std::uint64_t generation_ = 0;  // bumped when descriptor options change
   int pinned_colors_ = 0;
   std::vector<std::string> hover_lines_;
+  double last_source_ms_ = 0.0;
 };
 
 }  // namespace gics::viewer

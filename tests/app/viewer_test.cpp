@@ -12,6 +12,7 @@
 
 #include <QApplication>
 #include <QDialog>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -82,7 +83,12 @@ class ViewerTest : public QObject {
     const int v = visible_vertex(0);
     QVERIFY(v >= 0);
     const QPoint at = vertex_position(0, v);
+    QElapsedTimer timer;
+    timer.start();
     QTest::mouseClick(&window_->viewport(), Qt::LeftButton, {}, at);
+    window_->viewport().repaint();
+    qInfo("click to painted heatmap: %.1f ms (session %.1f ms)",
+          static_cast<double>(timer.nsecsElapsed()) * 1e-6, session().last_source_ms());
     const AppState& state = session().state();
     QVERIFY(state.source.has_value());
     QVERIFY(state.source->vertex.has_value());
