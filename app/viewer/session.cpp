@@ -29,6 +29,7 @@ const render::Rgba kSeriesColors[] = {{0.10f, 0.30f, 0.90f, 1.0f}, {0.85f, 0.33f
                                       {0.50f, 0.50f, 0.50f, 1.0f}, {0.74f, 0.74f, 0.13f, 1.0f}};
 const render::Rgba kCurrentColor = {0.05f, 0.05f, 0.05f, 1.0f};
 const render::Rgba kSketchColor = {0.05f, 0.05f, 0.05f, 1.0f};
+constexpr float kInitialAzimuth = 135.0f;  // degrees about +y: spot and bob face the viewer
 const render::Rgba kMatchColor = {0.0f, 0.85f, 1.0f, 1.0f};
 
 std::string format_bary(const Eigen::Vector3d& b) {
@@ -103,7 +104,10 @@ int Session::load_files(const QStringList& paths) {
     }
   }
   if (loaded == 0) return 0;
-  if (first) state_.scene.fit_all();  // later shapes keep the camera the user has set
+  if (first) {  // a three-quarter view from slightly above; later shapes keep the camera
+    state_.scene.camera = render::Camera::from_spherical(kInitialAzimuth, 20.0f, 3.0f);
+    state_.scene.fit_all();
+  }
   emit message(QString("loaded %1 shape%2").arg(loaded).arg(loaded == 1 ? "" : "s"));
   refresh_scene();
   emit shapes_changed();

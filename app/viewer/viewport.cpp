@@ -25,6 +25,16 @@ Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), s
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
   connect(&session_, &Session::changed, this, qOverload<>(&QWidget::update));
+  hover_timer_.setSingleShot(true);
+  hover_timer_.setInterval(16);
+  connect(&hover_timer_, &QTimer::timeout, this, &Viewport::hover);
+}
+
+void Viewport::hover() {
+  if (auto hit = pick_at(hover_pos_))
+    emit hovered(session_.readout(hit->shape, static_cast<int>(hit->nearest_vertex)));
+  else
+    emit hovered(QString());
 }
 
 Viewport::~Viewport() {
@@ -134,11 +144,9 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
 
 void Viewport::mouseMoveEvent(QMouseEvent* event) {
   const QPoint pos = event->position().toPoint();
-  if (button_ == Qt::NoButton) {  // hover readout
-    if (auto hit = pick_at(pos))
-      emit hovered(session_.readout(hit->shape, static_cast<int>(hit->nearest_vertex)));
-    else
-      emit hovered(QString());
+  if (button_ == Qt::NoButton) {  // hover readout, at most one pick a frame
+    hover_pos_ = pos;
+    if (!hover_timer_.isActive()) hover_timer_.start();
     return;
   }
   if (!dragged_ && (pos - press_pos_).manhattanLength() < kClickSlopPx) return;
@@ -209,6 +217,7 @@ void Viewport::keyPressEvent(QKeyEvent* event) {
 }
 
 void Viewport::leaveEvent(QEvent* event) {
+  hover_timer_.stop();
   emit hovered(QString());
   QOpenGLWidget::leaveEvent(event);
 }

@@ -9,6 +9,7 @@
 
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QTimer>
 
 #include <memory>
 #include <optional>
@@ -60,6 +61,7 @@ class Viewport : public QOpenGLWidget {
   std::size_t cell_at(QPoint widget_pos) const;
   glm::vec2 cell_coords(QPoint widget_pos) const;  // [-1, 1]² in the cell under the press
   void release_gl();
+  void hover();
 
   Session& session_;
   std::unique_ptr<render::Renderer> renderer_;
@@ -69,6 +71,8 @@ class Viewport : public QOpenGLWidget {
   Qt::MouseButton button_ = Qt::NoButton;
   bool dragged_ = false;
   std::size_t drag_cell_ = 0;
+  QTimer hover_timer_;  // coalesces hover picks to one per frame
+  QPoint hover_pos_;
 };
 
 }  // namespace gics::viewer
