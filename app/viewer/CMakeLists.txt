@@ -9,12 +9,11 @@ add_library(gics_viewer_lib STATIC
   plot_widget.cpp
   session.cpp
   sketch.cpp
-  source_view_adapter.cpp
   viewer_state.cpp
   viewport.cpp
 )
 target_include_directories(gics_viewer_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gics_viewer_lib PUBLIC gics::core gics::render Qt6::Widgets Qt6::OpenGLWidgets
+target_link_libraries(gics_viewer_lib PUBLIC gics::core gics::render gics::app Qt6::Widgets Qt6::OpenGLWidgets
                                              Qt6::Concurrent)
 gics_target_options(gics_viewer_lib)
 

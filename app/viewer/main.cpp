@@ -40,6 +40,17 @@ int main(int argc, char** argv) {
   format.setAlphaBufferSize(8);
   QSurfaceFormat::setDefaultFormat(format);
 
+  // Without a display Qt would abort; say what to do instead (`gics render` needs none).
+  const bool wants_help = argc > 1 && (QString(argv[1]) == "--help" || QString(argv[1]) == "-h");
+  if (!wants_help && qEnvironmentVariableIsEmpty("DISPLAY") &&
+      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+      qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+    std::fprintf(
+        stderr,
+        "gics-viewer: no display (DISPLAY and WAYLAND_DISPLAY are unset); run it under "
+        "xvfb-run for screenshots, or render the scene with `gics render MESH... -o FILE.png`\n");
+    return 1;
+  }
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName("gics");
   QCoreApplication::setApplicationName("gics-viewer");

@@ -4,9 +4,9 @@
 #include "parameters_dock.h"
 #include "plot_export.h"
 #include "plot_widget.h"
-#include "source_view_adapter.h"
 #include "viewport.h"
 
+#include "gics/app/source_view.h"
 #include "gics/core/atomic_file.h"
 #include "gics/render/image.h"
 
@@ -341,7 +341,7 @@ void MainWindow::refresh_shape_list() {
 void MainWindow::refresh_plot() {
   std::vector<render::PlotSeries> series;
   for (const PlottedSignature& s : session_.plotted())
-    series.push_back(plot_series(s.signature, s.label, s.color));
+    series.push_back(app::signature_series(s.signature, s.label, s.color));
   const bool normalized = session_.state().params.normalized;
   plot_->set_series(std::move(series), normalized ? "radius / d_max" : "radius",
                     normalized ? "length / d_max" : "isocontour length");

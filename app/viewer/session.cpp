@@ -2,8 +2,8 @@
 #include "session.h"
 
 #include "sketch.h"
-#include "source_view_adapter.h"
 
+#include "gics/app/source_view.h"
 #include "gics/core/descriptor_io.h"
 #include "gics/core/error.h"
 #include "gics/core/mesh_io.h"
@@ -31,6 +31,33 @@ const render::Rgba kCurrentColor = {0.05f, 0.05f, 0.05f, 1.0f};
 const render::Rgba kSketchColor = {0.05f, 0.05f, 0.05f, 1.0f};
 constexpr float kInitialAzimuth = 135.0f;  // degrees about +y: spot and bob face the viewer
 const render::Rgba kMatchColor = {0.0f, 0.85f, 1.0f, 1.0f};
+const render::Rgba kSourceColor = {1.0f, 0.15f, 0.1f, 1.0f};
+
+// The source's field, signature, isocontours (every k-th signature radius, so the surface
+// stays readable at n = 100) and markers, through the logic `gics render` shares.
+SourceState compute_source_state(const Mesh& mesh, const GeodesicSolver& solver,
+                                 const Source& source, const ViewerParams& params) {
+  SourceState s;
+  s.source = source;
+  s.field = solver.solve(source).values;
+  s.signature = signature(mesh, s.field, params.signature_options());
+  const Eigen::Index n = s.signature.radii.size();
+  const int count = std::clamp<int>(params.isocontour_count, 0, static_cast<int>(n));
+  const double scale = params.normalized ? s.signature.dmax : 1.0;  // curves in mesh units
+  std::vector<double> radii;
+  for (int j = 0; j < count; ++j)
+    radii.push_back(s.signature.radii[count == 1 ? n - 1 : (j + 1) * (n - 1) / count] * scale);
+  s.curves = app::isocontour_curves(mesh, s.field, radii, params.curve_colormap);
+  s.markers = app::source_markers(mesh, source, kSourceColor);
+  for (const SourceSegment& seg : source_segments(mesh, source)) {  // polylines drawn as lines
+    const Eigen::Vector3d a = position(mesh, SurfacePoint{seg.face, seg.a_bary});
+    const Eigen::Vector3d b = position(mesh, SurfacePoint{seg.face, seg.b_bary});
+    if ((a - b).norm() > 0.0)
+      s.curves.push_back(
+          render::Curve{{a.cast<float>(), b.cast<float>()}, {}, kSourceColor, false});
+  }
+  return s;
+}
 
 std::string format_bary(const Eigen::Vector3d& b) {
   std::ostringstream s;
@@ -490,11 +517,7 @@ void Session::refresh_scene() {
     else if (!heat_mode && is_source)
       values = &state_.source->field;
     if (values) {
-      std::vector<float> scalar(static_cast<std::size_t>(values->size()));
-      for (Eigen::Index i = 0; i < values->size(); ++i)
-        scalar[static_cast<std::size_t>(i)] = std::isfinite((*values)[i])
-                                                  ? static_cast<float>((*values)[i])
-                                                  : std::numeric_limits<float>::infinity();
+      std::vector<float> scalar = app::to_float(*values);
       if (scalar != s.view->scalar()) s.view->set_scalar(std::move(scalar));
     } else if (s.view->has_scalar()) {
       s.view->clear_scalar();
@@ -515,7 +538,7 @@ void Session::refresh_scene() {
     std::vector<render::Marker> markers;
     if (p.show_markers) {
       if (s.heatmap.size() > 0 && p.best_matches > 0)
-        markers = best_matches(*s.mesh, s.heatmap, p.best_matches, kMatchColor);
+        markers = app::best_match_markers(*s.mesh, s.heatmap, p.best_matches, kMatchColor);
       if (is_source)
         markers.insert(markers.end(), state_.source->markers.begin(), state_.source->markers.end());
     }
@@ -566,7 +589,7 @@ void Session::refresh_overlays() {
   o.plot_y_label = "length";
   o.plot_series.clear();
   for (const PlottedSignature& s : plotted())
-    o.plot_series.push_back(plot_series(s.signature, s.label, s.color));
+    o.plot_series.push_back(app::signature_series(s.signature, s.label, s.color));
 }
 
 }  // namespace gics::viewer

@@ -5,8 +5,8 @@
 #include "plot_export.h"
 #include "session.h"
 #include "sketch.h"
-#include "source_view_adapter.h"
 
+#include "gics/app/source_view.h"
 #include "gics/core/mesh_io.h"
 
 #include <QApplication>
@@ -96,7 +96,7 @@ class ViewerWidgetsTest : public QObject {
     sig.lengths = Eigen::Vector4d(1.0, 2.0, 1.5, 0.0);
     sig.components = Eigen::Vector4i(1, 2, 2, 0);
     sig.dmax = 1.0;
-    const auto series = plot_series(sig, "spot v:1", {0, 0, 1, 1});
+    const auto series = app::signature_series(sig, "spot v:1", {0, 0, 1, 1});
     QCOMPARE(series.x.size(), std::size_t{4});
     QCOMPARE(series.events.size(), std::size_t{2});  // 1→2 and 2→0 components
     const std::string csv = plot_csv({series});
