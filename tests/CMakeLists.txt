@@ -106,6 +106,12 @@ if(GICS_BUILD_VIEWER)
   if(XVFB_RUN)
     gics_add_viewer_test(viewer_test SOURCES app/viewer_test.cpp
                          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+    # The scripted use of the README: pick, screenshot, quit (exit 1 on any error).
+    add_test(NAME viewer_screenshot
+             COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> --pick spot:v:1000 --plot-overlay
+                     --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshot.png --size 320x200 --quit)
+    set_tests_properties(viewer_screenshot PROPERTIES LABELS fast TIMEOUT 300 ENVIRONMENT
+                         "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_cache;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer_config")
   else()
     message(STATUS "xvfb-run not found: viewer_test (GL, under xvfb-run) is not registered")
   endif()

@@ -281,6 +281,15 @@ void MainWindow::build_menus() {
   source->addAction("C&lear pinned signatures", this, [this] { session_.clear_pins(); });
   source->addAction("Clear &source", this, [this] { session_.clear_source(); });
   source->addSeparator();
+  QAction* sketch = source->addAction("S&ketch mode (clicks add polyline points)");
+  sketch->setCheckable(true);
+  sketch->setShortcut(QKeySequence(Qt::Key_S));
+  connect(sketch, &QAction::toggled, this, [this](bool on) {
+    viewport_->set_sketch_mode(on);
+    statusBar()->showMessage(
+        on ? "sketch mode: click points, Enter or double-click to finish" : "sketch mode off",
+        5000);
+  });
   source->addAction("&Finish sketch (Enter)", this, [this] { session_.sketch_finish(); });
   source->addAction("&Undo sketch point (Backspace)", this, [this] { session_.sketch_undo(); });
   source->addSeparator();
@@ -367,11 +376,15 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 }
 
 void MainWindow::dropEvent(QDropEvent* event) {
-  QStringList paths;
-  for (const QUrl& url : event->mimeData()->urls())
-    if (url.isLocalFile()) paths << url.toLocalFile();
-  if (!paths.isEmpty()) open_files(paths);
+  open_dropped(*event->mimeData());
   event->acceptProposedAction();
+}
+
+int MainWindow::open_dropped(const QMimeData& mime) {
+  QStringList paths;
+  for (const QUrl& url : mime.urls())
+    if (url.isLocalFile()) paths << url.toLocalFile();
+  return paths.isEmpty() ? 0 : open_files(paths);
 }
 
 bool MainWindow::export_image(const QString& path, const render::ExportOptions& options) {

@@ -16,6 +16,7 @@
 
 class QAction;
 class QLabel;
+class QMimeData;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
@@ -50,6 +51,8 @@ class MainWindow : public QMainWindow {
 
   /// Opens mesh files: what File → Open, drag and drop and the command line all call.
   int open_files(const QStringList& paths);
+  /// Opens the local files of dropped data (what dropEvent() calls). Returns how many loaded.
+  int open_dropped(const QMimeData& mime);
   /// Writes a PNG of the scene. Returns false (after reporting) on failure.
   bool export_image(const QString& path, const render::ExportOptions& options);
   bool export_plot(const QString& path);  ///< .csv or .svg by extension

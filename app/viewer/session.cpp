@@ -408,12 +408,18 @@ void Session::start_next_job() {
       return !cancel->load();
     };
     connect(&job_->watcher, &QFutureWatcher<JobResult>::finished, this, &Session::job_finished);
+    // The job keeps the mesh and its solver alive (released solver first) even if the shape
+    // is closed meanwhile.
+    struct Held {
+      std::shared_ptr<const Mesh> mesh;
+      std::shared_ptr<const GeodesicSolver> solver;
+    };
     job_->watcher.setFuture(QtConcurrent::run(
-        [solver = s->solver, mesh = s->mesh, options, dir = cache_dir_, cancel]() -> JobResult {
+        [held = Held{s->mesh, s->solver}, options, dir = cache_dir_, cancel]() -> JobResult {
           JobResult result;
           try {
             result.descriptors =
-                std::make_shared<const Descriptors>(cached_descriptors(*solver, options, dir));
+                std::make_shared<const Descriptors>(cached_descriptors(*held.solver, options, dir));
             if (cancel->load()) result = JobResult{nullptr, "", true};
           } catch (const Cancelled&) {
             result.cancelled = true;

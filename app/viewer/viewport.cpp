@@ -178,7 +178,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   if (!hit) return;
   const Eigen::Vector3d bary =
       hit->barycentric.cast<double>() / hit->barycentric.cast<double>().sum();
-  if (event->modifiers() & Qt::ShiftModifier)
+  if (sketch_mode_ || (event->modifiers() & Qt::ShiftModifier))
     session_.sketch_add(hit->shape, static_cast<int>(hit->face), bary);
   else
     session_.pick(hit->shape, static_cast<int>(hit->face), bary,

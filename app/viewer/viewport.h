@@ -26,6 +26,8 @@ class Viewport : public QOpenGLWidget {
   ~Viewport() override;
 
   void set_trackball(bool on) { trackball_ = on; }
+  /// Sketch mode: plain clicks add polyline points too (as shift-clicks always do).
+  void set_sketch_mode(bool on) { sketch_mode_ = on; }
   bool trackball() const { return trackball_; }
 
   /// Frame size in device pixels (what the renderer draws and picks in).
@@ -67,6 +69,7 @@ class Viewport : public QOpenGLWidget {
   std::unique_ptr<render::Renderer> renderer_;
   QString gl_error_;
   bool trackball_ = false;
+  bool sketch_mode_ = false;
   QPoint press_pos_, last_pos_;
   Qt::MouseButton button_ = Qt::NoButton;
   bool dragged_ = false;

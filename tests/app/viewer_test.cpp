@@ -17,12 +17,14 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMimeData>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QUrl>
 
 #include <cmath>
 
@@ -157,6 +159,16 @@ class ViewerTest : public QObject {
     QCOMPARE(image.height, 200);
   }
 
+  void plot_exports_csv_with_every_sample() {
+    const QString path = cache_.filePath("signature.csv");
+    QVERIFY(window_->export_plot(path));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const auto lines = f.readAll().trimmed().split('\n');
+    QCOMPARE(lines.size(), qsizetype{kSamples + 1});  // header + one row per sample
+    QVERIFY(window_->export_plot(cache_.filePath("signature.svg")));
+  }
+
   void bad_file_is_reported_and_shapes_survive() {
     const QString bad = cache_.filePath("broken.off");
     QFile f(bad);
@@ -190,6 +202,15 @@ class ViewerTest : public QObject {
     QVERIFY(session().state().source.has_value());
     QCOMPARE(session().state().source->signature.radii.size(), Eigen::Index{kSamples + 1});
     QCOMPARE(session().state().scene.overlays.colorbar_label, std::string("geodesic distance"));
+  }
+
+  void dropped_files_are_opened() {
+    QMimeData data;
+    data.setUrls({QUrl::fromLocalFile(kMeshes + "/knot1.off")});
+    QCOMPARE(window_->open_dropped(data), 1);
+    QCOMPARE(session().state().shapes.size(), std::size_t{3});
+    QCOMPARE(window_->shape_list().count(), 3);
+    QCOMPARE(session().state().shapes[2].name(), std::string("knot1"));
   }
 
   void cleanupTestCase() { window_.reset(); }

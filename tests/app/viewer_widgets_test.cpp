@@ -30,7 +30,7 @@ class ViewerWidgetsTest : public QObject {
     Session session;
     session.set_cache_dir(cache.path().toStdString());
     ViewerParams p;
-    p.samples = 24;
+    p.samples = 100;  // the paper's n, so the logged latency is the default one
     session.set_params(p);
     QSignalSpy errors(&session, &Session::error);
     QCOMPARE(
@@ -45,7 +45,8 @@ class ViewerWidgetsTest : public QObject {
     session.pick(0, at.face, at.bary, v);
     const AppState& s = session.state();
     QVERIFY(s.source && s.source->vertex == v);
-    QCOMPARE(s.source->signature.radii.size(), Eigen::Index{24});
+    QCOMPARE(s.source->signature.radii.size(), Eigen::Index{100});
+    qInfo("pick to heatmaps on spot and bob (n = 100, heat): %.1f ms", session.last_source_ms());
     QCOMPARE(s.shapes[0].heatmap[v], 0.0);
     QCOMPARE(s.shapes[1].heatmap.size(), Eigen::Index{s.shapes[1].mesh->n_vertices()});
     QVERIFY(session.readout(0, v).contains("geodesic distance 0"));
