@@ -69,15 +69,18 @@ int main(int argc, char** argv) {
                           "SHAPE:S");
   QCommandLineOption screenshot("screenshot", "write a PNG of the window's scene", "FILE.png");
   QCommandLineOption size("size", "screenshot size", "WxH");
+  QCommandLineOption window_shot(
+      "window-screenshot", "write a PNG of the whole window (docks, plot, status bar)", "FILE.png");
   QCommandLineOption plot("plot-overlay",
                           "draw the signature plot in the viewport (and screenshots)");
   QCommandLineOption quit("quit", "quit when the scripted steps are done (exit 1 on any error)");
-  parser.addOptions({pick, screenshot, size, plot, quit});
+  parser.addOptions({pick, screenshot, size, window_shot, plot, quit});
   parser.process(app);
 
   gics::viewer::Script script;
   script.pick = parser.value(pick);
   script.screenshot = parser.value(screenshot);
+  script.window_shot = parser.value(window_shot);
   script.quit = parser.isSet(quit);
   if (parser.isSet(size)) {
     const auto m = QRegularExpression("^(\\d+)[xX](\\d+)$").match(parser.value(size));
@@ -94,7 +97,8 @@ int main(int argc, char** argv) {
   if (meshes.isEmpty()) meshes = example_meshes();
 
   gics::viewer::MainWindow window;
-  const bool scripted = script.quit || !script.screenshot.isEmpty() || !script.pick.isEmpty();
+  const bool scripted = script.quit || !script.screenshot.isEmpty() ||
+                        !script.window_shot.isEmpty() || !script.pick.isEmpty();
   if (script.quit) window.set_dialogs(false);
   if (parser.isSet(plot)) {
     gics::viewer::ViewerParams p = window.session().state().params;

@@ -215,7 +215,10 @@ void MainWindow::build_docks() {
   auto* plot_dock = new QDockWidget("Signature", this);
   plot_dock->setObjectName("signature_dock");
   plot_dock->setWidget(plot_box);
-  addDockWidget(Qt::RightDockWidgetArea, plot_dock);
+  addDockWidget(Qt::BottomDockWidgetArea, plot_dock);  // cells stay about square
+  resizeDocks({plot_dock}, {230}, Qt::Vertical);
+  resizeDocks({shape_dock}, {150}, Qt::Vertical);
+  resizeDocks({shape_dock}, {310}, Qt::Horizontal);
 }
 
 void MainWindow::build_menus() {
@@ -236,7 +239,7 @@ void MainWindow::build_menus() {
 
   QMenu* view = menuBar()->addMenu("&View");
   view->addAction("&Fit all", QKeySequence(Qt::Key_F), this, [this] {
-    session_.scene().fit_all();
+    session_.fit_all();
     viewport_->update();
   });
   QMenu* standard = view->addMenu("&Standard view");
@@ -339,7 +342,7 @@ void MainWindow::refresh_shape_list() {
   const int row = shape_list_->currentRow();
   shape_list_->clear();
   for (const ViewerShape& s : session_.state().shapes)
-    shape_list_->addItem(QString("%1 — %2 vertices, %3 faces — descriptors %4")
+    shape_list_->addItem(QString("%1\n   %2 vertices, %3 faces, descriptors %4")
                              .arg(QString::fromStdString(s.name()))
                              .arg(s.mesh->n_vertices())
                              .arg(s.mesh->n_faces())
@@ -549,6 +552,14 @@ void MainWindow::script_step() {
     o.width = script_->width > 0 ? script_->width : viewport_->frame_width();
     o.height = script_->height > 0 ? script_->height : viewport_->frame_height();
     if (!export_image(script_->screenshot, o)) status = 1;
+  }
+  if (!script_->window_shot.isEmpty()) {
+    refresh_plot();
+    QApplication::processEvents();
+    if (!grab().save(script_->window_shot, "PNG")) {
+      show_error(QString("cannot write %1").arg(script_->window_shot));
+      status = 1;
+    }
   }
   const bool quit = script_->quit;
   script_.reset();

@@ -7,6 +7,7 @@
 #include "gics/core/descriptor_io.h"
 #include "gics/core/error.h"
 #include "gics/core/mesh_io.h"
+#include "gics/render/renderer.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -133,7 +134,7 @@ int Session::load_files(const QStringList& paths) {
   if (loaded == 0) return 0;
   if (first) {  // a three-quarter view from slightly above; later shapes keep the camera
     state_.scene.camera = render::Camera::from_spherical(kInitialAzimuth, 20.0f, 3.0f);
-    state_.scene.fit_all();
+    fit_all();
   }
   emit message(QString("loaded %1 shape%2").arg(loaded).arg(loaded == 1 ? "" : "s"));
   refresh_scene();
@@ -353,6 +354,23 @@ void Session::set_layout(int columns, bool shared_camera) {
   state_.scene.columns = columns;
   state_.scene.shared_camera = shared_camera;
   emit changed();
+}
+
+void Session::set_frame_size(int width, int height) {
+  frame_width_ = width;
+  frame_height_ = height;
+}
+
+void Session::fit_all() {
+  render::Scene& scene = state_.scene;
+  scene.fit_all();
+  if (scene.shapes.empty() || frame_width_ <= 0 || frame_height_ <= 0) return;
+  // Camera::fit frames the bounding sphere vertically; a cell narrower than tall needs more room.
+  const render::CellRect r = render::Renderer::cell_rect(scene, frame_width_, frame_height_, 0);
+  const float aspect = static_cast<float>(r.width) / static_cast<float>(std::max(1, r.height));
+  if (aspect >= 1.0f || aspect <= 0.0f) return;
+  scene.camera.zoom(1.0f / aspect);
+  for (render::Camera& c : scene.cell_cameras) c.zoom(1.0f / aspect);
 }
 
 void Session::set_readout(std::vector<std::string> lines) {

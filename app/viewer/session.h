@@ -57,6 +57,10 @@ class Session : public QObject {
   /// Grid columns (0 = automatic) and whether one camera serves every cell.
   void set_layout(int columns, bool shared_camera);
   void set_readout(std::vector<std::string> lines);
+  /// The viewport's frame size in pixels, so that fit_all() frames shapes in narrow cells too.
+  void set_frame_size(int width, int height);
+  /// Fits every camera to its shape (the shared one to the largest), whole in its cell.
+  void fit_all();
 
   /// Descriptors: where they are cached, (re)start those missing, cancel the running ones.
   void set_cache_dir(std::filesystem::path dir) { cache_dir_ = std::move(dir); }
@@ -103,6 +107,7 @@ class Session : public QObject {
   int pinned_colors_ = 0;
   std::vector<std::string> hover_lines_;
   double last_source_ms_ = 0.0;
+  int frame_width_ = 0, frame_height_ = 0;
 };
 
 }  // namespace gics::viewer

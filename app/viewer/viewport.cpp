@@ -66,6 +66,11 @@ int Viewport::frame_height() const {
   return static_cast<int>(std::lround(height() * devicePixelRatioF()));
 }
 
+void Viewport::resizeEvent(QResizeEvent* event) {
+  session_.set_frame_size(frame_width(), frame_height());
+  QOpenGLWidget::resizeEvent(event);
+}
+
 void Viewport::paintGL() {
   if (!renderer_) return;
   try {
