@@ -25,6 +25,7 @@
 #include <QTest>
 #include <QTimer>
 #include <QUrl>
+#include <QWheelEvent>
 
 #include <cmath>
 
@@ -89,8 +90,11 @@ class ViewerTest : public QObject {
     timer.start();
     QTest::mouseClick(&window_->viewport(), Qt::LeftButton, {}, at);
     window_->viewport().repaint();
-    qInfo("click to painted heatmap: %.1f ms (session %.1f ms)",
-          static_cast<double>(timer.nsecsElapsed()) * 1e-6, session().last_source_ms());
+    const double click_ms = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+    timer.restart();
+    window_->viewport().repaint();
+    qInfo("click to painted heatmap: %.1f ms (session %.1f ms; a repaint alone %.1f ms)", click_ms,
+          session().last_source_ms(), static_cast<double>(timer.nsecsElapsed()) * 1e-6);
     const AppState& state = session().state();
     QVERIFY(state.source.has_value());
     QVERIFY(state.source->vertex.has_value());
@@ -211,6 +215,30 @@ class ViewerTest : public QObject {
     QCOMPARE(session().state().shapes.size(), std::size_t{3});
     QCOMPARE(window_->shape_list().count(), 3);
     QCOMPARE(session().state().shapes[2].name(), std::string("knot1"));
+  }
+
+  void mouse_turns_pans_and_zooms_the_camera() {
+    Viewport& v = window_->viewport();
+    const QPoint c(v.width() / 4, v.height() / 2);
+    const glm::vec3 eye = session().scene().camera.eye();
+    QTest::mousePress(&v, Qt::LeftButton, {}, c);
+    QTest::mouseMove(&v, c + QPoint(20, 0));
+    QTest::mouseMove(&v, c + QPoint(60, 10));
+    QTest::mouseRelease(&v, Qt::LeftButton, {}, c + QPoint(60, 10));
+    const glm::vec3 turned = session().scene().camera.eye();
+    QVERIFY(glm::length(turned - eye) > 1e-3f);
+    QCOMPARE(session().scene().camera.distance(),
+             glm::length(eye - session().scene().camera.target()));
+    const float distance = session().scene().camera.distance();
+    QWheelEvent wheel(QPointF(c), v.mapToGlobal(QPointF(c)), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&v, &wheel);
+    QVERIFY(session().scene().camera.distance() < distance);
+    const glm::vec3 target = session().scene().camera.target();
+    QTest::mousePress(&v, Qt::RightButton, {}, c);
+    QTest::mouseMove(&v, c + QPoint(30, 30));
+    QTest::mouseRelease(&v, Qt::RightButton, {}, c + QPoint(30, 30));
+    QVERIFY(glm::length(session().scene().camera.target() - target) > 1e-4f);
   }
 
   void cleanupTestCase() { window_.reset(); }
