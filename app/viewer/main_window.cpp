@@ -462,11 +462,26 @@ void MainWindow::load_settings() {
   try {
     p.method = parse_method(s.value("method", "heat").toString().toStdString());
     p.colormap = render::parse_colormap(s.value("colormap", "viridis").toString().toStdString());
-  } catch (const std::exception&) {
+    p.curve_colormap =
+        render::parse_colormap(s.value("curve_colormap", "magma").toString().toStdString());
+  } catch (const std::exception&) {  // a hand-edited settings file: keep the defaults
   }
   p.normalized = s.value("normalized", p.normalized).toBool();
-  p.isocontour_count = s.value("isocontours", p.isocontour_count).toInt();
+  p.snap_to_vertex = s.value("snap_to_vertex", p.snap_to_vertex).toBool();
   p.best_matches = s.value("best_matches", p.best_matches).toInt();
+  p.auto_range = s.value("auto_range", p.auto_range).toBool();
+  p.range_min = s.value("range_min", p.range_min).toFloat();
+  p.range_max = s.value("range_max", p.range_max).toFloat();
+  p.isocontour_count = s.value("isocontours", p.isocontour_count).toInt();
+  p.isoline_width_px = s.value("isoline_width", p.isoline_width_px).toFloat();
+  p.curve_width_px = s.value("curve_width", p.curve_width_px).toFloat();
+  p.show_heatmap = s.value("show_heatmap", p.show_heatmap).toBool();
+  p.show_isolines = s.value("show_isolines", p.show_isolines).toBool();
+  p.show_curves = s.value("show_curves", p.show_curves).toBool();
+  p.show_markers = s.value("show_markers", p.show_markers).toBool();
+  p.show_overlays = s.value("show_overlays", p.show_overlays).toBool();
+  p.show_plot_overlay = s.value("show_plot_overlay", p.show_plot_overlay).toBool();
+  p.wireframe = s.value("wireframe", p.wireframe).toBool();
   s.endGroup();
   session_.set_params(p);
   parameters_->set_params(p);
@@ -477,7 +492,7 @@ void MainWindow::save_settings() const {
   s.setValue("last_dir", last_dir_);
   s.setValue("geometry", saveGeometry());
   s.setValue("window_state", saveState());
-  s.setValue("shared_camera", shared_camera_action_->isChecked());
+  s.setValue("shared_camera", session_.scene().shared_camera);
   s.setValue("trackball", trackball_action_->isChecked());
   s.setValue("columns", session_.scene().columns);
   const ViewerParams& p = session_.state().params;
@@ -487,9 +502,24 @@ void MainWindow::save_settings() const {
   s.setValue("ls", p.ls);
   s.setValue("method", QString::fromStdString(std::string(to_string(p.method))));
   s.setValue("colormap", QString::fromStdString(std::string(render::colormap_name(p.colormap))));
+  s.setValue("curve_colormap",
+             QString::fromStdString(std::string(render::colormap_name(p.curve_colormap))));
   s.setValue("normalized", p.normalized);
-  s.setValue("isocontours", p.isocontour_count);
+  s.setValue("snap_to_vertex", p.snap_to_vertex);
   s.setValue("best_matches", p.best_matches);
+  s.setValue("auto_range", p.auto_range);
+  s.setValue("range_min", p.range_min);
+  s.setValue("range_max", p.range_max);
+  s.setValue("isocontours", p.isocontour_count);
+  s.setValue("isoline_width", p.isoline_width_px);
+  s.setValue("curve_width", p.curve_width_px);
+  s.setValue("show_heatmap", p.show_heatmap);
+  s.setValue("show_isolines", p.show_isolines);
+  s.setValue("show_curves", p.show_curves);
+  s.setValue("show_markers", p.show_markers);
+  s.setValue("show_overlays", p.show_overlays);
+  s.setValue("show_plot_overlay", p.show_plot_overlay);
+  s.setValue("wireframe", p.wireframe);
   s.endGroup();
 }
 

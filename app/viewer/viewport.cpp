@@ -86,8 +86,13 @@ std::optional<render::PickHit> Viewport::pick_at(QPoint p) {
   if (!renderer_ || session_.scene().shapes.empty()) return std::nullopt;
   const double s = devicePixelRatioF();
   makeCurrent();
-  auto hit = renderer_->pick(session_.scene(), frame_width(), frame_height(),
-                             static_cast<int>(p.x() * s), static_cast<int>(p.y() * s));
+  std::optional<render::PickHit> hit;
+  try {
+    hit = renderer_->pick(session_.scene(), frame_width(), frame_height(),
+                          static_cast<int>(p.x() * s), static_cast<int>(p.y() * s));
+  } catch (const std::exception& e) {  // e.g. no memory for the pick buffer: report, go on
+    emit gl_failed(QString("picking failed: %1").arg(e.what()));
+  }
   doneCurrent();
   return hit;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The viewer's GL-free parts under QT_QPA_PLATFORM=offscreen: the Session (loading, picking,
 // heatmaps, errors), sketched polylines, the parameters dock and the plot's CSV and SVG.
+#include "main_window.h"
 #include "parameters_dock.h"
 #include "plot_export.h"
 #include "session.h"
@@ -10,6 +11,7 @@
 #include "gics/core/mesh_io.h"
 
 #include <QApplication>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -91,6 +93,28 @@ class ViewerWidgetsTest : public QObject {
     QVERIFY(!q.computation_differs(p));
   }
 
+  void settings_persist() {
+    QSettings().clear();
+    ViewerParams p;
+    p.samples = 64;
+    p.colormap = render::Colormap::magma;
+    p.show_isolines = false;
+    {
+      MainWindow window;
+      window.session().set_params(p);
+      window.session().set_layout(3, false);
+      window.close();  // saves
+    }
+    MainWindow again;
+    QCOMPARE(again.session().state().params.samples, 64);
+    QCOMPARE(again.session().state().params.colormap, render::Colormap::magma);
+    QVERIFY(!again.session().state().params.show_isolines);
+    QCOMPARE(again.parameters().params().samples, 64);
+    QCOMPARE(again.session().scene().columns, 3);
+    QVERIFY(!again.session().scene().shared_camera);
+    QSettings().clear();
+  }
+
   void plot_exports() {
     Signature sig;
     sig.radii = Eigen::VectorXd::LinSpaced(4, 0.25, 1.0);
@@ -114,6 +138,8 @@ class ViewerWidgetsTest : public QObject {
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
+  QCoreApplication::setOrganizationName("gics-tests");  // never the user's own settings
+  QCoreApplication::setApplicationName("viewer_widgets_test");
   ViewerWidgetsTest test;
   return QTest::qExec(&test, argc, argv);
 }
