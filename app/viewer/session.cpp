@@ -60,6 +60,22 @@ SourceState compute_source_state(const Mesh& mesh, const GeodesicSolver& solver,
   return s;
 }
 
+// Equal quantities are not set again, so the renderer does not re-upload them (STYLE.md §12).
+bool same_curves(const std::vector<render::Curve>& a, const std::vector<render::Curve>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const render::Curve& x, const render::Curve& y) {
+                      return x.points == y.points && x.colors == y.colors && x.color == y.color &&
+                             x.closed == y.closed;
+                    });
+}
+
+bool same_markers(const std::vector<render::Marker>& a, const std::vector<render::Marker>& b) {
+  return std::equal(
+      a.begin(), a.end(), b.begin(), b.end(), [](const render::Marker& x, const render::Marker& y) {
+        return x.position == y.position && x.color == y.color && x.size_px == y.size_px;
+      });
+}
+
 std::string format_bary(const Eigen::Vector3d& b) {
   std::ostringstream s;
   s.precision(3);
@@ -557,7 +573,7 @@ void Session::refresh_scene() {
         c.points.push_back(position(*s.mesh, q).cast<float>());
       if (c.points.size() >= 2) curves.push_back(std::move(c));
     }
-    s.view->set_curves(std::move(curves));
+    if (!same_curves(curves, s.view->curves())) s.view->set_curves(std::move(curves));
     // markers: the source, the best matches, the sketch's clicks
     std::vector<render::Marker> markers;
     if (p.show_markers) {
@@ -569,7 +585,7 @@ void Session::refresh_scene() {
     if (state_.sketch && state_.sketch->shape_id == s.id())
       for (const SurfacePoint& q : state_.sketch->clicks)
         markers.push_back({position(*s.mesh, q).cast<float>(), kSketchColor, 9.0f});
-    s.view->set_markers(std::move(markers));
+    if (!same_markers(markers, s.view->markers())) s.view->set_markers(std::move(markers));
   }
   // one style for every shape, so one colorbar reads them all
   render::ScalarStyle& style = scene.scalar;

@@ -41,6 +41,10 @@ class Viewport : public QOpenGLWidget {
   render::Image render_image(const render::ExportOptions& options);
   /// Whether GL is up (initializeGL ran and the renderer was created).
   bool ready() const { return renderer_ != nullptr; }
+  /// Buffers uploaded and programs built so far (tests of the dirty tracking).
+  render::RenderStats render_stats() const {
+    return renderer_ ? renderer_->stats() : render::RenderStats{};
+  }
   QString gl_error() const { return gl_error_; }
 
  signals:

@@ -113,9 +113,19 @@ class ViewerTest : public QObject {
     QCOMPARE(state.scene.scalar.min, 0.0f);
     QVERIFY(state.scene.scalar.max >= static_cast<float>(state.shapes[1].heatmap.maxCoeff()));
     QVERIFY(!state.shapes[0].view->curves().empty());  // isocontours on the source shape
+    // repainting, hovering and restyling upload nothing: only changed quantities go to the GPU
+    window_->viewport().repaint();
+    const std::uint64_t uploads = window_->viewport().render_stats().buffer_uploads;
+    ViewerParams style = state.params;
+    style.colormap = render::Colormap::magma;
+    session().set_params(style);
+    window_->viewport().repaint();
+    QCOMPARE(window_->viewport().render_stats().buffer_uploads, uploads);
     // hovering reads the vertex out
     QTest::mouseMove(&window_->viewport(), at);
     QTRY_VERIFY(window_->findChild<QLabel*>("hover_readout")->text().contains("D_GICS"));
+    window_->viewport().repaint();
+    QCOMPARE(window_->viewport().render_stats().buffer_uploads, uploads);
   }
 
   void sketched_polyline_becomes_the_source() {
