@@ -540,8 +540,11 @@ void MainWindow::script_step() {
   if (!script_) return;
   // wait for GL and for the descriptors (the heatmap needs them)
   if (!viewport_->ready() || session_.descriptors_busy()) {
-    if (!viewport_->gl_error().isEmpty()) {
+    if (!viewport_->gl_error().isEmpty()) {  // no OpenGL 3.3: nothing to pick or shoot
+      const bool quit = script_->quit;
+      script_.reset();
       emit script_finished(1);
+      if (quit) QApplication::exit(1);
       return;
     }
     QTimer::singleShot(50, this, &MainWindow::script_step);
