@@ -251,6 +251,22 @@ class ViewerTest : public QObject {
     QVERIFY(glm::length(session().scene().camera.target() - target) > 1e-4f);
   }
 
+  void per_cell_cameras_turn_alone() {
+    session().set_layout(0, false);
+    Viewport& v = window_->viewport();
+    const auto r = render::Renderer::cell_rect(session().scene(), v.width(), v.height(), 1);
+    const QPoint c(r.x + r.width / 2, r.y + r.height / 2);
+    const glm::vec3 eye0 = session().scene().camera_for(0).eye();
+    const glm::vec3 eye1 = session().scene().camera_for(1).eye();
+    QTest::mousePress(&v, Qt::LeftButton, {}, c);
+    QTest::mouseMove(&v, c + QPoint(20, 0));
+    QTest::mouseMove(&v, c + QPoint(50, 0));
+    QTest::mouseRelease(&v, Qt::LeftButton, {}, c + QPoint(50, 0));
+    QVERIFY(glm::length(session().scene().camera_for(1).eye() - eye1) > 1e-3f);
+    QVERIFY(glm::length(session().scene().camera_for(0).eye() - eye0) < 1e-6f);
+    session().set_layout(0, true);
+  }
+
   void cleanupTestCase() { window_.reset(); }
 };
 
