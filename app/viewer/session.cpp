@@ -389,12 +389,6 @@ void Session::fit_all() {
   for (render::Camera& c : scene.cell_cameras) c.zoom(1.0f / aspect);
 }
 
-void Session::set_readout(std::vector<std::string> lines) {
-  hover_lines_ = std::move(lines);
-  refresh_overlays();
-  emit changed();
-}
-
 // --- descriptors -------------------------------------------------------------------------
 
 bool Session::descriptors_busy() const {
@@ -622,7 +616,6 @@ void Session::refresh_overlays() {
   o.enabled = p.show_overlays;
   o.text.clear();
   if (state_.source) o.text.push_back("source: " + state_.source->label);
-  o.text.insert(o.text.end(), hover_lines_.begin(), hover_lines_.end());
   o.plot = p.show_plot_overlay;
   o.plot_title = "signature";
   o.plot_x_label = p.normalized ? "radius / d_max" : "radius";

@@ -56,7 +56,6 @@ class Session : public QObject {
   void set_params(const ViewerParams& params);
   /// Grid columns (0 = automatic) and whether one camera serves every cell.
   void set_layout(int columns, bool shared_camera);
-  void set_readout(std::vector<std::string> lines);
   /// The viewport's frame size in pixels, so that fit_all() frames shapes in narrow cells too.
   void set_frame_size(int width, int height);
   /// Fits every camera to its shape (the shared one to the largest), whole in its cell.
@@ -105,7 +104,6 @@ class Session : public QObject {
   QTimer progress_timer_;
   std::uint64_t generation_ = 0;  // bumped when descriptor options change
   int pinned_colors_ = 0;
-  std::vector<std::string> hover_lines_;
   double last_source_ms_ = 0.0;
   int frame_width_ = 0, frame_height_ = 0;
 };
