@@ -596,10 +596,11 @@ void Session::refresh_scene() {
     scene.overlays.colorbar_label = "geodesic distance";
     if (p.show_isolines) {
       style.isolines = true;
-      const auto& r = state_.source->signature.radii;
-      const Eigen::Index step = std::max<Eigen::Index>(1, (r.size() + 127) / 128);
-      for (Eigen::Index i = 0; i < r.size(); i += step)
-        style.isoline_levels.push_back(static_cast<float>(r[i]));
+      const Signature& sig = state_.source->signature;
+      const double unit = p.normalized ? sig.dmax : 1.0;  // the field is in mesh units
+      const Eigen::Index step = std::max<Eigen::Index>(1, (sig.radii.size() + 127) / 128);
+      for (Eigen::Index i = 0; i < sig.radii.size(); i += step)
+        style.isoline_levels.push_back(static_cast<float>(sig.radii[i] * unit));
     }
   }
   style.min = p.auto_range ? 0.0f : p.range_min;

@@ -52,6 +52,22 @@ class ViewerWidgetsTest : public QObject {
     QCOMPARE(s.shapes[0].heatmap[v], 0.0);
     QCOMPARE(s.shapes[1].heatmap.size(), Eigen::Index{s.shapes[1].mesh->n_vertices()});
     QVERIFY(session.readout(0, v).contains("geodesic distance 0"));
+    // without the heatmap layer: the distance field, isolines at the signature radii in mesh
+    // units (also when the signature is normalized)
+    ViewerParams field = s.params;
+    field.show_heatmap = false;
+    field.normalized = true;
+    session.set_params(field);
+    QCOMPARE(s.scene.overlays.colorbar_label, std::string("geodesic distance"));
+    QCOMPARE(s.scene.scalar.isoline_levels.size(), std::size_t{100});
+    QCOMPARE(s.scene.scalar.isoline_levels.back(), static_cast<float>(s.source->signature.dmax));
+    QCOMPARE(s.source->signature.radii[99], 1.0);
+    QVERIFY(s.shapes[0].view->has_scalar() && !s.shapes[1].view->has_scalar());
+    field.normalized = false;
+    field.show_heatmap = true;
+    session.set_params(field);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    QCOMPARE(s.shapes[0].heatmap[v], 0.0);
     // pinning keeps the signature in the plot
     session.pin_source();
     QCOMPARE(session.plotted().size(), std::size_t{2});
