@@ -18,6 +18,8 @@
 #   libglm-dev         GLM               camera matrices, projections, picking rays
 #   libimgui-dev       Dear ImGui 1.86   overlays (colorbar, labels, plots) drawn into the frame
 #   libstb-dev         stb               PNG writing and reading
+# The viewer (GICS_BUILD_VIEWER):
+#   qt6-base-dev       Qt 6              main window, docks, dialogs, settings, QTest
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
@@ -56,6 +58,9 @@ foreach(_target PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::STB
     set_target_properties(${_target} PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_dirs}")
   endif()
 endforeach()
+if(GICS_BUILD_VIEWER)
+  find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent Test)
+endif()
 if(GICS_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
