@@ -3,6 +3,7 @@ add_library(gics_core STATIC
   src/array_io.cpp
   src/atomic_file.cpp
   src/cholesky.cpp
+  src/decimation.cpp
   src/descriptor_io.cpp
   src/descriptors.cpp
   src/dijkstra_solver.cpp
@@ -10,6 +11,7 @@ add_library(gics_core STATIC
   src/evaluation.cpp
   src/exact_solver.cpp
   src/exact_windows.cpp
+  src/feature_cache.cpp
   src/fmm_solver.cpp
   src/geodesic_descriptors.cpp
   src/geodesic.cpp
@@ -34,13 +36,14 @@ add_library(gics_core STATIC
   src/source.cpp
   src/spectral_descriptors.cpp
   src/spectrum.cpp
+  src/stability.cpp
   src/text_lines.cpp
   src/topology.cpp
 )
 add_library(gics::core ALIAS gics_core)
 target_include_directories(gics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore TBB::tbb
+target_link_libraries(gics_core PUBLIC Eigen3::Eigen OpenMeshCore OpenMeshTools TBB::tbb
                                 PRIVATE SuiteSparse::CHOLMOD Spectra::Spectra nlohmann_json::nlohmann_json)
 # OpenMesh's headers need _USE_MATH_DEFINES on some platforms; harmless elsewhere.
 target_compile_definitions(gics_core PUBLIC _USE_MATH_DEFINES)

@@ -19,10 +19,19 @@ void add_signature_command(CLI::App& app);
 /// `gics descriptors MESH [--vertices LIST] [options] --out FILE.npy`: many signatures.
 void add_descriptors_command(CLI::App& app);
 
+/// `gics decimate MESH --vertices N --out FILE.off`: OpenMesh decimation, plus FILE.vmap.
+void add_decimate_command(CLI::App& app);
+
 /// `gics distance-map MESH --source S --targets MESH... [--out-dir D]`: the heatmaps.
 void add_distance_map_command(CLI::App& app);
 
+/// `gics eval --reference M0 --shapes M1... --descriptor D... --out DIR`: CMC, ROC, Princeton.
+void add_eval_command(CLI::App& app);
+
 /// `gics isocontours MESH --source S --radius R --out FILE.obj|.ply`: the curves.
 void add_isocontours_command(CLI::App& app);
+
+/// `gics stability HIGH LOW... --descriptor D [--out DIR]`: distances to high-res counterparts.
+void add_stability_command(CLI::App& app);
 
 }  // namespace gics::cli

@@ -19,7 +19,10 @@ int main(int argc, char** argv) {
   gics::cli::add_signature_command(app);
   gics::cli::add_descriptors_command(app);
   gics::cli::add_distance_map_command(app);
+  gics::cli::add_decimate_command(app);
+  gics::cli::add_eval_command(app);
   gics::cli::add_isocontours_command(app);
+  gics::cli::add_stability_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

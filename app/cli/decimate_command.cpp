@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#include "commands.h"
+
+#include "gics/core/decimation.h"
+#include "gics/core/error.h"
+#include "gics/core/mesh_io.h"
+
+#include <iostream>
+#include <memory>
+
+namespace gics::cli {
+namespace {
+
+struct DecimateCommand {
+  std::string mesh;
+  int vertices = 0;
+  std::string out;
+  bool allow_flips = false;
+};
+
+void run(const DecimateCommand& c) {
+  const std::filesystem::path out = c.out;
+  if (out.extension() != ".off")
+    throw InvalidArgument("--out: " + c.out + " must end in .off (the mesh is written as OFF)");
+  const Mesh mesh = load_mesh(c.mesh).mesh;
+  const Decimation d = decimate(mesh, c.vertices, {.prevent_normal_flips = !c.allow_flips});
+  write_off(out, d.mesh);
+  write_vertex_map(vertex_map_path(out), d.vertex_map);
+  if (d.mesh.n_vertices() > c.vertices)
+    std::cerr << "gics: warning: no legal collapse left at " << d.mesh.n_vertices()
+              << " vertices (asked for " << c.vertices << ")\n";
+  std::cout << d.mesh.n_vertices() << " vertices, " << d.mesh.n_faces() << " faces: " << c.out
+            << ", vertex map " << vertex_map_path(out).string() << '\n';
+}
+
+}  // namespace
+
+void add_decimate_command(CLI::App& app) {
+  auto c = std::make_shared<DecimateCommand>();
+  CLI::App* cmd = app.add_subcommand(
+      "decimate",
+      "Decimates MESH to N vertices with OpenMesh's Decimater (quadric error, half-edge\n"
+      "collapses): surviving vertices keep their positions. Writes FILE.off and FILE.vmap beside\n"
+      "it: line k holds the 1-based id in MESH of output vertex k-1 (the .vts format), which\n"
+      "'gics stability' reads.");
+  cmd->add_option("mesh", c->mesh, "Mesh file (.off, .obj, .ply, .stl)")->required();
+  cmd->add_option("-n,--vertices", c->vertices, "Target vertex count N (>= 4)")->required();
+  cmd->add_option("-o,--out", c->out, "Output FILE.off")->required();
+  cmd->add_flag("--allow-flips", c->allow_flips,
+                "Also allow collapses that flip a face normal (off: ModNormalFlipping)");
+  cmd->callback([c]() { run(*c); });
+}
+
+}  // namespace gics::cli

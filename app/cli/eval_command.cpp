@@ -1,0 +1,433 @@
+// SPDX-License-Identifier: MIT
+// `gics eval`: the paper's §5 protocols (CMC, ROC, Princeton; METHOD.md "Evaluation protocols")
+// of one or more descriptors, from a reference shape to each of a set of shapes, with curves per
+// shape and pooled over all shapes, a JSON summary, and optional plots (scripts/plot-eval).
+#include "commands.h"
+#include "progress_bar.h"
+
+#include "gics/core/array_io.h"
+#include "gics/core/atomic_file.h"
+#include "gics/core/descriptor_io.h"
+#include "gics/core/error.h"
+#include "gics/core/evaluation.h"
+#include "gics/core/feature_cache.h"
+#include "gics/core/ground_truth.h"
+#include "gics/core/mesh_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <set>
+
+#ifndef GICS_PLOT_SCRIPT
+#define GICS_PLOT_SCRIPT "scripts/plot-eval"
+#endif
+
+namespace gics::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct EvalCommand {
+  std::string reference;
+  std::vector<std::string> shapes;
+  std::string gt = "identity";
+  std::string gt_dir;
+  bool symmetric = false;
+  std::vector<std::string> descriptors;
+  std::string method = "heat";
+  int queries = 0;
+  int negatives = 100;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::string out = "eval";
+  std::string cache_dir;
+  bool no_cache = false;
+  bool plot = false;
+};
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// A descriptor name as a folder name: "gics:x4" -> "gics_x4".
+std::string folder_name(std::string name) {
+  for (char& ch : name)
+    if (ch == ':' || ch == '/' || ch == '\\') ch = '_';
+  return name;
+}
+
+/// The .vts of `mesh` (ending in `suffix`): in --gt-dir when given, else in corres/ beside it.
+fs::path vts_path(const EvalCommand& c, const fs::path& mesh, const std::string& suffix) {
+  const fs::path dir = c.gt_dir.empty() ? mesh.parent_path() / "corres" : fs::path(c.gt_dir);
+  return dir / (mesh.stem().string() + suffix);
+}
+
+Correspondence ground_truth(const EvalCommand& c, const Mesh& reference, const Mesh& target,
+                            const fs::path& target_path) {
+  Correspondence gt;
+  if (c.gt == "identity") {
+    try {
+      gt = identity_correspondence(reference.n_vertices(), target.n_vertices());
+    } catch (const InvalidArgument&) {
+      throw InvalidArgument("--gt identity: " + target_path.string() + " has " +
+                            std::to_string(target.n_vertices()) + " vertices, the reference " +
+                            std::to_string(reference.n_vertices()) +
+                            " (identity needs shared connectivity; use --gt vts)");
+    }
+  } else {
+    const fs::path sym = c.symmetric ? vts_path(c, target_path, ".sym.vts") : fs::path();
+    gt = read_vts_correspondence(vts_path(c, c.reference, ".vts"), reference.n_vertices(),
+                                 vts_path(c, target_path, ".vts"), target.n_vertices(), sym);
+  }
+  return subsample(gt, c.queries);
+}
+
+/// Pooled ROC of several: each curve's steps give back how many positives and negatives fell
+/// at each threshold, so pooling is exact.
+RocCurve pool_roc(const std::vector<const RocCurve*>& curves) {
+  std::vector<double> positives, negatives;
+  for (const RocCurve* roc : curves) {
+    const double np = std::max<double>(1.0, static_cast<double>(roc->positives));
+    const double nn = std::max<double>(1.0, static_cast<double>(roc->negatives));
+    for (Eigen::Index j = 1; j < roc->thresholds.size(); ++j) {
+      const auto tp = std::llround((roc->tpr[j] - roc->tpr[j - 1]) * np);
+      const auto fp = std::llround((roc->fpr[j] - roc->fpr[j - 1]) * nn);
+      positives.insert(positives.end(), static_cast<size_t>(tp), roc->thresholds[j]);
+      negatives.insert(negatives.end(), static_cast<size_t>(fp), roc->thresholds[j]);
+    }
+  }
+  return roc_curve(positives, negatives);
+}
+
+/// Pooled protocols: CMC and Princeton fractions are means weighted by the query counts.
+ProtocolResults pool(const std::vector<const ProtocolResults*>& parts,
+                     const std::vector<int>& queries) {
+  ProtocolResults out = *parts.front();
+  double total = 0;
+  for (const int q : queries) total += q;
+  out.cmc.setZero();
+  out.princeton.fraction.setZero();
+  PrincetonCurve& p = out.princeton;
+  p.c0 = p.c005 = p.c01 = p.c025 = p.mean_error = 0;
+  std::vector<const RocCurve*> rocs;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const double w = queries[i] / total;
+    const PrincetonCurve& q = parts[i]->princeton;
+    out.cmc += w * parts[i]->cmc;
+    p.fraction += w * q.fraction;
+    p.c0 += w * q.c0;
+    p.c005 += w * q.c005;
+    p.c01 += w * q.c01;
+    p.c025 += w * q.c025;
+    p.mean_error += w * q.mean_error;
+    rocs.push_back(&parts[i]->roc);
+  }
+  out.roc = pool_roc(rocs);
+  return out;
+}
+
+void write_csv_file(const fs::path& path, const std::string& header,
+                    const std::vector<const Eigen::VectorXd*>& columns,
+                    const std::vector<Eigen::Index>& rows) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << header << '\n';
+    for (const Eigen::Index i : rows) {
+      for (size_t c = 0; c < columns.size(); ++c)
+        out << (c ? "," : "") << format_value((*columns[c])[i]);
+      out << '\n';
+    }
+  });
+}
+
+std::vector<Eigen::Index> all_rows(Eigen::Index n) {
+  std::vector<Eigen::Index> rows(static_cast<size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) rows[static_cast<size_t>(i)] = i;
+  return rows;
+}
+
+/// ROC points kept for the CSV: the first and last, and any that moves FPR or TPR by 0.001 or
+/// FPR by 1% of itself since the last kept one (a ROC of 500k negatives has 500k steps; this
+/// keeps a few thousand and the curve's shape on linear and logarithmic FPR axes).
+std::vector<Eigen::Index> thinned_roc_rows(const RocCurve& roc) {
+  std::vector<Eigen::Index> rows;
+  const Eigen::Index n = roc.thresholds.size();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!rows.empty() && i + 1 < n) {
+      const Eigen::Index k = rows.back();
+      const bool moved = roc.fpr[i] - roc.fpr[k] >= 1e-3 || roc.tpr[i] - roc.tpr[k] >= 1e-3 ||
+                         roc.fpr[i] >= 1.01 * roc.fpr[k] + 1e-12;
+      if (!moved) continue;
+    }
+    rows.push_back(i);
+  }
+  return rows;
+}
+
+/// Writes the three curves of one variant; returns its summary entry.
+nlohmann::json write_variant(const fs::path& out, const fs::path& stem, const ProtocolResults& r,
+                             int queries) {
+  const fs::path cmc = stem.string() + "_cmc.csv", roc = stem.string() + "_roc.csv",
+                 princeton = stem.string() + "_princeton.csv";
+  const Eigen::VectorXd ranks =
+      Eigen::VectorXd::LinSpaced(r.cmc.size(), 1.0, static_cast<double>(r.cmc.size()));
+  write_csv_file(out / cmc, "k,cmc", {&ranks, &r.cmc}, all_rows(r.cmc.size()));
+  write_csv_file(out / roc, "threshold,fpr,tpr", {&r.roc.thresholds, &r.roc.fpr, &r.roc.tpr},
+                 thinned_roc_rows(r.roc));
+  write_csv_file(out / princeton, "radius,fraction", {&r.princeton.radii, &r.princeton.fraction},
+                 all_rows(r.princeton.radii.size()));
+  const auto at = [&](int k) { return r.cmc[std::min<Eigen::Index>(k, r.cmc.size()) - 1]; };
+  return {{"queries", queries},
+          {"cmc_at_1", at(1)},
+          {"cmc_at_10", at(10)},
+          {"cmc_at_100", at(100)},
+          {"eer", r.roc.eer},
+          {"tpr_at_fpr_0.01", r.roc.tpr_at_fpr_1},
+          {"tpr_at_fpr_0.001", r.roc.tpr_at_fpr_01},
+          {"roc_positives", r.roc.positives},
+          {"roc_negatives", r.roc.negatives},
+          {"princeton_c0", r.princeton.c0},
+          {"princeton_c0.05", r.princeton.c005},
+          {"princeton_c0.1", r.princeton.c01},
+          {"princeton_c0.25", r.princeton.c025},
+          {"princeton_mean_error", r.princeton.mean_error},
+          {"files",
+           {{"cmc", cmc.generic_string()},
+            {"roc", roc.generic_string()},
+            {"princeton", princeton.generic_string()}}}};
+}
+
+nlohmann::json write_results(const fs::path& out, const fs::path& stem,
+                             const ProtocolResults& plain, const ProtocolResults* symmetric,
+                             int queries) {
+  nlohmann::json j = {{"plain", write_variant(out, stem, plain, queries)}};
+  if (symmetric) j["symmetric"] = write_variant(out, stem.string() + "_sym", *symmetric, queries);
+  return j;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (const char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+fs::path plot_script() {
+  if (const char* s = std::getenv("GICS_PLOT_EVAL"); s && *s) return s;
+  return GICS_PLOT_SCRIPT;
+}
+
+void plot(const fs::path& out) {
+  const std::string hint =
+      "python3 " + shell_quote(plot_script().string()) + " " + shell_quote(out.string());
+  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0 ||
+      !fs::exists(plot_script())) {
+    std::cerr << "gics: python3-matplotlib or " << plot_script().string()
+              << " not found; to plot later: " << hint << '\n';
+    return;
+  }
+  if (std::system(hint.c_str()) != 0)
+    throw Error("plotting failed (the results are in " + out.string() + "): " + hint);
+}
+
+void run(const EvalCommand& c) {
+  const auto start = Clock::now();
+  if (c.gt != "identity" && c.gt != "vts")
+    throw InvalidArgument("--gt: expected identity or vts, got '" + c.gt + "'");
+  if (c.symmetric && c.gt != "vts")
+    throw InvalidArgument("--symmetric needs --gt vts (the symmetric maps are <shape>.sym.vts)");
+  if (c.queries < 0) throw InvalidArgument("--queries must be >= 0 (0: all)");
+  if (c.negatives < 1) throw InvalidArgument("--negatives must be >= 1");
+  const Method method = parse_method(c.method);
+  std::vector<std::unique_ptr<Descriptor>> descriptors;
+  std::set<std::string> names;
+  for (const std::string& name : c.descriptors) {
+    descriptors.push_back(make_descriptor(name));
+    if (!names.insert(descriptors.back()->name()).second)
+      throw InvalidArgument("--descriptor " + name + " is given twice");
+  }
+  std::set<std::string> stems;
+  for (const std::string& s : c.shapes)
+    if (!stems.insert(fs::path(s).stem().string()).second)
+      throw InvalidArgument("two shapes are named '" + fs::path(s).stem().string() +
+                            "': their outputs would collide");
+
+  // Meshes, solvers and ground truth first, so bad input fails before any long work.
+  const Mesh reference = load_mesh(c.reference).mesh;
+  std::vector<Mesh> targets;
+  std::vector<Correspondence> gts;
+  for (const std::string& s : c.shapes) {
+    targets.push_back(load_mesh(s).mesh);
+    gts.push_back(ground_truth(c, reference, targets.back(), s));
+  }
+  const fs::path out = c.out;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (!fs::is_directory(out)) throw IoError(c.out + ": cannot create the output folder");
+
+  install_interrupt_handler();
+  const fs::path cache = c.no_cache            ? fs::path()
+                         : c.cache_dir.empty() ? default_cache_dir()
+                                               : fs::path(c.cache_dir);
+  const auto reference_solver = make_solver(reference, method);
+  std::vector<std::unique_ptr<GeodesicSolver>> solvers;
+  for (const Mesh& t : targets) solvers.push_back(make_solver(t, method));
+  const std::string ref_name = fs::path(c.reference).stem().string();
+
+  nlohmann::json summary_descriptors = nlohmann::json::array();
+  for (const auto& descriptor : descriptors) {
+    const auto d_start = Clock::now();
+    const std::string name = descriptor->name();
+    double descriptor_seconds = 0, protocol_seconds = 0;
+    nlohmann::json cached = nlohmann::json::object();
+    const auto features = [&](const GeodesicSolver& solver, const std::string& label) {
+      const auto t0 = Clock::now();
+      bool hit = false;
+      FeatureMatrix rows;
+      {
+        ProgressBar bar(name + " " + label + " descriptors");
+        rows = cached_features(*descriptor, solver, cache, c.threads, bar.callback(), &hit);
+      }
+      descriptor_seconds += seconds_since(t0);
+      cached[label] = hit;
+      return rows;
+    };
+    const FeatureMatrix reference_all = features(*reference_solver, ref_name);
+
+    std::vector<EvaluationResult> results;
+    for (size_t i = 0; i < targets.size(); ++i) {
+      const std::string shape = fs::path(c.shapes[i]).stem().string();
+      const FeatureMatrix target_rows = features(*solvers[i], shape);
+      FeatureMatrix reference_rows(static_cast<Eigen::Index>(gts[i].size()), reference_all.cols());
+      for (size_t k = 0; k < gts[i].size(); ++k)
+        reference_rows.row(static_cast<Eigen::Index>(k)) = reference_all.row(gts[i].reference[k]);
+      const auto t0 = Clock::now();
+      ProgressBar bar(name + " " + ref_name + " -> " + shape);
+      EvaluationOptions options;
+      options.negatives_per_query = c.negatives;
+      options.seed = c.seed;
+      options.threads = c.threads;
+      options.progress = bar.callback();
+      results.push_back(
+          evaluate(*descriptor, reference_rows, target_rows, gts[i], *solvers[i], options));
+      protocol_seconds += seconds_since(t0);
+    }
+
+    // Curves and summary per shape, then pooled over all shapes.
+    const fs::path folder = folder_name(name);
+    fs::create_directories(out / folder / "shapes", ec);
+    nlohmann::json per_shape = nlohmann::json::object();
+    std::vector<const ProtocolResults*> plain, symmetric;
+    std::vector<int> queries;
+    for (size_t i = 0; i < results.size(); ++i) {
+      const EvaluationResult& r = results[i];
+      const bool sym = gts[i].has_symmetry();
+      const std::string shape = fs::path(c.shapes[i]).stem().string();
+      per_shape[shape] = write_results(out, folder / "shapes" / shape, r.plain,
+                                       sym ? &r.symmetric : nullptr, r.queries);
+      plain.push_back(&r.plain);
+      if (sym) symmetric.push_back(&r.symmetric);
+      queries.push_back(r.queries);
+    }
+    const ProtocolResults pooled_plain = pool(plain, queries);
+    const ProtocolResults pooled_symmetric =
+        c.symmetric ? pool(symmetric, queries) : ProtocolResults{};
+    int total_queries = 0;
+    for (const int q : queries) total_queries += q;
+    nlohmann::json entry = {
+        {"name", name},
+        {"folder", folder.generic_string()},
+        {"pooled", write_results(out, folder / "pooled", pooled_plain,
+                                 c.symmetric ? &pooled_symmetric : nullptr, total_queries)},
+        {"shapes", per_shape},
+        {"cached", cached},
+        {"time_s",
+         {{"descriptors", descriptor_seconds},
+          {"protocols", protocol_seconds},
+          {"total", seconds_since(d_start)}}}};
+    summary_descriptors.push_back(entry);
+  }
+
+  nlohmann::json shapes = nlohmann::json::array();
+  for (const std::string& s : c.shapes) shapes.push_back(fs::absolute(s).string());
+  const nlohmann::json summary = {
+      {"format", "gics-eval"},
+      {"version", 1},
+      {"reference", fs::absolute(c.reference).string()},
+      {"shapes", shapes},
+      {"gt", c.gt},
+      {"symmetric", c.symmetric},
+      {"method", std::string(to_string(method))},
+      {"queries_requested", c.queries},
+      {"options",
+       {{"cmc_ranks", 100},
+        {"negatives_per_query", c.negatives},
+        {"negative_min_distance_sqrt_area", EvaluationOptions{}.negative_min_distance},
+        {"princeton_max", EvaluationOptions{}.princeton_max},
+        {"princeton_step", EvaluationOptions{}.princeton_step},
+        {"seed", c.seed}}},
+      {"descriptors", summary_descriptors},
+      {"time_s", seconds_since(start)}};
+  write_file_atomically(out / "summary.json",
+                        [&](std::ostream& o) { o << summary.dump(1) << '\n'; });
+  if (c.plot)
+    plot(out);
+  else
+    std::cerr << "gics: results in " << out.string() << "; plots: python3 "
+              << shell_quote(plot_script().string()) << " " << shell_quote(out.string()) << '\n';
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto c = std::make_shared<EvalCommand>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval",
+      "CMC, ROC and Princeton protocols (paper §5, METHOD.md) of descriptors from a reference\n"
+      "shape to each shape: OUT/summary.json (CMC@1/10/100, EER, TPR at FPR 1% and 0.1%,\n"
+      "Princeton C(0), C(0.05), C(0.1), C(0.25), mean error, times) and CSV curves per\n"
+      "descriptor, per shape (OUT/<descriptor>/shapes/) and pooled over all shapes\n"
+      "(OUT/<descriptor>/pooled_*.csv). Descriptors are cached on disk. Geodesics (descriptors,\n"
+      "ROC negatives, Princeton errors) use --method.");
+  cmd->add_option("--reference", c->reference, "Reference shape M0 (queries live on it)")
+      ->required();
+  cmd->add_option("--shapes", c->shapes, "Target shapes M1... (M0 itself may be one)")->required();
+  cmd->add_option("--gt", c->gt,
+                  "Ground truth: identity (vertex i <-> i) or vts (line k of <M0>.vts <-> line k "
+                  "of <Mi>.vts)")
+      ->capture_default_str();
+  cmd->add_option("--gt-dir", c->gt_dir,
+                  "Folder of the .vts files (default: corres/ beside each mesh)");
+  cmd->add_flag("--symmetric", c->symmetric,
+                "Also the symmetric variants, from <Mi>.sym.vts (a match or its mirror image "
+                "counts)");
+  cmd->add_option("-d,--descriptor", c->descriptors,
+                  "Descriptor, repeatable: gics:x4, gics:x2, gics:x, gics:xP, tevs, wks, hks, hog")
+      ->required();
+  cmd->add_option("-m,--method", c->method, "Geodesic method: heat, exact, fmm, dijkstra")
+      ->capture_default_str();
+  cmd->add_option("--queries", c->queries,
+                  "Query points per shape, evenly strided over the ground truth (0: all)")
+      ->capture_default_str();
+  cmd->add_option("--negatives", c->negatives, "ROC negatives sampled per query")
+      ->capture_default_str();
+  cmd->add_option("--seed", c->seed, "Seed of the negative sampling")->capture_default_str();
+  cmd->add_option("-j,--threads", c->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  cmd->add_option("-o,--out", c->out, "Output folder (created)")->capture_default_str();
+  cmd->add_option(
+      "--cache-dir", c->cache_dir,
+      "Descriptor cache (default $GICS_CACHE_DIR, $XDG_CACHE_HOME/gics or ~/.cache/gics)");
+  cmd->add_flag("--no-cache", c->no_cache, "Neither read nor write the descriptor cache");
+  cmd->add_flag("--plot", c->plot,
+                "Draw OUT/plots/{cmc,roc,princeton}.{png,svg} with scripts/plot-eval (needs "
+                "python3-matplotlib)");
+  cmd->callback([c]() { run(*c); });
+}
+
+}  // namespace gics::cli
