@@ -223,16 +223,17 @@ fs::path plot_script() {
 }
 
 void plot(const fs::path& out) {
-  const std::string hint =
-      "python3 " + shell_quote(plot_script().string()) + " " + shell_quote(out.string());
-  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0 ||
-      !fs::exists(plot_script())) {
-    std::cerr << "gics: python3-matplotlib or " << plot_script().string()
-              << " not found; to plot later: " << hint << '\n';
+  const std::string script = shell_quote(plot_script().string());
+  const std::string command = script + " " + shell_quote(out.string());
+  if (!fs::exists(plot_script()) ||
+      std::system((script + " --check >/dev/null 2>&1").c_str()) != 0) {
+    std::cerr << "gics: " << plot_script().string()
+              << " cannot run here (it needs Debian's python3-matplotlib); to plot later: "
+              << command << '\n';
     return;
   }
-  if (std::system(hint.c_str()) != 0)
-    throw Error("plotting failed (the results are in " + out.string() + "): " + hint);
+  if (std::system(command.c_str()) != 0)
+    throw Error("plotting failed (the results are in " + out.string() + "): " + command);
 }
 
 void run(const EvalCommand& c) {
@@ -284,8 +285,9 @@ void run(const EvalCommand& c) {
     const auto d_start = Clock::now();
     const std::string name = descriptor->name();
     double descriptor_seconds = 0, protocol_seconds = 0;
-    nlohmann::json cached = nlohmann::json::object();
-    const auto features = [&](const GeodesicSolver& solver, const std::string& label) {
+    nlohmann::json cached = {{"reference", false}, {"shapes", nlohmann::json::object()}};
+    const auto features = [&](const GeodesicSolver& solver, const std::string& label,
+                              bool is_reference) {
       const auto t0 = Clock::now();
       bool hit = false;
       FeatureMatrix rows;
@@ -294,15 +296,15 @@ void run(const EvalCommand& c) {
         rows = cached_features(*descriptor, solver, cache, c.threads, bar.callback(), &hit);
       }
       descriptor_seconds += seconds_since(t0);
-      cached[label] = hit;
+      (is_reference ? cached["reference"] : cached["shapes"][label]) = hit;
       return rows;
     };
-    const FeatureMatrix reference_all = features(*reference_solver, ref_name);
+    const FeatureMatrix reference_all = features(*reference_solver, ref_name, true);
 
     std::vector<EvaluationResult> results;
     for (size_t i = 0; i < targets.size(); ++i) {
       const std::string shape = fs::path(c.shapes[i]).stem().string();
-      const FeatureMatrix target_rows = features(*solvers[i], shape);
+      const FeatureMatrix target_rows = features(*solvers[i], shape, false);
       FeatureMatrix reference_rows(static_cast<Eigen::Index>(gts[i].size()), reference_all.cols());
       for (size_t k = 0; k < gts[i].size(); ++k)
         reference_rows.row(static_cast<Eigen::Index>(k)) = reference_all.row(gts[i].reference[k]);
@@ -378,8 +380,9 @@ void run(const EvalCommand& c) {
   if (c.plot)
     plot(out);
   else
-    std::cerr << "gics: results in " << out.string() << "; plots: python3 "
-              << shell_quote(plot_script().string()) << " " << shell_quote(out.string()) << '\n';
+    std::cerr << "gics: results in " << out.string()
+              << "; to plot them: " << shell_quote(plot_script().string()) << " "
+              << shell_quote(out.string()) << '\n';
 }
 
 }  // namespace

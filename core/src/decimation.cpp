@@ -10,6 +10,7 @@
 #include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 
+#include <algorithm>
 #include <charconv>
 #include <limits>
 #include <numeric>
@@ -50,19 +51,30 @@ Decimation decimate(const Mesh& mesh, int target_vertices, const DecimationOptio
   }
   m.garbage_collection();
 
+  // OpenMesh's garbage collection fills holes from the end; renumber the survivors in their
+  // original order instead, so that low-res ids ascend with high-res ids.
+  std::vector<int> map;
+  for (const auto v : m.vertices()) map.push_back(m.property(original, v));
+  std::vector<int> order(map.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return map[a] < map[b]; });
+  std::vector<int> new_id(map.size());
+  for (size_t k = 0; k < order.size(); ++k)
+    new_id[static_cast<size_t>(order[k])] = static_cast<int>(k);
   Eigen::MatrixX3d V(static_cast<Eigen::Index>(m.n_vertices()), 3);
-  std::vector<int> map(m.n_vertices());
+  std::vector<int> sorted_map(map.size());
   for (const auto v : m.vertices()) {
     const auto& p = m.point(v);
-    V.row(v.idx()) << p[0], p[1], p[2];
-    map[static_cast<size_t>(v.idx())] = m.property(original, v);
+    const int k = new_id[static_cast<size_t>(v.idx())];
+    V.row(k) << p[0], p[1], p[2];
+    sorted_map[static_cast<size_t>(k)] = map[static_cast<size_t>(v.idx())];
   }
   Eigen::MatrixX3i F(static_cast<Eigen::Index>(m.n_faces()), 3);
   for (const auto f : m.faces()) {
     int c = 0;
-    for (const auto v : f.vertices()) F(f.idx(), c++) = v.idx();
+    for (const auto v : f.vertices()) F(f.idx(), c++) = new_id[static_cast<size_t>(v.idx())];
   }
-  return {make_mesh(V, F, "decimated mesh"), std::move(map)};
+  return {make_mesh(V, F, "decimated mesh"), std::move(sorted_map)};
 }
 
 std::vector<int> nearest_vertex_map(const Mesh& low, const Mesh& high) {

@@ -20,7 +20,7 @@ struct DecimationOptions {
 };
 
 /// A decimated mesh and, for each of its vertices k, the id vertex_map[k] of the same vertex
-/// (same position) in the input mesh. Vertices keep their relative order.
+/// (same position) in the input mesh. Survivors keep their relative order (the map ascends).
 struct Decimation {
   Mesh mesh;
   std::vector<int> vertex_map;  ///< #V(low) ids into the input mesh
