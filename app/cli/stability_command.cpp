@@ -130,10 +130,11 @@ void add_stability_command(CLI::App& app) {
       "stability",
       "Descriptor stability under decimation (paper §5.3): for every vertex of each LOW mesh the\n"
       "descriptor distance to its counterpart on HIGH, divided by the distance's upper bound\n"
-      "(n for GICS, the energies for WKS, the radii for Tevs, 1 for HOG and HKS), so it lies in\n"
-      "[0, 1]. Counterparts come from LOW.vmap (written by 'gics decimate') when present, else\n"
-      "the nearest HIGH vertex. Writes OUT/<low>_<descriptor>.npy (#V float64, for heatmaps)\n"
-      "and OUT/stability.json (mean, median, max per low mesh and descriptor; also on stdout).");
+      "(n for GICS, the energies for WKS, the radii for Tevs, 1 for HOG), so it lies in [0, 1]\n"
+      "(HKS's L2 distance has no bound and is left raw). Counterparts come from LOW.vmap\n"
+      "(written by 'gics decimate') when present, else the nearest HIGH vertex. Writes\n"
+      "OUT/<low>_<descriptor>.npy (#V float64, for heatmaps) and OUT/stability.json (mean, median, "
+      "max per low mesh and descriptor; also on stdout).");
   cmd->add_option("high", c->high, "High-resolution mesh")->required();
   cmd->add_option("low", c->lows, "Low-resolution meshes")->required();
   cmd->add_option("-d,--descriptor", c->descriptors,
