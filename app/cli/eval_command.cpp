@@ -52,6 +52,14 @@ struct EvalCommand {
   bool plot = false;
 };
 
+/// What one descriptor's evaluation leaves until the outputs are written.
+struct DescriptorRun {
+  std::string name;
+  std::vector<EvaluationResult> results;  ///< one per target shape
+  nlohmann::json cached;
+  double descriptor_seconds = 0, protocol_seconds = 0, total_seconds = 0;
+};
+
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -280,7 +288,7 @@ void run(const EvalCommand& c) {
   for (const Mesh& t : targets) solvers.push_back(make_solver(t, method));
   const std::string ref_name = fs::path(c.reference).stem().string();
 
-  nlohmann::json summary_descriptors = nlohmann::json::array();
+  std::vector<DescriptorRun> runs;
   for (const auto& descriptor : descriptors) {
     const auto d_start = Clock::now();
     const std::string name = descriptor->name();
@@ -320,6 +328,15 @@ void run(const EvalCommand& c) {
       protocol_seconds += seconds_since(t0);
     }
 
+    runs.push_back({name, std::move(results), cached, descriptor_seconds, protocol_seconds,
+                    seconds_since(d_start)});
+  }
+
+  // Everything is computed: only now write curves and summary (a cancelled run leaves none).
+  nlohmann::json summary_descriptors = nlohmann::json::array();
+  for (const DescriptorRun& run : runs) {
+    const std::string& name = run.name;
+    const std::vector<EvaluationResult>& results = run.results;
     // Curves and summary per shape, then pooled over all shapes.
     const fs::path folder = folder_name(name);
     fs::create_directories(out / folder / "shapes", ec);
@@ -347,11 +364,11 @@ void run(const EvalCommand& c) {
         {"pooled", write_results(out, folder / "pooled", pooled_plain,
                                  c.symmetric ? &pooled_symmetric : nullptr, total_queries)},
         {"shapes", per_shape},
-        {"cached", cached},
+        {"cached", run.cached},
         {"time_s",
-         {{"descriptors", descriptor_seconds},
-          {"protocols", protocol_seconds},
-          {"total", seconds_since(d_start)}}}};
+         {{"descriptors", run.descriptor_seconds},
+          {"protocols", run.protocol_seconds},
+          {"total", run.total_seconds}}}};
     summary_descriptors.push_back(entry);
   }
 
