@@ -42,22 +42,26 @@ TEST(CliDecimate, WritesTheMeshAndItsVertexMap) {
 }
 
 TEST(CliStability, MeshAgainstItselfIsZeroAndDecimatedIsBounded) {
+  // spot decimated twice (2930 -> 900 -> 400 vertices) keeps the test fast.
   const fs::path dir = test::temp_dir();
-  const fs::path low = dir / "low.off";
+  const fs::path high = dir / "high.off", low = dir / "low.off";
   ASSERT_EQ(
-      run_command(gics("decimate " + spot().string() + " -n 800 -o " + low.string())).exit_code, 0);
-  fs::copy_file(spot(), dir / "same.obj");  // no .vmap: paired by nearest vertex (identity)
+      run_command(gics("decimate " + spot().string() + " -n 900 -o " + high.string())).exit_code,
+      0);
+  ASSERT_EQ(run_command(gics("decimate " + high.string() + " -n 400 -o " + low.string())).exit_code,
+            0);
+  fs::copy_file(high, dir / "same.off");  // no .vmap: paired by nearest vertex (identity)
   const fs::path out = dir / "stab";
   const auto r =
-      run_command(gics("stability " + spot().string() + " " + low.string() + " " +
-                       (dir / "same.obj").string() + " -d gics:x4 -d wks --out " + out.string()));
+      run_command(gics("stability " + high.string() + " " + low.string() + " " +
+                       (dir / "same.off").string() + " -d gics:x4 -d wks --out " + out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(out / "stability.json");
   const auto j = nlohmann::json::parse(in);
   ASSERT_EQ(j["results"].size(), 2u);
   const auto& decimated = j["results"][0];
   const auto& same = j["results"][1];
-  EXPECT_EQ(decimated["low_vertices"], 800);
+  EXPECT_EQ(decimated["low_vertices"], 400);
   EXPECT_NE(decimated["map"].get<std::string>().find("low.vmap"), std::string::npos);
   EXPECT_EQ(same["map"], "nearest");
   for (const char* name : {"gics:x4", "wks"}) {
@@ -67,7 +71,7 @@ TEST(CliStability, MeshAgainstItselfIsZeroAndDecimatedIsBounded) {
     EXPECT_LE(d["max"].get<double>(), 1.0) << name;
     EXPECT_LE(d["mean"].get<double>(), d["max"].get<double>()) << name;
     EXPECT_TRUE(fs::exists(out / d["per_vertex"].get<std::string>())) << name;
-    EXPECT_EQ(fs::file_size(out / d["per_vertex"].get<std::string>()), 128u + 8u * 800u);
+    EXPECT_EQ(fs::file_size(out / d["per_vertex"].get<std::string>()), 128u + 8u * 400u);
   }
 }
 
