@@ -158,6 +158,22 @@ TEST(CliEval, BadInputIsOneLineAndExitCodeOne) {
   EXPECT_EQ(run_command(gics(base + "-d hog --method geodesic")).exit_code, 1);
 }
 
+TEST(CliEval, PlotDrawsOneChartPerProtocolOrSaysHowTo) {
+  const fs::path out = test::temp_dir() / "plot";
+  const auto r =
+      run_command(gics("eval --reference " + spot().string() + " --shapes " + spot().string() +
+                       " -d hog --queries 10 --no-cache --plot --out " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path script = fs::path(GICS_SOURCE_DIR) / "scripts" / "plot-eval";
+  if (run_command(script.string() + " --check").exit_code != 0) {
+    EXPECT_NE(r.err.find("to plot later"), std::string::npos) << r.err;
+    GTEST_SKIP() << "python3-matplotlib absent: only the hint was checked";
+  }
+  for (const char* chart : {"cmc", "roc", "princeton"})
+    for (const char* ext : {".png", ".svg"})
+      EXPECT_TRUE(fs::exists(out / "plots" / (std::string(chart) + ext))) << chart << ext;
+}
+
 TEST(CliEval, HelpNamesTheProtocols) {
   const auto r = run_command(gics("eval --help"));
   ASSERT_EQ(r.exit_code, 0);
