@@ -10,8 +10,10 @@ add_executable(gics
   cli/cli_common.cpp
   cli/crest_lines_command.cpp
   cli/curve_files.cpp
+  cli/decimate_command.cpp
   cli/descriptors_command.cpp
   cli/distance_map_command.cpp
+  cli/eval_command.cpp
   cli/geodesic_command.cpp
   cli/info_command.cpp
   cli/isocontours_command.cpp
@@ -21,9 +23,11 @@ add_executable(gics
   cli/render_command.cpp
   cli/signature_command.cpp
   cli/softmap_command.cpp
+  cli/stability_command.cpp
 )
 target_link_libraries(gics PRIVATE gics::core gics::app CLI11::CLI11 nlohmann_json::nlohmann_json)
 gics_target_options(gics)
+target_compile_definitions(gics PRIVATE GICS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot-eval")
 
 if(GICS_BUILD_VIEWER)
   add_subdirectory(viewer)
