@@ -100,6 +100,8 @@ target_link_libraries(cli_render_test PRIVATE gics::render)
 add_dependencies(cli_render_test gics)
 gics_add_test(cli_signature_test SOURCES app/cli_signature_test.cpp)
 add_dependencies(cli_signature_test gics)
+gics_add_test(source_view_test SOURCES app/source_view_test.cpp)
+target_link_libraries(source_view_test PRIVATE gics::app)
 gics_add_test(cli_softmap_test SOURCES app/cli_softmap_test.cpp)
 add_dependencies(cli_softmap_test gics)
 

@@ -51,8 +51,10 @@ std::vector<render::Marker> source_markers(const Mesh& mesh, const Source& sourc
             add(mesh.V().row(element).transpose());
           } else if constexpr (std::is_same_v<T, SurfacePoint>) {
             add(position(mesh, element));
-          } else {
-            for (const SurfacePoint& p : element.points) add(position(mesh, p));
+          } else if (!element.points.empty()) {
+            // A polyline is drawn by its ends; its body shows in the field and contours.
+            add(position(mesh, element.points.front()));
+            if (element.points.size() > 1) add(position(mesh, element.points.back()));
           }
         },
         e);

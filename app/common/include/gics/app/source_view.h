@@ -23,8 +23,8 @@ std::vector<render::Curve> isocontour_curves(const Mesh& mesh, const Eigen::Vect
                                              std::span<const double> radii,
                                              render::Colormap colormap = render::Colormap::turbo);
 
-/// Markers at the source's points: its vertices and surface points, and the corners of its
-/// polylines.
+/// Markers at the source's points: its vertices and surface points, and the two ends of each
+/// of its polylines.
 std::vector<render::Marker> source_markers(const Mesh& mesh, const Source& source,
                                            render::Rgba color = {0.95f, 0.15f, 0.1f, 1.0f});
 
