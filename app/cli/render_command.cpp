@@ -40,6 +40,7 @@ struct RenderCommand {
   std::string view;
   bool orthographic = false;
   int columns = 0;
+  bool own_scale = false;
   int best = 1;
   std::string gl = "auto";
   std::string cache_dir;
@@ -220,18 +221,29 @@ void run(const RenderCommand& c) {
     scene.scalar.max = r[1];
   }
 
-  scene.fit_all();
+  const render::CellRect cell = render::Renderer::cell_rect(scene, width, height, 0);
+  const float aspect =
+      static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1));
+  scene.fit_all(aspect);
   if (!c.view.empty()) scene.camera.set_view(render::parse_standard_view(c.view));
   if (!c.camera.empty()) {
     const auto v = parse_floats(c.camera, 3, "--camera");
     float radius = 0.0f;
     for (const auto& s : scene.shapes) radius = std::max(radius, s->radius());
     scene.camera = render::Camera::from_spherical(v[0], v[1], 1.0f);
-    scene.camera.fit(glm::vec3(0.0f), radius);  // the framed radius sets the clip planes
+    scene.camera.fit(glm::vec3(0.0f), radius, aspect);  // the framed radius sets the clip planes
     scene.camera.zoom(v[2] * radius / scene.camera.distance());
   }
   scene.camera.set_orthographic(c.orthographic);
-  for (auto& cell : scene.cell_cameras) cell = scene.camera;
+  scene.shared_camera = !c.own_scale;
+  for (std::size_t i = 0; i < scene.cell_cameras.size(); ++i) {
+    // Per-cell cameras keep the shared view's direction and relative distance.
+    render::Camera& cell_camera = scene.cell_cameras[i];
+    const float relative = scene.camera.distance() / scene.camera.radius();
+    cell_camera = scene.camera;
+    cell_camera.fit(glm::vec3(0.0f), scene.shapes[i]->radius(), aspect);
+    cell_camera.zoom(relative * scene.shapes[i]->radius() / cell_camera.distance());
+  }
 
   const auto context = render::create_context(backend);
   render::Renderer renderer;
@@ -281,6 +293,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--view", c->view, "Standard view: front, back, left, right, top, bottom");
   cmd->add_flag("--orthographic", c->orthographic, "Orthographic projection");
   cmd->add_option("--columns", c->columns, "Grid columns (default: ceil(sqrt(#meshes)))");
+  cmd->add_flag("--own-scale", c->own_scale,
+                "Frame each shape in its own cell (per-cell cameras) instead of one shared scale");
   cmd->add_option("--best", c->best, "Best matches marked on each shape for signature-distance")
       ->capture_default_str();
   cmd->add_option("--gl", c->gl, "OpenGL context: auto, egl or glfw")->capture_default_str();

@@ -51,10 +51,14 @@ Camera Camera::from_spherical(float azimuth_deg, float elevation_deg, float dist
   return camera;
 }
 
-void Camera::fit(const glm::vec3& center, float radius) {
+void Camera::fit(const glm::vec3& center, float radius, float aspect) {
   target_ = center;
   radius_ = radius > 0.0f && std::isfinite(radius) ? radius : 1.0f;
-  distance_ = 1.08f * radius_ / std::sin(0.5f * fov_y_);
+  // The half-angle of the narrower side of the view frames the sphere.
+  float half = 0.5f * fov_y_;
+  if (aspect > 0.0f && aspect < 1.0f && std::isfinite(aspect))
+    half = std::atan(aspect * std::tan(half));
+  distance_ = 1.08f * radius_ / std::sin(half);
 }
 
 void Camera::turntable(float d_azimuth, float d_elevation) {

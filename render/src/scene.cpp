@@ -91,13 +91,13 @@ const Camera& Scene::camera_for(std::size_t cell) const {
   return cell_cameras[cell];
 }
 
-void Scene::fit_all() {
+void Scene::fit_all(float cell_aspect) {
   float radius = 0.0f;
   for (const auto& s : shapes) radius = std::max(radius, s->radius());
-  camera.fit(glm::vec3(0.0f), radius > 0.0f ? radius : 1.0f);
+  camera.fit(glm::vec3(0.0f), radius > 0.0f ? radius : 1.0f, cell_aspect);
   cell_cameras.resize(shapes.size(), camera);
   for (std::size_t i = 0; i < shapes.size(); ++i)
-    cell_cameras[i].fit(glm::vec3(0.0f), shapes[i]->radius());
+    cell_cameras[i].fit(glm::vec3(0.0f), shapes[i]->radius(), cell_aspect);
 }
 
 std::pair<int, int> Scene::grid() const {

@@ -20,8 +20,8 @@ std::string gics(const std::string& args) {
   return test::cli_path().string() + " render " + args;
 }
 
-std::filesystem::path sphere_file() {
-  const Mesh m = procedural::icosphere(1.0, 2);
+std::filesystem::path sphere_file(double radius = 1.0, const std::string& name = "sphere.off") {
+  const Mesh m = procedural::icosphere(radius, 2);
   std::ostringstream off;
   off.precision(17);
   off << "OFF\n" << m.n_vertices() << ' ' << m.n_faces() << " 0\n";
@@ -29,7 +29,16 @@ std::filesystem::path sphere_file() {
     off << m.V()(i, 0) << ' ' << m.V()(i, 1) << ' ' << m.V()(i, 2) << '\n';
   for (int f = 0; f < m.n_faces(); ++f)
     off << "3 " << m.F()(f, 0) << ' ' << m.F()(f, 1) << ' ' << m.F()(f, 2) << '\n';
-  return test::write_temp_file("sphere.off", off.str());
+  return test::write_temp_file(name, off.str());
+}
+
+// Pixels of a cell that are not the white background.
+long long covered(const render::Image& image, int x0, int x1) {
+  long long n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = x0; x < x1; ++x)
+      if (image.pixel(x, y)[0] < 250) ++n;
+  return n;
 }
 
 TEST(CliRender, WritesAPngOfTheRequestedSize) {
@@ -72,6 +81,21 @@ TEST(CliRender, TwoShapesWithTheDescriptorHeatmap) {
                        (test::temp_dir() / "cache").string() + " -o " + out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(render::read_png(out).width, 240);
+}
+
+TEST(CliRender, OwnScaleFramesEachShapeInItsCell) {
+  const auto big = sphere_file(1.0, "big.off"), small = sphere_file(0.1, "small.off");
+  const auto shared = test::temp_dir() / "shared.png", own = test::temp_dir() / "own.png";
+  const std::string args =
+      big.string() + " " + small.string() + " --size 200x100 --no-overlays --supersample 1 -o ";
+  ASSERT_EQ(run_command(gics(args + shared.string())).exit_code, 0);
+  ASSERT_EQ(run_command(gics(args + own.string() + " --own-scale")).exit_code, 0);
+  const render::Image a = render::read_png(shared), b = render::read_png(own);
+  // One shared scale: the sphere ten times smaller covers about a hundredth of the pixels.
+  EXPECT_LT(covered(a, 100, 200) * 20, covered(a, 0, 100));
+  // Each framed in its own cell: both spheres fill their cells alike.
+  EXPECT_NEAR(static_cast<double>(covered(b, 100, 200)) / static_cast<double>(covered(b, 0, 100)),
+              1.0, 0.1);
 }
 
 TEST(CliRender, PerVertexValuesFromNpy) {

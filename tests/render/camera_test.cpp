@@ -82,6 +82,20 @@ TEST(Camera, FitFramesTheSphereInTheView) {
   EXPECT_GT(c.distance(), 0.0f);
 }
 
+TEST(Camera, FitInANarrowViewFramesTheSphereHorizontally) {
+  for (const float aspect : {0.25f, 0.6f, 1.0f, 2.0f}) {
+    Camera c = Camera::from_spherical(0, 0, 1);
+    c.fit({0.0f, 0.0f, 0.0f}, 1.0f, aspect);
+    const glm::mat4 m = c.projection_matrix(aspect) * c.view_matrix();
+    for (const glm::vec3 p :
+         {glm::vec3(1, 0, 0), glm::vec3(-1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, -1, 0)}) {
+      const glm::vec4 clip = m * glm::vec4(p, 1.0f);
+      EXPECT_LE(std::abs(clip.x / clip.w), 1.0f) << aspect;
+      EXPECT_LE(std::abs(clip.y / clip.w), 1.0f) << aspect;
+    }
+  }
+}
+
 TEST(Camera, BadSphericalParametersAreRefused) {
   EXPECT_THROW(Camera::from_spherical(0, 0, -1), InvalidArgument);
   EXPECT_THROW(Camera::from_spherical(NAN, 0, 1), InvalidArgument);

@@ -24,8 +24,9 @@ class Camera {
   /// in degrees, distance in scene units; looking at the origin, +y up.
   static Camera from_spherical(float azimuth_deg, float elevation_deg, float distance);
 
-  /// Frames a sphere of `radius` about `center` (keeps the orientation).
-  void fit(const glm::vec3& center, float radius);
+  /// Frames a sphere of `radius` about `center` (keeps the orientation) in a view of the given
+  /// aspect (width / height): vertically, or horizontally when the view is narrower than tall.
+  void fit(const glm::vec3& center, float radius, float aspect = 1.0f);
   /// Turntable: rotate about world +y by d_azimuth and about the camera's right axis by
   /// d_elevation (radians); elevation is kept within ±89°.
   void turntable(float d_azimuth, float d_elevation);

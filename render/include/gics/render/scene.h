@@ -136,8 +136,9 @@ struct Scene {
 
   /// The camera of cell i.
   const Camera& camera_for(std::size_t cell) const;
-  /// Fits the shared camera to the largest shape and each cell camera to its shape.
-  void fit_all();
+  /// Fits the shared camera to the largest shape and each cell camera to its shape, for cells
+  /// of the given aspect (width / height).
+  void fit_all(float cell_aspect = 1.0f);
   /// Number of (columns, rows) of the grid for the current shapes.
   std::pair<int, int> grid() const;
 };
