@@ -275,6 +275,8 @@ void add_render_command(CLI::App& app) {
       "--scalar", c->scalars,
       "Colour each mesh by per-vertex values from a .npy (one file per mesh, in order), e.g. the\n"
       "per-vertex output of 'gics stability'");
+  // The viewer's default: the heatmap needs every vertex's signature, ~100x slower with exact.
+  c->flags.method = "heat";
   add_signature_flags(cmd, c->flags);
   cmd->add_option("--colormap", c->colormap, "viridis, magma, coolwarm, turbo or grey")
       ->capture_default_str();

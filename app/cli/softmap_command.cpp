@@ -90,6 +90,7 @@ void add_softmap_command(CLI::App& app) {
   cmd->add_option("target", c->target, "Target mesh")->required();
   cmd->add_option("--compat", c->compat, "Compatibility: gics (D_GICS) or wks")
       ->capture_default_str();
+  c->flags.method = "heat";  // all-vertex signatures of both shapes: exact would take ~100x longer
   add_signature_flags(cmd, c->flags);
   cmd->add_option("--gamma", c->options.gamma,
                   "Entropic weight, relative to the mean compatibility")
