@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "gics/core/feature_cache.h"
 
+#include "fnv1a.h"
 #include "gics/core/array_io.h"
 #include "gics/core/atomic_file.h"
 #include "gics/core/descriptor_io.h"
@@ -18,12 +19,7 @@ constexpr const char* kFormat = "gics-features";
 constexpr int kVersion = 1;
 
 std::string fnv1a(const void* data, size_t bytes) {
-  std::uint64_t hash = 1469598103934665603ULL;
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ULL;
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
-  return hex;
+  return detail::fnv1a_hex(data, bytes);
 }
 
 nlohmann::json key_json(const Mesh& mesh, const Descriptor& descriptor, Method method) {

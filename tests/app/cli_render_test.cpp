@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <sstream>
 
 namespace gics {
 namespace {
@@ -21,15 +20,7 @@ std::string gics(const std::string& args) {
 }
 
 std::filesystem::path sphere_file(double radius = 1.0, const std::string& name = "sphere.off") {
-  const Mesh m = procedural::icosphere(radius, 2);
-  std::ostringstream off;
-  off.precision(17);
-  off << "OFF\n" << m.n_vertices() << ' ' << m.n_faces() << " 0\n";
-  for (int i = 0; i < m.n_vertices(); ++i)
-    off << m.V()(i, 0) << ' ' << m.V()(i, 1) << ' ' << m.V()(i, 2) << '\n';
-  for (int f = 0; f < m.n_faces(); ++f)
-    off << "3 " << m.F()(f, 0) << ' ' << m.F()(f, 1) << ' ' << m.F()(f, 2) << '\n';
-  return test::write_temp_file(name, off.str());
+  return test::write_temp_mesh(name, procedural::icosphere(radius, 2));
 }
 
 // Pixels of a cell that are not the white background.

@@ -26,15 +26,7 @@ std::string gics(const std::string& args) {
 
 /// A small torus written as OFF into the test folder.
 std::filesystem::path torus_file(const std::string& name = "torus.off") {
-  const Mesh m = procedural::torus(2.0, 0.8, 36, 16);
-  std::ostringstream off;
-  off.precision(17);
-  off << "OFF\n" << m.n_vertices() << ' ' << m.n_faces() << " 0\n";
-  for (int i = 0; i < m.n_vertices(); ++i)
-    off << m.V()(i, 0) << ' ' << m.V()(i, 1) << ' ' << m.V()(i, 2) << '\n';
-  for (int f = 0; f < m.n_faces(); ++f)
-    off << "3 " << m.F()(f, 0) << ' ' << m.F()(f, 1) << ' ' << m.F()(f, 2) << '\n';
-  return test::write_temp_file(name, off.str());
+  return test::write_temp_mesh(name, procedural::torus(2.0, 0.8, 36, 16));
 }
 
 TEST(CliSignature, CsvMatchesTheLibrary) {

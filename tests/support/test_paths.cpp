@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "test_paths.h"
 
+#include "gics/core/mesh_io.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -73,6 +75,12 @@ CommandResult run_command(const std::string& command_line) {
   result.out = slurp(out_path);
   result.err = slurp(err_path);
   return result;
+}
+
+std::filesystem::path write_temp_mesh(const std::string& name, const Mesh& mesh) {
+  const auto path = temp_dir() / name;
+  write_off(path, mesh);
+  return path;
 }
 
 }  // namespace gics::test

@@ -5,6 +5,10 @@
 #include <filesystem>
 #include <string>
 
+namespace gics {
+class Mesh;
+}
+
 namespace gics::test {
 
 /// The project's resources/ folder.
@@ -18,6 +22,9 @@ std::filesystem::path temp_dir();
 
 /// Writes `contents` to temp_dir()/name and returns the path.
 std::filesystem::path write_temp_file(const std::string& name, const std::string& contents);
+
+/// Writes a mesh as OFF (round-trip precision) to temp_dir()/name and returns the path.
+std::filesystem::path write_temp_mesh(const std::string& name, const Mesh& mesh);
 
 /// Runs a command line; returns its exit code and captures stdout and stderr.
 struct CommandResult {

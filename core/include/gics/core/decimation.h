@@ -44,8 +44,4 @@ void write_vertex_map(const std::filesystem::path& path, std::span<const int> ma
 /// The vertex map written by `gics decimate` beside its output: FILE.off -> FILE.vmap.
 std::filesystem::path vertex_map_path(const std::filesystem::path& mesh_path);
 
-/// Writes `mesh` as ASCII OFF with round-trip precision (vertex and face order kept). Atomic;
-/// throws IoError.
-void write_off(const std::filesystem::path& path, const Mesh& mesh);
-
 }  // namespace gics

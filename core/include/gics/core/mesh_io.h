@@ -18,4 +18,8 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& path);
 /// read_polygon_soup() followed by build_mesh(); messages are prefixed with the path.
 BuiltMesh load_mesh(const std::filesystem::path& path, const BuildOptions& options = {});
 
+/// Writes `mesh` as ASCII OFF with round-trip precision (vertex and face order kept). Atomic;
+/// throws IoError.
+void write_off(const std::filesystem::path& path, const Mesh& mesh);
+
 }  // namespace gics
