@@ -37,6 +37,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTimer>
@@ -270,6 +271,22 @@ void MainWindow::build_menus() {
   trackball_action_->setCheckable(true);
   connect(trackball_action_, &QAction::toggled, this,
           [this](bool on) { viewport_->set_trackball(on); });
+  view->addSeparator();
+  crest_action_ = view->addAction("C&rest lines (click one to match it)");
+  crest_action_->setCheckable(true);
+  crest_action_->setShortcut(QKeySequence(Qt::Key_C));
+  connect(crest_action_, &QAction::toggled, this, [this](bool on) {
+    ViewerParams p = session_.state().params;
+    if (p.show_crest_lines == on) return;
+    p.show_crest_lines = on;
+    session_.set_params(p);
+    parameters_->set_params(p);
+  });
+  view->addAction("Cancel crest &lines", this, [this] { session_.cancel_crest_lines(); });
+  connect(&session_, &Session::changed, this, [this] {
+    const QSignalBlocker block(crest_action_);
+    crest_action_->setChecked(session_.state().params.show_crest_lines);
+  });
   QAction* ortho = view->addAction("&Orthographic");
   ortho->setCheckable(true);
   connect(ortho, &QAction::toggled, this, [this](bool on) {
@@ -482,6 +499,9 @@ void MainWindow::load_settings() {
   p.show_overlays = s.value("show_overlays", p.show_overlays).toBool();
   p.show_plot_overlay = s.value("show_plot_overlay", p.show_plot_overlay).toBool();
   p.wireframe = s.value("wireframe", p.wireframe).toBool();
+  p.crest_threshold = s.value("crest_threshold", p.crest_threshold).toDouble();
+  p.crest_min_length = s.value("crest_min_length", p.crest_min_length).toDouble();
+  p.crest_types = s.value("crest_types", p.crest_types).toInt();
   s.endGroup();
   session_.set_params(p);
   parameters_->set_params(p);
@@ -520,6 +540,9 @@ void MainWindow::save_settings() const {
   s.setValue("show_overlays", p.show_overlays);
   s.setValue("show_plot_overlay", p.show_plot_overlay);
   s.setValue("wireframe", p.wireframe);
+  s.setValue("crest_threshold", p.crest_threshold);
+  s.setValue("crest_min_length", p.crest_min_length);
+  s.setValue("crest_types", p.crest_types);
   s.endGroup();
 }
 

@@ -70,6 +70,7 @@ class MainWindow : public QMainWindow {
   QAction* export_action() const { return export_action_; }
   QAction* quick_save_action() const { return quick_save_action_; }
   QAction* cancel_action() const { return cancel_action_; }
+  QAction* crest_action() const { return crest_action_; }
 
  signals:
   void script_finished(int exit_code);
@@ -111,6 +112,7 @@ class MainWindow : public QMainWindow {
   QAction* cancel_action_ = nullptr;
   QAction* shared_camera_action_ = nullptr;
   QAction* trackball_action_ = nullptr;
+  QAction* crest_action_ = nullptr;
   bool use_settings_ = true;
   bool dialogs_ = true;
   QString last_error_;

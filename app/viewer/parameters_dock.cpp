@@ -10,6 +10,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -102,6 +103,21 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
        {heatmap_, isolines_, curves_, markers_, overlays_, plot_overlay_, wireframe_})
     lf->addWidget(c);
   layout->addWidget(layers);
+
+  auto* crest = new QGroupBox("Crest lines");
+  auto* crf = new QFormLayout(crest);
+  crest_lines_ = new QCheckBox("show (click one to match it)");
+  crf->addRow(crest_lines_);
+  crest_threshold_ = spin(0.0, 1e6, 0.5, 2);
+  crest_threshold_->setToolTip("minimum strength of a line: ∫|k| ds along it (dimensionless)");
+  crf->addRow("threshold", crest_threshold_);
+  crest_min_length_ = spin(0.0, 1e6, 0.01, 4);
+  crest_min_length_->setToolTip("minimum length in mesh units; 0: five mean edge lengths");
+  crf->addRow("min length", crest_min_length_);
+  crest_types_ = new QComboBox;
+  crest_types_->addItems({"ridges and valleys", "ridges", "valleys"});
+  crf->addRow("type", crest_types_);
+  layout->addWidget(crest);
   layout->addStretch(1);
 
   debounce_.setSingleShot(true);
@@ -109,12 +125,13 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
   connect(&debounce_, &QTimer::timeout, this, [this] { emit params_changed(params()); });
   for (QSpinBox* s : {samples_, matches_, contours_})
     connect(s, &QSpinBox::valueChanged, this, &ParametersWidget::on_edit);
-  for (QDoubleSpinBox* s : {exponent_, ls_, range_min_, range_max_, isoline_width_, curve_width_})
+  for (QDoubleSpinBox* s : {exponent_, ls_, range_min_, range_max_, isoline_width_, curve_width_,
+                            crest_threshold_, crest_min_length_})
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParametersWidget::on_edit);
-  for (QComboBox* c : {sampling_, method_, colormap_, curve_colormap_})
+  for (QComboBox* c : {sampling_, method_, colormap_, curve_colormap_, crest_types_})
     connect(c, &QComboBox::currentIndexChanged, this, &ParametersWidget::on_edit);
   for (QCheckBox* c : {normalized_, snap_, auto_range_, heatmap_, isolines_, curves_, markers_,
-                       overlays_, plot_overlay_, wireframe_})
+                       overlays_, plot_overlay_, wireframe_, crest_lines_})
     connect(c, &QCheckBox::toggled, this, &ParametersWidget::on_edit);
   set_params(ViewerParams{});
 }
@@ -131,19 +148,33 @@ void ParametersWidget::update_enabled() {
 }
 
 void ParametersWidget::set_params(const ViewerParams& p) {
-  const QSignalBlocker blockers[] = {
-      QSignalBlocker(samples_),       QSignalBlocker(sampling_),
-      QSignalBlocker(exponent_),      QSignalBlocker(ls_),
-      QSignalBlocker(method_),        QSignalBlocker(normalized_),
-      QSignalBlocker(snap_),          QSignalBlocker(matches_),
-      QSignalBlocker(colormap_),      QSignalBlocker(curve_colormap_),
-      QSignalBlocker(auto_range_),    QSignalBlocker(range_min_),
-      QSignalBlocker(range_max_),     QSignalBlocker(contours_),
-      QSignalBlocker(isoline_width_), QSignalBlocker(curve_width_),
-      QSignalBlocker(heatmap_),       QSignalBlocker(isolines_),
-      QSignalBlocker(curves_),        QSignalBlocker(markers_),
-      QSignalBlocker(overlays_),      QSignalBlocker(plot_overlay_),
-      QSignalBlocker(wireframe_)};
+  const QSignalBlocker blockers[] = {QSignalBlocker(samples_),
+                                     QSignalBlocker(sampling_),
+                                     QSignalBlocker(exponent_),
+                                     QSignalBlocker(ls_),
+                                     QSignalBlocker(method_),
+                                     QSignalBlocker(normalized_),
+                                     QSignalBlocker(snap_),
+                                     QSignalBlocker(matches_),
+                                     QSignalBlocker(colormap_),
+                                     QSignalBlocker(curve_colormap_),
+                                     QSignalBlocker(auto_range_),
+                                     QSignalBlocker(range_min_),
+                                     QSignalBlocker(range_max_),
+                                     QSignalBlocker(contours_),
+                                     QSignalBlocker(isoline_width_),
+                                     QSignalBlocker(curve_width_),
+                                     QSignalBlocker(heatmap_),
+                                     QSignalBlocker(isolines_),
+                                     QSignalBlocker(curves_),
+                                     QSignalBlocker(markers_),
+                                     QSignalBlocker(overlays_),
+                                     QSignalBlocker(plot_overlay_),
+                                     QSignalBlocker(wireframe_),
+                                     QSignalBlocker(crest_lines_),
+                                     QSignalBlocker(crest_threshold_),
+                                     QSignalBlocker(crest_min_length_),
+                                     QSignalBlocker(crest_types_)};
   samples_->setValue(p.samples);
   int sampling = 3;
   for (int i = 0; i < 3; ++i)
@@ -170,6 +201,10 @@ void ParametersWidget::set_params(const ViewerParams& p) {
   overlays_->setChecked(p.show_overlays);
   plot_overlay_->setChecked(p.show_plot_overlay);
   wireframe_->setChecked(p.wireframe);
+  crest_lines_->setChecked(p.show_crest_lines);
+  crest_threshold_->setValue(p.crest_threshold);
+  crest_min_length_->setValue(p.crest_min_length);
+  crest_types_->setCurrentIndex(std::clamp(p.crest_types, 0, 2));
   update_enabled();
 }
 
@@ -200,6 +235,10 @@ ViewerParams ParametersWidget::params() const {
   p.show_overlays = overlays_->isChecked();
   p.show_plot_overlay = plot_overlay_->isChecked();
   p.wireframe = wireframe_->isChecked();
+  p.show_crest_lines = crest_lines_->isChecked();
+  p.crest_threshold = crest_threshold_->value();
+  p.crest_min_length = crest_min_length_->value();
+  p.crest_types = crest_types_->currentIndex();
   return p;
 }
 

@@ -56,6 +56,10 @@ class ParametersWidget : public QWidget {
   QCheckBox* overlays_;
   QCheckBox* plot_overlay_;
   QCheckBox* wireframe_;
+  QCheckBox* crest_lines_;
+  QDoubleSpinBox* crest_threshold_;
+  QDoubleSpinBox* crest_min_length_;
+  QComboBox* crest_types_;
   QTimer debounce_;
 };
 

@@ -4,6 +4,7 @@
 #include "sketch.h"
 
 #include "gics/app/source_view.h"
+#include "gics/core/curve_signature.h"
 #include "gics/core/descriptor_io.h"
 #include "gics/core/error.h"
 #include "gics/core/mesh_io.h"
@@ -33,6 +34,22 @@ const render::Rgba kSketchColor = {0.05f, 0.05f, 0.05f, 1.0f};
 constexpr float kInitialAzimuth = 135.0f;  // degrees about +y: spot and bob face the viewer
 const render::Rgba kMatchColor = {0.0f, 0.85f, 1.0f, 1.0f};
 const render::Rgba kSourceColor = {1.0f, 0.15f, 0.1f, 1.0f};
+const render::Rgba kRidgeColor = {0.95f, 0.55f, 0.0f, 1.0f};
+const render::Rgba kValleyColor = {0.0f, 0.6f, 0.45f, 1.0f};
+
+// Curve matching: red (near) to blue (far).
+render::Rgba near_far_color(double t) {
+  const float u = static_cast<float>(std::clamp(std::isfinite(t) ? t : 1.0, 0.0, 1.0));
+  return {1.0f - u, 0.0f, u, 1.0f};
+}
+
+double point_segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                              const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
 
 // The source's field, signature, isocontours (every k-th signature radius, so the surface
 // stays readable at n = 100) and markers, through the logic `gics render` shares.
@@ -100,6 +117,24 @@ struct Session::Job {
   QFutureWatcher<JobResult> watcher;
 };
 
+struct CrestShapeResult {
+  std::uint64_t shape_id = 0;
+  std::shared_ptr<const CrestLines> lines;
+  std::vector<Signature> signatures;
+  std::string error;
+};
+
+struct CrestJobResult {
+  std::vector<CrestShapeResult> shapes;
+  bool cancelled = false;
+};
+
+struct Session::CrestJob {
+  std::uint64_t generation = 0;
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+  QFutureWatcher<CrestJobResult> watcher;
+};
+
 Session::Session(QObject* parent) : QObject(parent), cache_dir_(default_cache_dir()) {
   progress_timer_.setInterval(100);
   connect(&progress_timer_, &QTimer::timeout, this, &Session::poll_progress);
@@ -108,6 +143,11 @@ Session::Session(QObject* parent) : QObject(parent), cache_dir_(default_cache_di
 
 Session::~Session() {
   queue_.clear();
+  if (crest_job_) {
+    crest_job_->cancel->store(true);
+    crest_job_->watcher.disconnect();
+    crest_job_->watcher.waitForFinished();
+  }
   if (job_) {
     job_->cancel->store(true);
     job_->watcher.disconnect();
@@ -127,21 +167,7 @@ int Session::load_files(const QStringList& paths) {
   for (const QString& path : paths) {
     const std::string p = path.toStdString();
     try {
-      BuiltMesh built = load_mesh(p);
-      ViewerShape shape;
-      shape.path = p;
-      auto mesh = std::make_shared<const Mesh>(std::move(built.mesh));
-      shape.mesh = mesh;
-      shape.solver =
-          std::shared_ptr<const GeodesicSolver>(make_solver(*mesh, state_.params.method));
-      shape.view = std::make_shared<render::ShapeView>(
-          QFileInfo(path).completeBaseName().toStdString(), *mesh);
-      state_.shapes.push_back(std::move(shape));
-      state_.scene.shapes.push_back(state_.shapes.back().view);
-      state_.scene.cell_cameras.push_back(state_.scene.camera);
-      state_.scene.cell_cameras.back().fit(glm::vec3(0.0f), state_.shapes.back().view->radius());
-      queue_.push_back(state_.shapes.back().id());
-      state_.shapes.back().descriptor_status = DescriptorStatus::queued;
+      add_shape(load_mesh(p).mesh, p, QFileInfo(path).completeBaseName().toStdString());
       ++loaded;
     } catch (const std::exception& e) {
       emit error(QString::fromStdString(e.what()));
@@ -157,7 +183,37 @@ int Session::load_files(const QStringList& paths) {
   emit shapes_changed();
   emit changed();
   start_next_job();
+  if (state_.params.show_crest_lines) compute_crest_lines();
   return loaded;
+}
+
+void Session::add_shape(Mesh built, const std::string& path, const std::string& name) {
+  ViewerShape shape;
+  shape.path = path;
+  auto mesh = std::make_shared<const Mesh>(std::move(built));
+  shape.mesh = mesh;
+  shape.solver = std::shared_ptr<const GeodesicSolver>(make_solver(*mesh, state_.params.method));
+  shape.view = std::make_shared<render::ShapeView>(name, *mesh);
+  state_.shapes.push_back(std::move(shape));
+  state_.scene.shapes.push_back(state_.shapes.back().view);
+  state_.scene.cell_cameras.push_back(state_.scene.camera);
+  state_.scene.cell_cameras.back().fit(glm::vec3(0.0f), state_.shapes.back().view->radius());
+  queue_.push_back(state_.shapes.back().id());
+  state_.shapes.back().descriptor_status = DescriptorStatus::queued;
+}
+
+void Session::add_mesh(Mesh mesh, const std::string& name) {
+  const bool first = state_.shapes.empty();
+  add_shape(std::move(mesh), name, name);
+  if (first) {
+    state_.scene.camera = render::Camera::from_spherical(kInitialAzimuth, 20.0f, 3.0f);
+    fit_all();
+  }
+  refresh_scene();
+  emit shapes_changed();
+  emit changed();
+  start_next_job();
+  if (state_.params.show_crest_lines) compute_crest_lines();
 }
 
 void Session::close_shape(std::size_t index) {
@@ -167,6 +223,7 @@ void Session::close_shape(std::size_t index) {
   if (job_ && job_->shape_id == id) job_->cancel->store(true);
   if (state_.source && state_.source->shape_id == id) state_.source.reset();
   if (state_.sketch && state_.sketch->shape_id == id) state_.sketch.reset();
+  if (state_.curve_query && state_.curve_query->shape_id == id) state_.curve_query.reset();
   state_.shapes.erase(state_.shapes.begin() + static_cast<std::ptrdiff_t>(index));
   state_.scene.shapes.erase(state_.scene.shapes.begin() + static_cast<std::ptrdiff_t>(index));
   if (index < state_.scene.cell_cameras.size())
@@ -175,6 +232,7 @@ void Session::close_shape(std::size_t index) {
   if (!state_.source)
     for (ViewerShape& s : state_.shapes) s.heatmap.resize(0);
   recompute_heatmaps();
+  recompute_curve_matches();
   refresh_scene();
   emit shapes_changed();
   emit changed();
@@ -203,6 +261,13 @@ void Session::move_shape(std::size_t from, std::size_t to) {
 void Session::pick(std::size_t shape, int face, const Eigen::Vector3d& bary, int nearest_vertex) {
   if (shape >= state_.shapes.size()) return;
   const std::string& name = state_.shapes[shape].name();
+  if (state_.params.show_crest_lines && state_.shapes[shape].crest_lines) {
+    const Eigen::Vector3d p = position(*state_.shapes[shape].mesh, SurfacePoint{face, bary});
+    if (const int line = crest_line_near(shape, p); line >= 0) {
+      select_curve(shape, line);
+      return;
+    }
+  }
   if (state_.params.snap_to_vertex) {
     set_source(shape, Source::vertex(nearest_vertex),
                name + " v:" + std::to_string(nearest_vertex));
@@ -231,6 +296,12 @@ bool Session::set_source(std::size_t shape, const Source& source, std::string la
                    .arg(QString::fromStdString(label), QString::fromStdString(e.what())));
     return false;
   }
+  // A polyline source is also the curve query (select_curve() then names its crest line).
+  state_.curve_query.reset();
+  if (source.elements.size() == 1 &&
+      std::holds_alternative<SurfacePolyline>(source.elements.front()))
+    state_.curve_query = CurveQuery{s.id(), -1, state_.source->label, state_.source->signature};
+  recompute_curve_matches();
   recompute_heatmaps();
   refresh_scene();
   last_source_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
@@ -263,6 +334,11 @@ void Session::recompute_source() {
 
 void Session::clear_source() {
   state_.source.reset();
+  state_.curve_query.reset();
+  for (ViewerShape& s : state_.shapes) {
+    s.crest_distances.resize(0);
+    s.crest_best = -1;
+  }
   for (ViewerShape& s : state_.shapes) s.heatmap.resize(0);
   state_.heatmap_max = 0.0f;
   refresh_scene();
@@ -330,6 +406,7 @@ bool Session::sketch_finish() {
 void Session::set_params(const ViewerParams& params) {
   const bool computation = params.computation_differs(state_.params);
   const bool method = params.method != state_.params.method;
+  const ViewerParams old = state_.params;
   state_.params = params;
   if (method) rebuild_solvers();
   if (computation) {
@@ -349,6 +426,9 @@ void Session::set_params(const ViewerParams& params) {
     emit shapes_changed();
     if (!job_) start_next_job();
   }
+  if (params.crest_differs(old)) clear_crest_lines();
+  if (params.show_crest_lines && (!old.show_crest_lines || params.crest_differs(old)))
+    compute_crest_lines();
   refresh_scene();
   emit changed();
 }
@@ -498,6 +578,182 @@ void Session::job_finished() {
   start_next_job();
 }
 
+// --- crest lines and curve matching ------------------------------------------------------
+
+bool Session::crest_lines_busy() const {
+  return crest_job_ != nullptr;
+}
+
+void Session::clear_crest_lines() {
+  ++crest_generation_;
+  if (crest_job_) crest_job_->cancel->store(true);
+  for (ViewerShape& s : state_.shapes) {
+    s.crest_lines.reset();
+    s.crest_signatures.clear();
+    s.crest_distances.resize(0);
+    s.crest_best = -1;
+  }
+  if (state_.curve_query && state_.curve_query->line >= 0) state_.curve_query.reset();
+}
+
+void Session::cancel_crest_lines() {
+  if (!crest_job_) return;
+  crest_job_->cancel->store(true);
+  crest_again_ = false;
+}
+
+void Session::compute_crest_lines() {
+  if (crest_job_) {
+    crest_again_ = true;
+    return;
+  }
+  struct Input {
+    std::uint64_t id;
+    std::shared_ptr<const Mesh> mesh;
+    std::shared_ptr<const GeodesicSolver> solver;
+  };
+  std::vector<Input> inputs;
+  for (const ViewerShape& s : state_.shapes)
+    if (!s.crest_lines && s.solver) inputs.push_back({s.id(), s.mesh, s.solver});
+  if (inputs.empty()) return;
+  crest_job_ = std::make_unique<CrestJob>();
+  crest_job_->generation = crest_generation_;
+  auto cancel = crest_job_->cancel;
+  const CrestLineOptions crest = state_.params.crest_options();
+  const SignatureOptions signature = state_.params.signature_options();
+  connect(&crest_job_->watcher, &QFutureWatcher<CrestJobResult>::finished, this,
+          &Session::crest_job_finished);
+  crest_job_->watcher.setFuture(
+      QtConcurrent::run([inputs, crest, signature, cancel]() -> CrestJobResult {
+        CrestJobResult result;
+        const Progress progress = [cancel](double) { return !cancel->load(); };
+        for (const Input& in : inputs) {
+          if (cancel->load()) return CrestJobResult{{}, true};
+          CrestShapeResult r;
+          r.shape_id = in.id;
+          try {
+            auto lines = std::make_shared<CrestLines>(crest_lines(*in.mesh, crest));
+            std::vector<SurfacePolyline> curves;
+            for (const CrestLine& l : lines->lines) curves.push_back(l.polyline());
+            r.signatures = curve_signatures(*in.solver, curves, signature, progress);
+            r.lines = std::move(lines);
+          } catch (const Cancelled&) {
+            return CrestJobResult{{}, true};
+          } catch (const std::exception& e) {
+            r.error = e.what();
+          }
+          result.shapes.push_back(std::move(r));
+        }
+        if (cancel->load()) return CrestJobResult{{}, true};
+        return result;
+      }));
+  emit message("computing crest lines…");
+}
+
+void Session::crest_job_finished() {
+  std::unique_ptr<CrestJob> job = std::move(crest_job_);
+  const CrestJobResult result = job->watcher.result();
+  if (result.cancelled) {
+    emit message("crest lines cancelled");
+  } else if (job->generation == crest_generation_) {
+    int lines = 0;
+    for (const CrestShapeResult& r : result.shapes) {
+      ViewerShape* s = shape_by_id(r.shape_id);
+      if (!s) continue;
+      if (!r.error.empty()) {
+        emit error(QString::fromStdString("crest lines of " + s->name() + ": " + r.error));
+        continue;
+      }
+      s->crest_lines = r.lines;
+      s->crest_signatures = r.signatures;
+      lines += static_cast<int>(r.lines->lines.size());
+    }
+    emit message(QString("crest lines: %1 on %2 shape%3")
+                     .arg(lines)
+                     .arg(result.shapes.size())
+                     .arg(result.shapes.size() == 1 ? "" : "s"));
+    recompute_curve_matches();
+    refresh_scene();
+    emit changed();
+  }
+  const bool again =
+      crest_again_ || (job->generation != crest_generation_ && state_.params.show_crest_lines);
+  crest_again_ = false;
+  job.reset();
+  emit crest_lines_finished();
+  if (again && state_.params.show_crest_lines) compute_crest_lines();
+}
+
+int Session::crest_line_near(std::size_t shape, const Eigen::Vector3d& p) const {
+  if (shape >= state_.shapes.size() || !state_.shapes[shape].crest_lines) return -1;
+  const ViewerShape& s = state_.shapes[shape];
+  double best = 2.0 * s.mesh->mean_edge_length();
+  int found = -1;
+  const std::vector<CrestLine>& lines = s.crest_lines->lines;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::vector<Eigen::Vector3d>& q = lines[i].positions;
+    for (std::size_t k = 0; k + 1 < q.size(); ++k)
+      if (const double d = point_segment_distance(p, q[k], q[k + 1]); d < best) {
+        best = d;
+        found = static_cast<int>(i);
+      }
+    if (q.size() == 1 && (p - q[0]).norm() < best) {
+      best = (p - q[0]).norm();
+      found = static_cast<int>(i);
+    }
+  }
+  return found;
+}
+
+bool Session::select_curve(std::size_t shape, int line) {
+  if (shape >= state_.shapes.size()) return false;
+  const ViewerShape& s = state_.shapes[shape];
+  if (!s.crest_lines || line < 0 || line >= static_cast<int>(s.crest_lines->lines.size()) ||
+      line >= static_cast<int>(s.crest_signatures.size()))
+    return false;
+  const CrestLine& l = s.crest_lines->lines[static_cast<std::size_t>(line)];
+  const std::string label =
+      s.name() + " " + std::string(to_string(l.type)) + " " + std::to_string(line);
+  if (!set_source(shape, l.source(), label)) return false;
+  state_.curve_query =
+      CurveQuery{s.id(), line, label, s.crest_signatures[static_cast<std::size_t>(line)]};
+  recompute_curve_matches();
+  refresh_scene();
+  emit changed();
+  return true;
+}
+
+void Session::recompute_curve_matches() {
+  QStringList report;
+  for (ViewerShape& s : state_.shapes) {
+    s.crest_distances.resize(0);
+    s.crest_best = -1;
+    if (!state_.curve_query || !s.crest_lines || s.crest_signatures.empty()) continue;
+    const std::vector<Signature> query = {state_.curve_query->signature};
+    try {
+      s.crest_distances = signature_distance_matrix(query, s.crest_signatures).row(0).transpose();
+    } catch (const std::exception& e) {
+      emit error(QString::fromStdString("curve matching on " + s.name() + ": " + e.what()));
+      continue;
+    }
+    const bool own = s.id() == state_.curve_query->shape_id;
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < s.crest_distances.size(); ++i) {
+      if (own && i == state_.curve_query->line) continue;
+      if (s.crest_distances[i] < best) {
+        best = s.crest_distances[i];
+        s.crest_best = static_cast<int>(i);
+      }
+    }
+    if (s.crest_best >= 0)
+      report << QString("%1: line %2, D_GICS %3")
+                    .arg(QString::fromStdString(s.name()))
+                    .arg(s.crest_best)
+                    .arg(best, 0, 'g', 4);
+  }
+  if (!report.isEmpty()) emit message("best curve matches — " + report.join("; "));
+}
+
 // --- quantities into the scene -----------------------------------------------------------
 
 void Session::recompute_heatmaps() {
@@ -542,6 +798,11 @@ void Session::refresh_scene() {
   const bool heat_mode = p.show_heatmap && state_.source &&
                          std::any_of(state_.shapes.begin(), state_.shapes.end(),
                                      [](const ViewerShape& s) { return s.heatmap.size() > 0; });
+  double crest_distance_max = 0.0;  // one red-to-blue scale over every shape
+  for (const ViewerShape& s : state_.shapes)
+    for (Eigen::Index i = 0; i < s.crest_distances.size(); ++i)
+      if (std::isfinite(s.crest_distances[i]))
+        crest_distance_max = std::max(crest_distance_max, s.crest_distances[i]);
   for (ViewerShape& s : state_.shapes) {
     const bool is_source = state_.source && state_.source->shape_id == s.id();
     // scalar: D_GICS in heat mode, else the source's distance field on its own shape
@@ -567,6 +828,21 @@ void Session::refresh_scene() {
         c.points.push_back(position(*s.mesh, q).cast<float>());
       if (c.points.size() >= 2) curves.push_back(std::move(c));
     }
+    if (p.show_crest_lines && s.crest_lines) {
+      const bool matching = s.crest_distances.size() > 0;
+      const std::vector<CrestLine>& lines = s.crest_lines->lines;
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        render::Curve c;
+        c.closed = lines[i].closed;
+        for (const Eigen::Vector3d& q : lines[i].positions) c.points.push_back(q.cast<float>());
+        if (matching)
+          c.color = near_far_color(s.crest_distances[static_cast<Eigen::Index>(i)] /
+                                   std::max(crest_distance_max, 1e-300));
+        else
+          c.color = lines[i].type == CrestType::ridge ? kRidgeColor : kValleyColor;
+        if (c.points.size() >= 2) curves.push_back(std::move(c));
+      }
+    }
     if (!same_curves(curves, s.view->curves())) s.view->set_curves(std::move(curves));
     // markers: the source, the best matches, the sketch's clicks
     std::vector<render::Marker> markers;
@@ -575,6 +851,13 @@ void Session::refresh_scene() {
         markers = app::best_match_markers(*s.mesh, s.heatmap, p.best_matches, kMatchColor);
       if (is_source)
         markers.insert(markers.end(), state_.source->markers.begin(), state_.source->markers.end());
+    }
+    if (p.show_crest_lines && s.crest_lines && s.crest_best >= 0) {  // the best match, marked
+      const std::vector<Eigen::Vector3d>& q =
+          s.crest_lines->lines[static_cast<std::size_t>(s.crest_best)].positions;
+      const std::size_t step = std::max<std::size_t>(1, q.size() / 8);
+      for (std::size_t k = 0; k < q.size(); k += step)
+        markers.push_back({q[k].cast<float>(), kMatchColor, 10.0f});
     }
     if (state_.sketch && state_.sketch->shape_id == s.id())
       for (const SurfacePoint& q : state_.sketch->clicks)

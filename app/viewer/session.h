@@ -30,6 +30,8 @@ class Session : public QObject {
   /// Loads mesh files (OFF, OBJ, PLY, STL). Each failure is reported through error() and keeps
   /// the shapes already loaded. Returns how many loaded. Queues their descriptors.
   int load_files(const QStringList& paths);
+  /// Adds a mesh built in memory (tests, generated shapes) as if loaded from a file.
+  void add_mesh(Mesh mesh, const std::string& name);
   void close_shape(std::size_t index);
   /// Moves shape `from` to position `to` (grid order).
   void move_shape(std::size_t from, std::size_t to);
@@ -68,6 +70,17 @@ class Session : public QObject {
   void cancel_descriptors();
   bool descriptors_busy() const;
 
+  /// Crest lines of every shape that lacks them, in one background job (cancellable; shown
+  /// only when every shape's lines and signatures are done). Starts when the layer is on.
+  void compute_crest_lines();
+  void cancel_crest_lines();
+  bool crest_lines_busy() const;
+  /// Makes crest line `line` of shape `shape` the source and the curve query: every crest
+  /// line is coloured by its D_GICS to it. Returns false when there is no such line.
+  bool select_curve(std::size_t shape, int line);
+  /// The crest line of shape `shape` nearest to `p` within two mean edge lengths, else -1.
+  int crest_line_near(std::size_t shape, const Eigen::Vector3d& p) const;
+
   /// Milliseconds the last set_source() took: field, signature, isocontours, every heatmap.
   double last_source_ms() const { return last_source_ms_; }
 
@@ -84,9 +97,15 @@ class Session : public QObject {
   /// Descriptor work: fraction of the running job, the shape's name, shapes still queued.
   void descriptor_progress(double fraction, const QString& shape, int queued);
   void descriptors_idle();
+  void crest_lines_finished();  ///< the crest job ended (done, cancelled or failed)
 
  private:
   struct Job;
+  struct CrestJob;
+  void crest_job_finished();
+  void clear_crest_lines();
+  void recompute_curve_matches();
+  void add_shape(Mesh mesh, const std::string& path, const std::string& name);
   void rebuild_solvers();
   void start_next_job();
   void job_finished();
@@ -100,9 +119,12 @@ class Session : public QObject {
   AppState state_;
   std::filesystem::path cache_dir_;
   std::unique_ptr<Job> job_;
+  std::unique_ptr<CrestJob> crest_job_;
+  bool crest_again_ = false;  // shapes were added while the crest job ran
   std::vector<std::uint64_t> queue_;
   QTimer progress_timer_;
-  std::uint64_t generation_ = 0;  // bumped when descriptor options change
+  std::uint64_t generation_ = 0;        // bumped when descriptor options change
+  std::uint64_t crest_generation_ = 0;  // bumped when crest options change
   int pinned_colors_ = 0;
   double last_source_ms_ = 0.0;
   int frame_width_ = 0, frame_height_ = 0;

@@ -19,6 +19,20 @@ bool ViewerParams::computation_differs(const ViewerParams& other) const {
          ls != other.ls || method != other.method || normalized != other.normalized;
 }
 
+CrestLineOptions ViewerParams::crest_options() const {
+  CrestLineOptions o;
+  o.ridges = crest_types != 2;
+  o.valleys = crest_types != 1;
+  o.threshold = crest_threshold;
+  o.min_length = crest_min_length;
+  return o;
+}
+
+bool ViewerParams::crest_differs(const ViewerParams& other) const {
+  return crest_threshold != other.crest_threshold || crest_min_length != other.crest_min_length ||
+         crest_types != other.crest_types || computation_differs(other);
+}
+
 const char* to_string(DescriptorStatus status) {
   switch (status) {
     case DescriptorStatus::missing:

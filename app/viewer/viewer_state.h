@@ -4,6 +4,7 @@
 // and the parameters. Widgets read it and ask the Session to change it; nothing else holds state.
 #pragma once
 
+#include "gics/core/crest_lines.h"
 #include "gics/core/descriptors.h"
 #include "gics/core/geodesic.h"
 #include "gics/core/mesh.h"
@@ -49,8 +50,16 @@ struct ViewerParams {
   bool show_overlays = true;       ///< colorbar, labels and readout drawn in the viewport
   bool show_plot_overlay = false;  ///< the signature plot drawn in the viewport too
   bool wireframe = false;
+  // crest lines (View → Crest lines)
+  bool show_crest_lines = false;  ///< ridges and valleys of every shape, and curve matching
+  double crest_threshold = 1.0;   ///< minimum strength ∫|k| ds (CrestLineOptions::threshold)
+  double crest_min_length = 0.0;  ///< mesh units; 0: five mean edge lengths
+  int crest_types = 0;            ///< 0: ridges and valleys, 1: ridges, 2: valleys
 
   SignatureOptions signature_options() const;
+  CrestLineOptions crest_options() const;
+  /// Whether a change from `other` to this needs new crest lines (or their signatures).
+  bool crest_differs(const ViewerParams& other) const;
   /// Whether a change from `other` to this needs new fields, signatures and descriptors.
   bool computation_differs(const ViewerParams& other) const;
 };
@@ -69,6 +78,12 @@ struct ViewerShape {
   std::shared_ptr<const Descriptors> descriptors;  ///< null unless ready: nothing partial
   std::string descriptor_error;
   Eigen::VectorXd heatmap;  ///< D_GICS from the source to every vertex; empty when not known
+  /// Crest lines and the signature of each (the line as the source); null until the whole
+  /// background job is done: nothing partial.
+  std::shared_ptr<const CrestLines> crest_lines;
+  std::vector<Signature> crest_signatures;
+  Eigen::VectorXd crest_distances;  ///< D_GICS from the curve query to each line; empty: none
+  int crest_best = -1;              ///< the nearest line (not the query itself), or -1
 
   std::uint64_t id() const { return view->id(); }
   const std::string& name() const { return view->name(); }
@@ -93,6 +108,15 @@ struct SourceState {
   std::vector<render::Marker> markers;  ///< the source's own markers
 };
 
+/// The curve whose signature is compared with every crest line: a crest line clicked on, or
+/// the sketched polyline that became the source.
+struct CurveQuery {
+  std::uint64_t shape_id = 0;
+  int line = -1;  ///< crest line index on that shape; -1: a sketched polyline
+  std::string label;
+  Signature signature;
+};
+
 /// A polyline being sketched with shift-clicks.
 struct SketchState {
   std::uint64_t shape_id = 0;
@@ -104,6 +128,7 @@ struct AppState {
   std::optional<SourceState> source;
   std::vector<PlottedSignature> pinned;
   std::optional<SketchState> sketch;
+  std::optional<CurveQuery> curve_query;
   ViewerParams params;
   render::Scene scene;
   float heatmap_max = 0.0f;  ///< largest finite D_GICS over all shapes (auto range)

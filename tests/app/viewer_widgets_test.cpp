@@ -8,7 +8,9 @@
 #include "sketch.h"
 
 #include "gics/app/source_view.h"
+#include "gics/core/mesh_build.h"
 #include "gics/core/mesh_io.h"
+#include "gics/core/procedural.h"
 
 #include <QApplication>
 #include <QSettings>
@@ -21,7 +23,23 @@ using namespace gics::viewer;
 
 namespace {
 const QString kMeshes = QStringLiteral(GICS_RESOURCES "/meshes");
+
+// The elliptic cylinder of tests/core/crest_lines_test.cpp: x = 2 cos θ, y = sin θ, z in
+// [0, 4]; its only crests are the two ridges (±2, 0, z).
+Mesh elliptic_cylinder() {
+  const Mesh c = procedural::cylinder(1.0, 4.0, 96, 48);
+  Eigen::MatrixX3d V = c.V();
+  V.col(0) *= 2.0;
+  return make_mesh(V, c.F());
 }
+
+// Waits for the crest job, which must be running (off the UI thread) with nothing shown yet.
+void wait_for_crest_lines(Session& session) {
+  QVERIFY(session.crest_lines_busy());
+  for (const ViewerShape& s : session.state().shapes) QVERIFY(!s.crest_lines);
+  QTRY_VERIFY_WITH_TIMEOUT(!session.crest_lines_busy(), 120000);
+}
+}  // namespace
 
 class ViewerWidgetsTest : public QObject {
   Q_OBJECT
@@ -129,6 +147,114 @@ class ViewerWidgetsTest : public QObject {
     QCOMPARE(again.session().scene().columns, 3);
     QVERIFY(!again.session().scene().shared_camera);
     QSettings().clear();
+  }
+
+  void crest_line_layer_draws_the_ridges() {
+    QTemporaryDir cache;
+    Session session;
+    session.set_cache_dir(cache.path().toStdString());
+    session.add_mesh(elliptic_cylinder(), "ellipse");
+    session.cancel_descriptors();
+    QSignalSpy finished(&session, &Session::crest_lines_finished);
+    ViewerParams p;
+    p.show_crest_lines = true;
+    session.set_params(p);  // returns at once: the lines are computed in the background
+    wait_for_crest_lines(session);
+    QCOMPARE(finished.count(), 1);
+    const ViewerShape& s = session.state().shapes[0];
+    QVERIFY(s.crest_lines);
+    QCOMPARE(s.crest_lines->count(CrestType::ridge), 2);
+    QCOMPARE(s.crest_lines->count(CrestType::valley), 0);
+    QCOMPARE(s.crest_signatures.size(), std::size_t{2});
+    QCOMPARE(s.view->curves().size(), std::size_t{2});
+    for (const render::Curve& c : s.view->curves()) {
+      QVERIFY(c.points.size() >= 2);
+      QVERIFY(std::abs(std::abs(c.points.front().x()) - 2.0f) < 0.02f);  // on the major axis
+      QCOMPARE(c.color, (render::Rgba{0.95f, 0.55f, 0.0f, 1.0f}));       // the ridge colour
+    }
+    // only valleys: none on this shape; hiding the layer draws nothing
+    p.crest_types = 2;
+    session.set_params(p);
+    wait_for_crest_lines(session);
+    QVERIFY(s.crest_lines && s.crest_lines->lines.empty());
+    p.crest_types = 0;
+    p.show_crest_lines = false;
+    session.set_params(p);
+    QVERIFY(s.view->curves().empty());
+    QVERIFY(!session.crest_lines_busy());  // the lines are dropped, none computed while hidden
+    // cancelling shows nothing partial
+    p.show_crest_lines = true;
+    session.set_params(p);
+    QVERIFY(session.crest_lines_busy());
+    session.cancel_crest_lines();
+    QTRY_VERIFY_WITH_TIMEOUT(!session.crest_lines_busy(), 120000);
+    QVERIFY(!s.crest_lines);
+    QVERIFY(s.view->curves().empty());
+  }
+
+  void clicked_crest_line_matches_its_copy() {
+    QTemporaryDir cache;
+    Session session;
+    session.set_cache_dir(cache.path().toStdString());
+    ViewerParams p;
+    p.samples = 32;
+    p.show_crest_lines = true;
+    session.set_params(p);
+    QCOMPARE(session.load_files({kMeshes + "/spot.obj", kMeshes + "/spot.obj"}), 2);
+    session.cancel_descriptors();
+    wait_for_crest_lines(session);
+    const AppState& st = session.state();
+    const ViewerShape& a = st.shapes[0];
+    const ViewerShape& b = st.shapes[1];
+    QVERIFY(a.crest_lines && b.crest_lines);
+    const std::size_t n = a.crest_lines->lines.size();
+    QVERIFY2(n >= 3, "spot has several crest lines");
+    QCOMPARE(b.crest_lines->lines.size(), n);
+    // a click on a point of line k selects it (not the nearest vertex as a point source)
+    const int k = static_cast<int>(n / 2);
+    const CrestLine& line = a.crest_lines->lines[static_cast<std::size_t>(k)];
+    const SurfacePoint at = line.points[line.points.size() / 2];
+    QCOMPARE(session.crest_line_near(0, position(*a.mesh, at)), k);
+    QSignalSpy messages(&session, &Session::message);
+    session.pick(0, at.face, at.bary, 0);
+    QVERIFY(st.curve_query && st.curve_query->shape_id == a.id() && st.curve_query->line == k);
+    QVERIFY(st.source && !st.source->vertex);  // the line is the source
+    QCOMPARE(b.crest_distances.size(), static_cast<Eigen::Index>(n));
+    QCOMPARE(b.crest_best, k);  // its copy on the identical shape is the best match
+    QCOMPARE(b.crest_distances[k], 0.0);
+    QVERIFY(a.crest_best >= 0 && a.crest_best != k);  // on its own shape: the best other line
+    bool reported = false;
+    for (const QList<QVariant>& m : messages)
+      reported = reported || m.front().toString().contains("best curve matches");
+    QVERIFY(reported);
+    // every crest line is coloured red (near) to blue (far); the copy is pure red
+    const std::vector<render::Curve>& curves = b.view->curves();
+    QCOMPARE(curves.size(), n);
+    QCOMPARE(curves[static_cast<std::size_t>(k)].color, (render::Rgba{1.0f, 0.0f, 0.0f, 1.0f}));
+    bool some_blue = false;
+    for (const render::Curve& c : curves) some_blue = some_blue || c.color[2] > 0.5f;
+    QVERIFY(some_blue);
+    QVERIFY(b.view->markers().size() >= 1);  // the best match is marked
+    // a sketched (polyline) source is the query too: the same line as a sketch matches its copy
+    QVERIFY(session.set_source(0, line.source(), "sketch"));
+    QVERIFY(st.curve_query && st.curve_query->line == -1);
+    QCOMPARE(b.crest_best, k);
+    QVERIFY(b.crest_distances[k] < 1e-9);
+    // a point source ends the matching
+    const SurfacePoint v = vertex_point(*a.mesh, 10);
+    session.set_source(0, Source::point(v), "point");
+    QVERIFY(!st.curve_query);
+    QCOMPARE(b.crest_distances.size(), Eigen::Index{0});
+  }
+
+  void crest_lines_menu_action_toggles_the_layer() {
+    MainWindow window(false);
+    QVERIFY(window.crest_action());
+    window.crest_action()->setChecked(true);
+    QVERIFY(window.session().state().params.show_crest_lines);
+    QVERIFY(window.parameters().params().show_crest_lines);
+    window.crest_action()->setChecked(false);
+    QVERIFY(!window.session().state().params.show_crest_lines);
   }
 
   void plot_exports() {
