@@ -317,6 +317,18 @@ void MainWindow::build_menus() {
                     [this] { session_.compute_missing_descriptors(); });
   cancel_action_ =
       source->addAction("&Cancel descriptors", this, [this] { session_.cancel_descriptors(); });
+  source->addSeparator();
+  soft_map_action_ = source->addAction("Soft &map: selected shape → next shape", this, [this] {
+    const std::size_t n = session_.state().shapes.size();
+    const int row = shape_list_ ? shape_list_->currentRow() : -1;
+    const std::size_t from = row >= 0 ? static_cast<std::size_t>(row) : 0;
+    if (n >= 2)
+      session_.compute_soft_map(from, (from + 1) % n);
+    else
+      show_error("a soft map needs two shapes: open a source and a target");
+  });
+  source->addAction("Cancel soft map", this, [this] { session_.cancel_soft_map(); });
+  source->addAction("Clear soft map", this, [this] { session_.clear_soft_map(); });
 }
 
 void MainWindow::build_status_bar() {

@@ -71,6 +71,7 @@ class MainWindow : public QMainWindow {
   QAction* quick_save_action() const { return quick_save_action_; }
   QAction* cancel_action() const { return cancel_action_; }
   QAction* crest_action() const { return crest_action_; }
+  QAction* soft_map_action() const { return soft_map_action_; }
 
  signals:
   void script_finished(int exit_code);
@@ -113,6 +114,7 @@ class MainWindow : public QMainWindow {
   QAction* shared_camera_action_ = nullptr;
   QAction* trackball_action_ = nullptr;
   QAction* crest_action_ = nullptr;
+  QAction* soft_map_action_ = nullptr;
   bool use_settings_ = true;
   bool dialogs_ = true;
   QString last_error_;

@@ -135,6 +135,18 @@ struct Session::CrestJob {
   QFutureWatcher<CrestJobResult> watcher;
 };
 
+struct SoftMapJobResult {
+  std::shared_ptr<const SoftMap> map;
+  std::string error;
+  bool cancelled = false;
+  double seconds = 0.0;
+};
+
+struct Session::SoftMapJob {
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+  QFutureWatcher<SoftMapJobResult> watcher;
+};
+
 Session::Session(QObject* parent) : QObject(parent), cache_dir_(default_cache_dir()) {
   progress_timer_.setInterval(100);
   connect(&progress_timer_, &QTimer::timeout, this, &Session::poll_progress);
@@ -143,6 +155,11 @@ Session::Session(QObject* parent) : QObject(parent), cache_dir_(default_cache_di
 
 Session::~Session() {
   queue_.clear();
+  if (soft_map_job_) {
+    soft_map_job_->cancel->store(true);
+    soft_map_job_->watcher.disconnect();
+    soft_map_job_->watcher.waitForFinished();
+  }
   if (crest_job_) {
     crest_job_->cancel->store(true);
     crest_job_->watcher.disconnect();
@@ -224,6 +241,8 @@ void Session::close_shape(std::size_t index) {
   if (state_.source && state_.source->shape_id == id) state_.source.reset();
   if (state_.sketch && state_.sketch->shape_id == id) state_.sketch.reset();
   if (state_.curve_query && state_.curve_query->shape_id == id) state_.curve_query.reset();
+  if (state_.soft_map && (state_.soft_map->source_id == id || state_.soft_map->target_id == id))
+    clear_soft_map();
   state_.shapes.erase(state_.shapes.begin() + static_cast<std::ptrdiff_t>(index));
   state_.scene.shapes.erase(state_.scene.shapes.begin() + static_cast<std::ptrdiff_t>(index));
   if (index < state_.scene.cell_cameras.size())
@@ -261,6 +280,11 @@ void Session::move_shape(std::size_t from, std::size_t to) {
 void Session::pick(std::size_t shape, int face, const Eigen::Vector3d& bary, int nearest_vertex) {
   if (shape >= state_.shapes.size()) return;
   const std::string& name = state_.shapes[shape].name();
+  if (state_.soft_map && state_.soft_map->map &&
+      state_.soft_map->source_id == state_.shapes[shape].id()) {
+    show_soft_map_row(nearest_vertex);
+    return;
+  }
   if (state_.params.show_crest_lines && state_.shapes[shape].crest_lines) {
     const Eigen::Vector3d p = position(*state_.shapes[shape].mesh, SurfacePoint{face, bary});
     if (const int line = crest_line_near(shape, p); line >= 0) {
@@ -296,6 +320,7 @@ bool Session::set_source(std::size_t shape, const Source& source, std::string la
                    .arg(QString::fromStdString(label), QString::fromStdString(e.what())));
     return false;
   }
+  if (state_.soft_map) state_.soft_map->vertex = -1;  // the source's maps replace its row
   // A polyline source is also the curve query (select_curve() then names its crest line).
   state_.curve_query.reset();
   if (source.elements.size() == 1 &&
@@ -423,6 +448,7 @@ void Session::set_params(const ViewerParams& params) {
     }
     recompute_source();
     recompute_heatmaps();
+    if (state_.soft_map) clear_soft_map();  // its compatibility used the old signatures
     emit shapes_changed();
     if (!job_) start_next_job();
   }
@@ -754,6 +780,127 @@ void Session::recompute_curve_matches() {
   if (!report.isEmpty()) emit message("best curve matches — " + report.join("; "));
 }
 
+// --- soft maps ----------------------------------------------------------------------------
+
+bool Session::soft_map_busy() const {
+  return soft_map_job_ != nullptr;
+}
+
+void Session::cancel_soft_map() {
+  if (soft_map_job_) soft_map_job_->cancel->store(true);
+}
+
+void Session::clear_soft_map() {
+  cancel_soft_map();
+  state_.soft_map.reset();
+  refresh_scene();
+  emit changed();
+}
+
+bool Session::compute_soft_map(std::size_t source, std::size_t target) {
+  if (source >= state_.shapes.size() || target >= state_.shapes.size() || source == target) {
+    emit error("a soft map needs two shapes: a source and a target");
+    return false;
+  }
+  const ViewerShape& a = state_.shapes[source];
+  const ViewerShape& b = state_.shapes[target];
+  const SoftMapOptions defaults;
+  try {
+    check_soft_map_size(*a.mesh, *b.mesh, defaults.max_vertices);
+  } catch (const std::exception& e) {
+    emit error(QString("soft map %1 → %2: %3")
+                   .arg(QString::fromStdString(a.name()), QString::fromStdString(b.name()),
+                        QString::fromStdString(e.what())));
+    return false;
+  }
+  if (soft_map_job_) {
+    soft_map_job_->cancel->store(true);
+    soft_map_job_->watcher.disconnect();
+    soft_map_job_->watcher.waitForFinished();
+    soft_map_job_.reset();
+  }
+  state_.soft_map = SoftMapState{a.id(), b.id(), nullptr, -1};
+  soft_map_job_ = std::make_unique<SoftMapJob>();
+  auto cancel = soft_map_job_->cancel;
+  CompatibilityOptions compat;
+  compat.signature = state_.params.signature_options();
+  compat.signature.components = false;
+  compat.method = state_.params.method;
+  compat.progress = [cancel](double) { return !cancel->load(); };
+  SoftMapOptions options;
+  options.progress = compat.progress;
+  connect(&soft_map_job_->watcher, &QFutureWatcher<SoftMapJobResult>::finished, this,
+          &Session::soft_map_job_finished);
+  soft_map_job_->watcher.setFuture(
+      QtConcurrent::run([ma = a.mesh, mb = b.mesh, compat, options, cancel]() -> SoftMapJobResult {
+        SoftMapJobResult result;
+        QElapsedTimer timer;
+        timer.start();
+        try {
+          const Eigen::MatrixXd c = compatibility_matrix(*ma, *mb, compat);
+          result.map = std::make_shared<const SoftMap>(soft_map(*ma, *mb, c, options));
+          if (cancel->load()) result = SoftMapJobResult{nullptr, "", true};
+        } catch (const Cancelled&) {
+          result.cancelled = true;
+        } catch (const std::exception& e) {
+          result.error = e.what();
+        }
+        result.seconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+        return result;
+      }));
+  emit message(QString("computing the soft map %1 → %2…")
+                   .arg(QString::fromStdString(a.name()), QString::fromStdString(b.name())));
+  refresh_scene();
+  emit changed();
+  return true;
+}
+
+void Session::soft_map_job_finished() {
+  std::unique_ptr<SoftMapJob> job = std::move(soft_map_job_);
+  const SoftMapJobResult result = job->watcher.result();
+  job.reset();
+  if (!state_.soft_map) {
+  } else if (result.map) {
+    state_.soft_map->map = result.map;
+    emit message(QString("soft map ready (%1 iterations, %2 s): click a vertex of the source")
+                     .arg(result.map->iterations)
+                     .arg(result.seconds, 0, 'f', 1));
+  } else {
+    state_.soft_map.reset();
+    if (result.cancelled)
+      emit message("soft map cancelled");
+    else
+      emit error(QString::fromStdString("soft map: " + result.error));
+  }
+  refresh_scene();
+  emit changed();
+  emit soft_map_finished();
+}
+
+void Session::show_soft_map_row(int v) {
+  if (!state_.soft_map || !state_.soft_map->map) return;
+  if (v < 0 || v >= state_.soft_map->map->probabilities.rows()) return;
+  state_.source.reset();  // the row is what the target shows
+  state_.curve_query.reset();
+  for (ViewerShape& s : state_.shapes) {
+    s.heatmap.resize(0);
+    s.crest_distances.resize(0);
+    s.crest_best = -1;
+  }
+  state_.soft_map->vertex = v;
+  const Eigen::VectorXd row = state_.soft_map->map->probabilities.row(v).transpose();
+  emit message(QString("soft map of vertex %1: max probability %2 at target vertex %3")
+                   .arg(v)
+                   .arg(row.maxCoeff(), 0, 'g', 4)
+                   .arg([&] {
+                     Eigen::Index i = 0;
+                     row.maxCoeff(&i);
+                     return static_cast<int>(i);
+                   }()));
+  refresh_scene();
+  emit changed();
+}
+
 // --- quantities into the scene -----------------------------------------------------------
 
 void Session::recompute_heatmaps() {
@@ -811,6 +958,12 @@ void Session::refresh_scene() {
       values = &s.heatmap;
     else if (!heat_mode && is_source)
       values = &state_.source->field;
+    Eigen::VectorXd row;  // soft map mode: the clicked vertex's distribution on the target
+    const bool row_mode = state_.soft_map && state_.soft_map->map && state_.soft_map->vertex >= 0;
+    if (row_mode && s.id() == state_.soft_map->target_id) {
+      row = state_.soft_map->map->probabilities.row(state_.soft_map->vertex).transpose();
+      values = &row;
+    }
     if (values) {
       std::vector<float> scalar = app::to_float(*values);
       if (scalar != s.view->scalar()) s.view->set_scalar(std::move(scalar));
@@ -859,6 +1012,10 @@ void Session::refresh_scene() {
       for (std::size_t k = 0; k < q.size(); k += step)
         markers.push_back({q[k].cast<float>(), kMatchColor, 10.0f});
     }
+    if (state_.soft_map && state_.soft_map->map && state_.soft_map->vertex >= 0 &&
+        state_.soft_map->source_id == s.id())
+      markers.push_back({s.mesh->V().row(state_.soft_map->vertex).transpose().cast<float>(),
+                         kSourceColor, 12.0f});
     if (state_.sketch && state_.sketch->shape_id == s.id())
       for (const SurfacePoint& q : state_.sketch->clicks)
         markers.push_back({position(*s.mesh, q).cast<float>(), kSketchColor, 9.0f});
@@ -871,7 +1028,12 @@ void Session::refresh_scene() {
   style.isolines = false;
   style.isoline_levels.clear();
   float max = 1.0f;
-  if (heat_mode) {
+  const bool row_mode = state_.soft_map && state_.soft_map->map && state_.soft_map->vertex >= 0;
+  if (row_mode) {
+    max = static_cast<float>(
+        state_.soft_map->map->probabilities.row(state_.soft_map->vertex).maxCoeff());
+    scene.overlays.colorbar_label = "soft map probability";
+  } else if (heat_mode) {
     max = state_.heatmap_max;
     scene.overlays.colorbar_label = "D_GICS";
   } else if (state_.source) {
@@ -900,6 +1062,17 @@ void Session::refresh_overlays() {
   o.enabled = p.show_overlays;
   o.text.clear();
   if (state_.source) o.text.push_back("source: " + state_.source->label);
+  if (state_.soft_map)
+    if (const auto a = state_.index_of(state_.soft_map->source_id))
+      if (const auto b = state_.index_of(state_.soft_map->target_id)) {
+        std::string line =
+            "soft map " + state_.shapes[*a].name() + " → " + state_.shapes[*b].name();
+        if (!state_.soft_map->map)
+          line += " (computing)";
+        else if (state_.soft_map->vertex >= 0)
+          line += ", vertex " + std::to_string(state_.soft_map->vertex);
+        o.text.push_back(std::move(line));
+      }
   o.plot = p.show_plot_overlay;
   o.plot_title = "signature";
   o.plot_x_label = p.normalized ? "radius / d_max" : "radius";

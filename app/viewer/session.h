@@ -81,6 +81,17 @@ class Session : public QObject {
   /// The crest line of shape `shape` nearest to `p` within two mean edge lengths, else -1.
   int crest_line_near(std::size_t shape, const Eigen::Vector3d& p) const;
 
+  /// Soft map mode: computes the soft map of shape `source` onto shape `target` in the
+  /// background (GICS compatibility, then entropic transport; cancellable). Refuses, through
+  /// error() with the core's message, shapes over SoftMapOptions::max_vertices. Once it is
+  /// done, a click on the source shape shows that vertex's distribution on the target.
+  bool compute_soft_map(std::size_t source, std::size_t target);
+  void cancel_soft_map();
+  bool soft_map_busy() const;
+  /// Shows source vertex `v`'s row of the soft map as the target's heatmap.
+  void show_soft_map_row(int v);
+  void clear_soft_map();
+
   /// Milliseconds the last set_source() took: field, signature, isocontours, every heatmap.
   double last_source_ms() const { return last_source_ms_; }
 
@@ -98,10 +109,13 @@ class Session : public QObject {
   void descriptor_progress(double fraction, const QString& shape, int queued);
   void descriptors_idle();
   void crest_lines_finished();  ///< the crest job ended (done, cancelled or failed)
+  void soft_map_finished();     ///< the soft map job ended (done, cancelled or failed)
 
  private:
   struct Job;
   struct CrestJob;
+  struct SoftMapJob;
+  void soft_map_job_finished();
   void crest_job_finished();
   void clear_crest_lines();
   void recompute_curve_matches();
@@ -120,6 +134,7 @@ class Session : public QObject {
   std::filesystem::path cache_dir_;
   std::unique_ptr<Job> job_;
   std::unique_ptr<CrestJob> crest_job_;
+  std::unique_ptr<SoftMapJob> soft_map_job_;
   bool crest_again_ = false;  // shapes were added while the crest job ran
   std::vector<std::uint64_t> queue_;
   QTimer progress_timer_;

@@ -9,6 +9,7 @@
 #include "gics/core/geodesic.h"
 #include "gics/core/mesh.h"
 #include "gics/core/signature.h"
+#include "gics/core/soft_map.h"
 #include "gics/core/source.h"
 #include "gics/render/scene.h"
 
@@ -117,6 +118,15 @@ struct CurveQuery {
   Signature signature;
 };
 
+/// Soft map mode: the soft map of one shape onto another, and the source vertex whose
+/// distribution the target shows.
+struct SoftMapState {
+  std::uint64_t source_id = 0;
+  std::uint64_t target_id = 0;
+  std::shared_ptr<const SoftMap> map;  ///< null while computing
+  int vertex = -1;                     ///< the clicked source vertex; -1: none yet
+};
+
 /// A polyline being sketched with shift-clicks.
 struct SketchState {
   std::uint64_t shape_id = 0;
@@ -129,6 +139,7 @@ struct AppState {
   std::vector<PlottedSignature> pinned;
   std::optional<SketchState> sketch;
   std::optional<CurveQuery> curve_query;
+  std::optional<SoftMapState> soft_map;
   ViewerParams params;
   render::Scene scene;
   float heatmap_max = 0.0f;  ///< largest finite D_GICS over all shapes (auto range)

@@ -26,8 +26,8 @@ const QString kMeshes = QStringLiteral(GICS_RESOURCES "/meshes");
 
 // The elliptic cylinder of tests/core/crest_lines_test.cpp: x = 2 cos θ, y = sin θ, z in
 // [0, 4]; its only crests are the two ridges (±2, 0, z).
-Mesh elliptic_cylinder() {
-  const Mesh c = procedural::cylinder(1.0, 4.0, 96, 48);
+Mesh elliptic_cylinder(int n_around = 96, int n_along = 48) {
+  const Mesh c = procedural::cylinder(1.0, 4.0, n_around, n_along);
   Eigen::MatrixX3d V = c.V();
   V.col(0) *= 2.0;
   return make_mesh(V, c.F());
@@ -255,6 +255,55 @@ class ViewerWidgetsTest : public QObject {
     QVERIFY(window.parameters().params().show_crest_lines);
     window.crest_action()->setChecked(false);
     QVERIFY(!window.session().state().params.show_crest_lines);
+  }
+
+  void soft_map_row_is_a_distribution_on_the_target() {
+    QTemporaryDir cache;
+    Session session;
+    session.set_cache_dir(cache.path().toStdString());
+    ViewerParams p;
+    p.samples = 32;
+    session.set_params(p);
+    session.add_mesh(elliptic_cylinder(24, 12), "small");  // 312 vertices
+    session.add_mesh(elliptic_cylinder(24, 12), "copy");
+    session.add_mesh(elliptic_cylinder(), "large");  // 4,704 vertices: refused
+    session.cancel_descriptors();
+    QSignalSpy errors(&session, &Session::error);
+    QVERIFY(!session.compute_soft_map(0, 2));
+    QCOMPARE(errors.count(), 1);
+    QVERIFY(errors.front().front().toString().contains("decimate"));
+    QVERIFY(!session.state().soft_map && !session.soft_map_busy());
+    QVERIFY(session.compute_soft_map(0, 1));
+    const AppState& st = session.state();
+    QVERIFY(session.soft_map_busy());  // in the background, nothing partial shown
+    QVERIFY(st.soft_map && !st.soft_map->map);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.soft_map_busy(), 120000);
+    QVERIFY(st.soft_map && st.soft_map->map);
+    const int v = 100;
+    const SurfacePoint at = vertex_point(*st.shapes[0].mesh, v);
+    session.pick(0, at.face, at.bary, v);  // a click on the source shows its row
+    QCOMPARE(st.soft_map->vertex, v);
+    QVERIFY(!st.source);
+    const ViewerShape& target = st.shapes[1];
+    QVERIFY(target.view->has_scalar());
+    const std::vector<float>& row = target.view->scalar();
+    QCOMPARE(row.size(), static_cast<std::size_t>(target.mesh->n_vertices()));
+    double sum = 0.0;
+    for (const float x : row) {
+      QVERIFY(x >= 0.0f);
+      sum += x;
+    }
+    QVERIFY(std::abs(sum - 1.0) < 1e-4);
+    QVERIFY(std::abs(st.soft_map->map->probabilities.row(v).sum() - 1.0) < 1e-9);
+    QCOMPARE(st.scene.overlays.colorbar_label, std::string("soft map probability"));
+    QVERIFY(!st.shapes[2].view->has_scalar() && !st.shapes[0].view->has_scalar());
+    // a pick on another shape is an ordinary source again
+    const SurfacePoint w = vertex_point(*st.shapes[1].mesh, 5);
+    session.pick(1, w.face, w.bary, 5);
+    QVERIFY(st.source && st.source->vertex == 5);
+    QCOMPARE(st.soft_map->vertex, -1);
+    session.close_shape(1);
+    QVERIFY(!st.soft_map);
   }
 
   void plot_exports() {
