@@ -326,13 +326,14 @@ bool Session::set_source(std::size_t shape, const Source& source, std::string la
   if (source.elements.size() == 1 &&
       std::holds_alternative<SurfacePolyline>(source.elements.front()))
     state_.curve_query = CurveQuery{s.id(), -1, state_.source->label, state_.source->signature};
-  recompute_curve_matches();
+  const QString matches = recompute_curve_matches();
   recompute_heatmaps();
   refresh_scene();
   last_source_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
   emit message(QString("source: %1 (%2 ms)")
                    .arg(QString::fromStdString(state_.source->label))
                    .arg(last_source_ms_, 0, 'f', 1));
+  if (!matches.isEmpty()) emit message(matches);  // the status bar keeps the last
   emit changed();
   return true;
 }
@@ -694,11 +695,12 @@ void Session::crest_job_finished() {
       s->crest_signatures = r.signatures;
       lines += static_cast<int>(r.lines->lines.size());
     }
+    const QString matches = recompute_curve_matches();
     emit message(QString("crest lines: %1 on %2 shape%3")
                      .arg(lines)
                      .arg(result.shapes.size())
-                     .arg(result.shapes.size() == 1 ? "" : "s"));
-    recompute_curve_matches();
+                     .arg(result.shapes.size() == 1 ? "" : "s") +
+                 (matches.isEmpty() ? QString() : "; " + matches));
     refresh_scene();
     emit changed();
   }
@@ -743,13 +745,13 @@ bool Session::select_curve(std::size_t shape, int line) {
   if (!set_source(shape, l.source(), label)) return false;
   state_.curve_query =
       CurveQuery{s.id(), line, label, s.crest_signatures[static_cast<std::size_t>(line)]};
-  recompute_curve_matches();
+  if (const QString matches = recompute_curve_matches(); !matches.isEmpty()) emit message(matches);
   refresh_scene();
   emit changed();
   return true;
 }
 
-void Session::recompute_curve_matches() {
+QString Session::recompute_curve_matches() {
   QStringList report;
   for (ViewerShape& s : state_.shapes) {
     s.crest_distances.resize(0);
@@ -777,7 +779,7 @@ void Session::recompute_curve_matches() {
                     .arg(s.crest_best)
                     .arg(best, 0, 'g', 4);
   }
-  if (!report.isEmpty()) emit message("best curve matches — " + report.join("; "));
+  return report.isEmpty() ? QString() : "best curve matches — " + report.join("; ");
 }
 
 // --- soft maps ----------------------------------------------------------------------------

@@ -118,7 +118,7 @@ class Session : public QObject {
   void soft_map_job_finished();
   void crest_job_finished();
   void clear_crest_lines();
-  void recompute_curve_matches();
+  QString recompute_curve_matches();  // returns the status bar's report, empty when none
   void add_shape(Mesh mesh, const std::string& path, const std::string& name);
   void rebuild_solvers();
   void start_next_job();

@@ -20,6 +20,7 @@
 #include <QMimeData>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -60,6 +61,7 @@ class ViewerTest : public QObject {
     const auto q = window_->viewport().project(shape, p);
     return q ? *q : QPoint(-1, -1);
   }
+  QString statusBar_text() { return window_->statusBar()->currentMessage(); }
   void wait_for_descriptors() { QTRY_VERIFY_WITH_TIMEOUT(!session().descriptors_busy(), 120000); }
 
  private slots:
@@ -265,6 +267,45 @@ class ViewerTest : public QObject {
     QVERIFY(glm::length(session().scene().camera_for(1).eye() - eye1) > 1e-3f);
     QVERIFY(glm::length(session().scene().camera_for(0).eye() - eye0) < 1e-6f);
     session().set_layout(0, true);
+  }
+
+  void clicking_a_crest_line_matches_curves() {
+    window_->crest_action()->trigger();  // View → Crest lines (C)
+    QVERIFY(session().state().params.show_crest_lines);
+    QVERIFY(session().crest_lines_busy());
+    QTRY_VERIFY_WITH_TIMEOUT(!session().crest_lines_busy(), 120000);
+    const AppState& state = session().state();
+    const ViewerShape& spot = state.shapes[0];
+    QVERIFY(spot.crest_lines && !spot.crest_lines->lines.empty());
+    QVERIFY(!spot.view->curves().empty());
+    window_->viewport().repaint();
+    // a crest point in view: its projection picks the surface back within an edge length
+    const double h = spot.mesh->mean_edge_length();
+    std::optional<QPoint> click;
+    int expected = -1;
+    for (std::size_t i = 0; i < spot.crest_lines->lines.size() && !click; ++i) {
+      const CrestLine& l = spot.crest_lines->lines[i];
+      const Eigen::Vector3d p = l.positions[l.positions.size() / 2];
+      const auto q = window_->viewport().project(0, p.cast<float>());
+      if (!q) continue;
+      const auto hit = window_->viewport().pick_at(*q);
+      if (!hit || hit->shape != 0 || (hit->position.cast<double>() - p).norm() > h) continue;
+      const Eigen::Vector3d at = position(
+          *spot.mesh, SurfacePoint{static_cast<int>(hit->face), hit->barycentric.cast<double>()});
+      expected = session().crest_line_near(0, at);
+      if (expected >= 0) click = *q;
+    }
+    QVERIFY2(click.has_value(), "a crest line of spot is in view");
+    QTest::mouseClick(&window_->viewport(), Qt::LeftButton, {}, *click);
+    QVERIFY(state.curve_query && state.curve_query->line == expected);
+    for (const ViewerShape& s : state.shapes)
+      QCOMPARE(s.crest_distances.size(),
+               static_cast<Eigen::Index>(s.crest_lines ? s.crest_lines->lines.size() : 0));
+    QVERIFY(state.shapes[1].crest_best >= 0);  // bob's best match
+    QVERIFY(statusBar_text().contains("best curve matches"));
+    window_->viewport().repaint();
+    window_->crest_action()->trigger();  // off again
+    QVERIFY(!state.params.show_crest_lines);
   }
 
   void cleanupTestCase() { window_.reset(); }

@@ -240,6 +240,15 @@ class ViewerWidgetsTest : public QObject {
     QVERIFY(st.curve_query && st.curve_query->line == -1);
     QCOMPARE(b.crest_best, k);
     QVERIFY(b.crest_distances[k] < 1e-9);
+    // a finished sketch is matched against every crest line, the report in the status bar
+    messages.clear();
+    session.sketch_add(0, line.points.front().face, Eigen::Vector3d(0.2, 0.3, 0.5));
+    session.sketch_add(0, line.points.back().face, Eigen::Vector3d(0.2, 0.3, 0.5));
+    QVERIFY(session.sketch_finish());
+    QVERIFY(st.curve_query && st.curve_query->line == -1);
+    QCOMPARE(b.crest_distances.size(), static_cast<Eigen::Index>(n));
+    QVERIFY(b.crest_best >= 0);
+    QVERIFY(messages.back().front().toString().contains("best curve matches"));
     // a point source ends the matching
     const SurfacePoint v = vertex_point(*a.mesh, 10);
     session.set_source(0, Source::point(v), "point");
