@@ -130,6 +130,12 @@ if(GICS_BUILD_VIEWER)
     add_test(NAME viewer_screenshot
              COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> --pick spot:v:1000 --plot-overlay
                      --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshot.png --size 320x200 --quit)
+    # Crest lines and curve matching, scripted: the layer, crest line 0 of spot as the query.
+    add_test(NAME viewer_crest_screenshot
+             COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> --crest-lines --match-curve spot:0
+                     --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_crest.png --size 320x200 --quit)
+    set_tests_properties(viewer_crest_screenshot PROPERTIES LABELS fast TIMEOUT 300 ENVIRONMENT
+                         "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_cache;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer_config")
     # A bad --pick is reported and the exit status says so.
     add_test(NAME viewer_bad_pick
              COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> --pick spot:v:999999 --quit)

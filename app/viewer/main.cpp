@@ -73,14 +73,19 @@ int main(int argc, char** argv) {
       "window-screenshot", "write a PNG of the whole window (docks, plot, status bar)", "FILE.png");
   QCommandLineOption plot("plot-overlay",
                           "draw the signature plot in the viewport (and screenshots)");
+  QCommandLineOption crest("crest-lines", "show the crest-line layer (View → Crest lines)");
+  QCommandLineOption match_curve("match-curve",
+                                 "with --crest-lines: crest line LINE of SHAPE as the curve query",
+                                 "SHAPE:LINE");
   QCommandLineOption quit("quit", "quit when the scripted steps are done (exit 1 on any error)");
-  parser.addOptions({pick, screenshot, size, window_shot, plot, quit});
+  parser.addOptions({pick, screenshot, size, window_shot, plot, crest, match_curve, quit});
   parser.process(app);
 
   gics::viewer::Script script;
   script.pick = parser.value(pick);
   script.screenshot = parser.value(screenshot);
   script.window_shot = parser.value(window_shot);
+  script.match_curve = parser.value(match_curve);
   script.quit = parser.isSet(quit);
   if (parser.isSet(size)) {
     const auto m = QRegularExpression("^(\\d+)[xX](\\d+)$").match(parser.value(size));
@@ -98,11 +103,13 @@ int main(int argc, char** argv) {
 
   gics::viewer::MainWindow window;
   const bool scripted = script.quit || !script.screenshot.isEmpty() ||
-                        !script.window_shot.isEmpty() || !script.pick.isEmpty();
+                        !script.window_shot.isEmpty() || !script.pick.isEmpty() ||
+                        !script.match_curve.isEmpty();
   if (script.quit) window.set_dialogs(false);
-  if (parser.isSet(plot)) {
+  if (parser.isSet(plot) || parser.isSet(crest) || parser.isSet(match_curve)) {
     gics::viewer::ViewerParams p = window.session().state().params;
-    p.show_plot_overlay = true;
+    p.show_plot_overlay = p.show_plot_overlay || parser.isSet(plot);
+    p.show_crest_lines = parser.isSet(crest) || parser.isSet(match_curve);
     window.session().set_params(p);
     window.parameters().set_params(p);
   }

@@ -574,7 +574,7 @@ void MainWindow::run_script(const Script& script) {
 void MainWindow::script_step() {
   if (!script_) return;
   // wait for GL and for the descriptors (the heatmap needs them)
-  if (!viewport_->ready() || session_.descriptors_busy()) {
+  if (!viewport_->ready() || session_.descriptors_busy() || session_.crest_lines_busy()) {
     if (!viewport_->gl_error().isEmpty()) {  // no OpenGL 3.3: nothing to pick or shoot
       const bool quit = script_->quit;
       script_.reset();
@@ -613,6 +613,27 @@ void MainWindow::script_step() {
         show_error(QString("--pick %1: %2").arg(spec, e.what()));
         status = 1;
       }
+    }
+  }
+  if (!script_->match_curve.isEmpty()) {
+    const QString spec = script_->match_curve;
+    const auto colon = spec.lastIndexOf(':');
+    const QString shape = spec.left(colon);
+    const auto& shapes = session_.state().shapes;
+    std::optional<std::size_t> index;
+    bool numeric = false;
+    const int n = shape.toInt(&numeric);
+    if (numeric && n >= 0 && static_cast<std::size_t>(n) < shapes.size())
+      index = static_cast<std::size_t>(n);
+    for (std::size_t i = 0; !index && i < shapes.size(); ++i)
+      if (QString::fromStdString(shapes[i].name()) == shape) index = i;
+    bool line_ok = false;
+    const int line = spec.mid(colon + 1).toInt(&line_ok);
+    if (colon < 0 || !index || !line_ok || !session_.select_curve(*index, line)) {
+      show_error(QString("--match-curve %1: expected SHAPE:LINE with SHAPE a loaded shape's "
+                         "index or name and LINE one of its crest lines")
+                     .arg(spec));
+      status = 1;
     }
   }
   if (!script_->screenshot.isEmpty()) {

@@ -32,6 +32,7 @@ struct Script {
   QString pick;         ///< "SHAPE:SOURCE": a shape index or name, then v:…, f:… or poly:…
   QString screenshot;   ///< PNG written once descriptors are ready and the pick is shown
   QString window_shot;  ///< PNG of the whole window (docks, plot, status bar) at that time
+  QString match_curve;  ///< "SHAPE:LINE": crest line LINE of SHAPE as the curve query
   int width = 0, height = 0;  ///< screenshot size; 0: the viewport's
   bool quit = false;          ///< quit when done (exit code 1 after an error)
 };

@@ -974,7 +974,12 @@ void Session::refresh_scene() {
     }
     // curves: isocontours on the source shape, the sketch being drawn
     std::vector<render::Curve> curves;
-    if (is_source && p.show_curves) curves = state_.source->curves;
+    // matching curves: the crest lines coloured by distance say it all (no isocontours, no
+    // per-vertex best matches, which would hide them)
+    const bool curve_mode = p.show_crest_lines && state_.curve_query &&
+                            std::any_of(state_.shapes.begin(), state_.shapes.end(),
+                                        [](const ViewerShape& x) { return x.crest_best >= 0; });
+    if (is_source && p.show_curves && !curve_mode) curves = state_.source->curves;
     if (state_.sketch && state_.sketch->shape_id == s.id() && !state_.sketch->clicks.empty()) {
       const SurfacePolyline line = sketch_polyline(*s.mesh, state_.sketch->clicks);
       render::Curve c;
@@ -1002,9 +1007,9 @@ void Session::refresh_scene() {
     // markers: the source, the best matches, the sketch's clicks
     std::vector<render::Marker> markers;
     if (p.show_markers) {
-      if (s.heatmap.size() > 0 && p.best_matches > 0)
+      if (s.heatmap.size() > 0 && p.best_matches > 0 && !curve_mode)
         markers = app::best_match_markers(*s.mesh, s.heatmap, p.best_matches, kMatchColor);
-      if (is_source)
+      if (is_source && !curve_mode)
         markers.insert(markers.end(), state_.source->markers.begin(), state_.source->markers.end());
     }
     if (p.show_crest_lines && s.crest_lines && s.crest_best >= 0) {  // the best match, marked
