@@ -448,6 +448,10 @@ void Session::set_params(const ViewerParams& params) {
       queue_.push_back(s.id());
     }
     recompute_source();
+    if (state_.curve_query && state_.source && state_.curve_query->line < 0)
+      state_.curve_query->signature = state_.source->signature;  // a sketch: its new signature
+    else
+      state_.curve_query.reset();  // a crest line's signature comes with the new lines
     recompute_heatmaps();
     if (state_.soft_map) clear_soft_map();  // its compatibility used the old signatures
     emit shapes_changed();

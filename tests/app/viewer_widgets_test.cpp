@@ -13,6 +13,7 @@
 #include "gics/core/procedural.h"
 
 #include <QApplication>
+#include <QListWidget>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -313,6 +314,33 @@ class ViewerWidgetsTest : public QObject {
     QCOMPARE(st.soft_map->vertex, -1);
     session.close_shape(1);
     QVERIFY(!st.soft_map);
+  }
+
+  void soft_map_menu_action_maps_the_selected_shape() {
+    QTemporaryDir cache;
+    MainWindow window(false);
+    window.set_dialogs(false);
+    window.session().set_cache_dir(cache.path().toStdString());
+    window.session().add_mesh(elliptic_cylinder(24, 12), "small");
+    window.session().cancel_descriptors();
+    window.soft_map_action()->trigger();  // one shape: refused
+    QVERIFY(window.last_error().contains("two shapes"));
+    window.session().add_mesh(elliptic_cylinder(), "large");
+    window.session().cancel_descriptors();
+    window.shape_list().setCurrentRow(0);
+    window.soft_map_action()->trigger();  // small → large: refused with the core's message
+    QVERIFY(window.last_error().contains("decimate"));
+    QVERIFY(!window.session().soft_map_busy());
+    window.session().add_mesh(elliptic_cylinder(24, 12), "copy");
+    window.session().cancel_descriptors();
+    window.shape_list().setCurrentRow(2);
+    window.soft_map_action()->trigger();  // copy → small (the next shape, wrapping)
+    QVERIFY(window.session().soft_map_busy());
+    const AppState& st = window.session().state();
+    QVERIFY(st.soft_map && st.soft_map->source_id == st.shapes[2].id() &&
+            st.soft_map->target_id == st.shapes[0].id());
+    QTRY_VERIFY_WITH_TIMEOUT(!window.session().soft_map_busy(), 120000);
+    QVERIFY(st.soft_map && st.soft_map->map);
   }
 
   void plot_exports() {
