@@ -144,6 +144,9 @@ struct SoftMapJobResult {
 
 struct Session::SoftMapJob {
   std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+  /// 0–0.5: the compatibility matrix, 0.5–1: the Sinkhorn iterations (of max_iterations)
+  std::shared_ptr<std::atomic<double>> progress = std::make_shared<std::atomic<double>>(0.0);
+  QTimer timer;  // reports progress to the status bar
   QFutureWatcher<SoftMapJobResult> watcher;
 };
 
@@ -832,9 +835,24 @@ bool Session::compute_soft_map(std::size_t source, std::size_t target) {
   compat.signature = state_.params.signature_options();
   compat.signature.components = false;
   compat.method = state_.params.method;
-  compat.progress = [cancel](double) { return !cancel->load(); };
+  auto progress = soft_map_job_->progress;
+  compat.progress = [cancel, progress](double f) {
+    progress->store(0.5 * f);
+    return !cancel->load();
+  };
   SoftMapOptions options;
-  options.progress = compat.progress;
+  options.progress = [cancel, progress](double f) {
+    progress->store(0.5 + 0.5 * f);
+    return !cancel->load();
+  };
+  soft_map_job_->timer.setInterval(500);
+  connect(&soft_map_job_->timer, &QTimer::timeout, this,
+          [this, progress, names = QString::fromStdString(a.name() + " → " + b.name())] {
+            emit message(QString("computing the soft map %1: %2%")
+                             .arg(names)
+                             .arg(static_cast<int>(100.0 * progress->load())));
+          });
+  soft_map_job_->timer.start();
   connect(&soft_map_job_->watcher, &QFutureWatcher<SoftMapJobResult>::finished, this,
           &Session::soft_map_job_finished);
   soft_map_job_->watcher.setFuture(
