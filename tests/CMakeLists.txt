@@ -136,6 +136,13 @@ if(GICS_BUILD_VIEWER)
                      --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_crest.png --size 320x200 --quit)
     set_tests_properties(viewer_crest_screenshot PROPERTIES LABELS fast TIMEOUT 300 ENVIRONMENT
                          "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_cache;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer_config")
+    # Soft map mode, scripted: spot onto itself, vertex 1000's distribution on the copy.
+    add_test(NAME viewer_softmap_screenshot
+             COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> ${GICS_RESOURCES}/meshes/spot.obj
+                     ${GICS_RESOURCES}/meshes/spot.obj --soft-map 0:1:1000
+                     --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_softmap.png --size 320x200 --quit)
+    set_tests_properties(viewer_softmap_screenshot PROPERTIES LABELS fast TIMEOUT 300 ENVIRONMENT
+                         "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_cache;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer_config")
     # A bad --pick is reported and the exit status says so.
     add_test(NAME viewer_bad_pick
              COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> --pick spot:v:999999 --quit)

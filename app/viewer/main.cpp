@@ -77,8 +77,12 @@ int main(int argc, char** argv) {
   QCommandLineOption match_curve("match-curve",
                                  "with --crest-lines: crest line LINE of SHAPE as the curve query",
                                  "SHAPE:LINE");
+  QCommandLineOption soft_map(
+      "soft-map", "compute the soft map of shape SOURCE onto TARGET, then show vertex V's row",
+      "SOURCE:TARGET:V");
   QCommandLineOption quit("quit", "quit when the scripted steps are done (exit 1 on any error)");
-  parser.addOptions({pick, screenshot, size, window_shot, plot, crest, match_curve, quit});
+  parser.addOptions(
+      {pick, screenshot, size, window_shot, plot, crest, match_curve, soft_map, quit});
   parser.process(app);
 
   gics::viewer::Script script;
@@ -86,6 +90,7 @@ int main(int argc, char** argv) {
   script.screenshot = parser.value(screenshot);
   script.window_shot = parser.value(window_shot);
   script.match_curve = parser.value(match_curve);
+  script.soft_map = parser.value(soft_map);
   script.quit = parser.isSet(quit);
   if (parser.isSet(size)) {
     const auto m = QRegularExpression("^(\\d+)[xX](\\d+)$").match(parser.value(size));
@@ -104,7 +109,7 @@ int main(int argc, char** argv) {
   gics::viewer::MainWindow window;
   const bool scripted = script.quit || !script.screenshot.isEmpty() ||
                         !script.window_shot.isEmpty() || !script.pick.isEmpty() ||
-                        !script.match_curve.isEmpty();
+                        !script.match_curve.isEmpty() || !script.soft_map.isEmpty();
   if (script.quit) window.set_dialogs(false);
   if (parser.isSet(plot) || parser.isSet(crest) || parser.isSet(match_curve)) {
     gics::viewer::ViewerParams p = window.session().state().params;

@@ -568,13 +568,15 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::run_script(const Script& script) {
   script_ = script;
   script_picked_ = false;
+  script_soft_map_started_ = false;
   QTimer::singleShot(0, this, &MainWindow::script_step);
 }
 
 void MainWindow::script_step() {
   if (!script_) return;
   // wait for GL and for the descriptors (the heatmap needs them)
-  if (!viewport_->ready() || session_.descriptors_busy() || session_.crest_lines_busy()) {
+  if (!viewport_->ready() || session_.descriptors_busy() || session_.crest_lines_busy() ||
+      session_.soft_map_busy()) {
     if (!viewport_->gl_error().isEmpty()) {  // no OpenGL 3.3: nothing to pick or shoot
       const bool quit = script_->quit;
       script_.reset();
@@ -611,6 +613,38 @@ void MainWindow::script_step() {
         if (!session_.set_source(*index, s, shapes[*index].name() + " " + source)) status = 1;
       } catch (const std::exception& e) {
         show_error(QString("--pick %1: %2").arg(spec, e.what()));
+        status = 1;
+      }
+    }
+  }
+  if (!script_->soft_map.isEmpty()) {
+    const QStringList parts = script_->soft_map.split(':');
+    bool ok = parts.size() == 3;
+    int from = 0, to = 0, v = 0;
+    if (ok) from = parts[0].toInt(&ok);
+    if (ok) to = parts[1].toInt(&ok);
+    if (ok) v = parts[2].toInt(&ok);
+    const int n = static_cast<int>(session_.state().shapes.size());
+    ok = ok && from >= 0 && from < n && to >= 0 && to < n && from != to;
+    if (!ok) {
+      show_error(QString("--soft-map %1: expected SOURCE:TARGET:V, two loaded shapes' indices "
+                         "and a vertex of the source")
+                     .arg(script_->soft_map));
+      status = 1;
+    } else if (!script_soft_map_started_) {
+      script_soft_map_started_ = true;
+      if (session_.compute_soft_map(static_cast<std::size_t>(from), static_cast<std::size_t>(to))) {
+        QTimer::singleShot(50, this, &MainWindow::script_step);  // once it is done
+        return;
+      }
+      status = 1;
+    } else if (!session_.state().soft_map || !session_.state().soft_map->map) {
+      status = 1;  // cancelled or failed (reported)
+    } else {
+      session_.show_soft_map_row(v);
+      if (session_.state().soft_map->vertex != v) {
+        show_error(
+            QString("--soft-map %1: no vertex %2 on the source").arg(script_->soft_map).arg(v));
         status = 1;
       }
     }

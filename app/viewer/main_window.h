@@ -33,6 +33,7 @@ struct Script {
   QString screenshot;   ///< PNG written once descriptors are ready and the pick is shown
   QString window_shot;  ///< PNG of the whole window (docks, plot, status bar) at that time
   QString match_curve;  ///< "SHAPE:LINE": crest line LINE of SHAPE as the curve query
+  QString soft_map;     ///< "SOURCE:TARGET:V": that soft map, then vertex V's row shown
   int width = 0, height = 0;  ///< screenshot size; 0: the viewport's
   bool quit = false;          ///< quit when done (exit code 1 after an error)
 };
@@ -123,6 +124,7 @@ class MainWindow : public QMainWindow {
   QString last_dir_;
   std::optional<Script> script_;
   bool script_picked_ = false;
+  bool script_soft_map_started_ = false;
 };
 
 }  // namespace gics::viewer

@@ -1094,12 +1094,12 @@ void Session::refresh_overlays() {
   if (state_.soft_map)
     if (const auto a = state_.index_of(state_.soft_map->source_id))
       if (const auto b = state_.index_of(state_.soft_map->target_id)) {
-        std::string line =
-            "soft map " + state_.shapes[*a].name() + " → " + state_.shapes[*b].name();
+        // ASCII (the overlay font has no arrows), short (clear of the cell labels)
+        std::string line = "soft map " + state_.shapes[*a].name() + "->" + state_.shapes[*b].name();
         if (!state_.soft_map->map)
           line += " (computing)";
         else if (state_.soft_map->vertex >= 0)
-          line += ", vertex " + std::to_string(state_.soft_map->vertex);
+          line = "soft map v:" + std::to_string(state_.soft_map->vertex);
         o.text.push_back(std::move(line));
       }
   o.plot = p.show_plot_overlay;
