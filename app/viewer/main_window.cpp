@@ -37,6 +37,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTimer>
@@ -270,6 +271,22 @@ void MainWindow::build_menus() {
   trackball_action_->setCheckable(true);
   connect(trackball_action_, &QAction::toggled, this,
           [this](bool on) { viewport_->set_trackball(on); });
+  view->addSeparator();
+  crest_action_ = view->addAction("C&rest lines (click one to match it)");
+  crest_action_->setCheckable(true);
+  crest_action_->setShortcut(QKeySequence(Qt::Key_C));
+  connect(crest_action_, &QAction::toggled, this, [this](bool on) {
+    ViewerParams p = session_.state().params;
+    if (p.show_crest_lines == on) return;
+    p.show_crest_lines = on;
+    session_.set_params(p);
+    parameters_->set_params(p);
+  });
+  view->addAction("Cancel crest &lines", this, [this] { session_.cancel_crest_lines(); });
+  connect(&session_, &Session::changed, this, [this] {
+    const QSignalBlocker block(crest_action_);
+    crest_action_->setChecked(session_.state().params.show_crest_lines);
+  });
   QAction* ortho = view->addAction("&Orthographic");
   ortho->setCheckable(true);
   connect(ortho, &QAction::toggled, this, [this](bool on) {
@@ -300,6 +317,18 @@ void MainWindow::build_menus() {
                     [this] { session_.compute_missing_descriptors(); });
   cancel_action_ =
       source->addAction("&Cancel descriptors", this, [this] { session_.cancel_descriptors(); });
+  source->addSeparator();
+  soft_map_action_ = source->addAction("Soft &map: selected shape → next shape", this, [this] {
+    const std::size_t n = session_.state().shapes.size();
+    const int row = shape_list_ ? shape_list_->currentRow() : -1;
+    const std::size_t from = row >= 0 ? static_cast<std::size_t>(row) : 0;
+    if (n >= 2)
+      session_.compute_soft_map(from, (from + 1) % n);
+    else
+      show_error("a soft map needs two shapes: open a source and a target");
+  });
+  source->addAction("Cancel soft map", this, [this] { session_.cancel_soft_map(); });
+  source->addAction("Clear soft map", this, [this] { session_.clear_soft_map(); });
 }
 
 void MainWindow::build_status_bar() {
@@ -482,6 +511,9 @@ void MainWindow::load_settings() {
   p.show_overlays = s.value("show_overlays", p.show_overlays).toBool();
   p.show_plot_overlay = s.value("show_plot_overlay", p.show_plot_overlay).toBool();
   p.wireframe = s.value("wireframe", p.wireframe).toBool();
+  p.crest_threshold = s.value("crest_threshold", p.crest_threshold).toDouble();
+  p.crest_min_length = s.value("crest_min_length", p.crest_min_length).toDouble();
+  p.crest_types = s.value("crest_types", p.crest_types).toInt();
   s.endGroup();
   session_.set_params(p);
   parameters_->set_params(p);
@@ -520,6 +552,9 @@ void MainWindow::save_settings() const {
   s.setValue("show_overlays", p.show_overlays);
   s.setValue("show_plot_overlay", p.show_plot_overlay);
   s.setValue("wireframe", p.wireframe);
+  s.setValue("crest_threshold", p.crest_threshold);
+  s.setValue("crest_min_length", p.crest_min_length);
+  s.setValue("crest_types", p.crest_types);
   s.endGroup();
 }
 
@@ -533,13 +568,15 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::run_script(const Script& script) {
   script_ = script;
   script_picked_ = false;
+  script_soft_map_started_ = false;
   QTimer::singleShot(0, this, &MainWindow::script_step);
 }
 
 void MainWindow::script_step() {
   if (!script_) return;
   // wait for GL and for the descriptors (the heatmap needs them)
-  if (!viewport_->ready() || session_.descriptors_busy()) {
+  if (!viewport_->ready() || session_.descriptors_busy() || session_.crest_lines_busy() ||
+      session_.soft_map_busy()) {
     if (!viewport_->gl_error().isEmpty()) {  // no OpenGL 3.3: nothing to pick or shoot
       const bool quit = script_->quit;
       script_.reset();
@@ -578,6 +615,59 @@ void MainWindow::script_step() {
         show_error(QString("--pick %1: %2").arg(spec, e.what()));
         status = 1;
       }
+    }
+  }
+  if (!script_->soft_map.isEmpty()) {
+    const QStringList parts = script_->soft_map.split(':');
+    bool ok = parts.size() == 3;
+    int from = 0, to = 0, v = 0;
+    if (ok) from = parts[0].toInt(&ok);
+    if (ok) to = parts[1].toInt(&ok);
+    if (ok) v = parts[2].toInt(&ok);
+    const int n = static_cast<int>(session_.state().shapes.size());
+    ok = ok && from >= 0 && from < n && to >= 0 && to < n && from != to;
+    if (!ok) {
+      show_error(QString("--soft-map %1: expected SOURCE:TARGET:V, two loaded shapes' indices "
+                         "and a vertex of the source")
+                     .arg(script_->soft_map));
+      status = 1;
+    } else if (!script_soft_map_started_) {
+      script_soft_map_started_ = true;
+      if (session_.compute_soft_map(static_cast<std::size_t>(from), static_cast<std::size_t>(to))) {
+        QTimer::singleShot(50, this, &MainWindow::script_step);  // once it is done
+        return;
+      }
+      status = 1;
+    } else if (!session_.state().soft_map || !session_.state().soft_map->map) {
+      status = 1;  // cancelled or failed (reported)
+    } else {
+      session_.show_soft_map_row(v);
+      if (session_.state().soft_map->vertex != v) {
+        show_error(
+            QString("--soft-map %1: no vertex %2 on the source").arg(script_->soft_map).arg(v));
+        status = 1;
+      }
+    }
+  }
+  if (!script_->match_curve.isEmpty()) {
+    const QString spec = script_->match_curve;
+    const auto colon = spec.lastIndexOf(':');
+    const QString shape = spec.left(colon);
+    const auto& shapes = session_.state().shapes;
+    std::optional<std::size_t> index;
+    bool numeric = false;
+    const int n = shape.toInt(&numeric);
+    if (numeric && n >= 0 && static_cast<std::size_t>(n) < shapes.size())
+      index = static_cast<std::size_t>(n);
+    for (std::size_t i = 0; !index && i < shapes.size(); ++i)
+      if (QString::fromStdString(shapes[i].name()) == shape) index = i;
+    bool line_ok = false;
+    const int line = spec.mid(colon + 1).toInt(&line_ok);
+    if (colon < 0 || !index || !line_ok || !session_.select_curve(*index, line)) {
+      show_error(QString("--match-curve %1: expected SHAPE:LINE with SHAPE a loaded shape's "
+                         "index or name and LINE one of its crest lines")
+                     .arg(spec));
+      status = 1;
     }
   }
   if (!script_->screenshot.isEmpty()) {

@@ -32,6 +32,8 @@ struct Script {
   QString pick;         ///< "SHAPE:SOURCE": a shape index or name, then v:…, f:… or poly:…
   QString screenshot;   ///< PNG written once descriptors are ready and the pick is shown
   QString window_shot;  ///< PNG of the whole window (docks, plot, status bar) at that time
+  QString match_curve;  ///< "SHAPE:LINE": crest line LINE of SHAPE as the curve query
+  QString soft_map;     ///< "SOURCE:TARGET:V": that soft map, then vertex V's row shown
   int width = 0, height = 0;  ///< screenshot size; 0: the viewport's
   bool quit = false;          ///< quit when done (exit code 1 after an error)
 };
@@ -70,6 +72,8 @@ class MainWindow : public QMainWindow {
   QAction* export_action() const { return export_action_; }
   QAction* quick_save_action() const { return quick_save_action_; }
   QAction* cancel_action() const { return cancel_action_; }
+  QAction* crest_action() const { return crest_action_; }
+  QAction* soft_map_action() const { return soft_map_action_; }
 
  signals:
   void script_finished(int exit_code);
@@ -111,6 +115,8 @@ class MainWindow : public QMainWindow {
   QAction* cancel_action_ = nullptr;
   QAction* shared_camera_action_ = nullptr;
   QAction* trackball_action_ = nullptr;
+  QAction* crest_action_ = nullptr;
+  QAction* soft_map_action_ = nullptr;
   bool use_settings_ = true;
   bool dialogs_ = true;
   QString last_error_;
@@ -118,6 +124,7 @@ class MainWindow : public QMainWindow {
   QString last_dir_;
   std::optional<Script> script_;
   bool script_picked_ = false;
+  bool script_soft_map_started_ = false;
 };
 
 }  // namespace gics::viewer

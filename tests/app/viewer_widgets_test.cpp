@@ -8,9 +8,12 @@
 #include "sketch.h"
 
 #include "gics/app/source_view.h"
+#include "gics/core/mesh_build.h"
 #include "gics/core/mesh_io.h"
+#include "gics/core/procedural.h"
 
 #include <QApplication>
+#include <QListWidget>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -21,7 +24,23 @@ using namespace gics::viewer;
 
 namespace {
 const QString kMeshes = QStringLiteral(GICS_RESOURCES "/meshes");
+
+// The elliptic cylinder of tests/core/crest_lines_test.cpp: x = 2 cos θ, y = sin θ, z in
+// [0, 4]; its only crests are the two ridges (±2, 0, z).
+Mesh elliptic_cylinder(int n_around = 96, int n_along = 48) {
+  const Mesh c = procedural::cylinder(1.0, 4.0, n_around, n_along);
+  Eigen::MatrixX3d V = c.V();
+  V.col(0) *= 2.0;
+  return make_mesh(V, c.F());
 }
+
+// Waits for the crest job, which must be running (off the UI thread) with nothing shown yet.
+void wait_for_crest_lines(Session& session) {
+  QVERIFY(session.crest_lines_busy());
+  for (const ViewerShape& s : session.state().shapes) QVERIFY(!s.crest_lines);
+  QTRY_VERIFY_WITH_TIMEOUT(!session.crest_lines_busy(), 120000);
+}
+}  // namespace
 
 class ViewerWidgetsTest : public QObject {
   Q_OBJECT
@@ -129,6 +148,199 @@ class ViewerWidgetsTest : public QObject {
     QCOMPARE(again.session().scene().columns, 3);
     QVERIFY(!again.session().scene().shared_camera);
     QSettings().clear();
+  }
+
+  void crest_line_layer_draws_the_ridges() {
+    QTemporaryDir cache;
+    Session session;
+    session.set_cache_dir(cache.path().toStdString());
+    session.add_mesh(elliptic_cylinder(), "ellipse");
+    session.cancel_descriptors();
+    QSignalSpy finished(&session, &Session::crest_lines_finished);
+    ViewerParams p;
+    p.show_crest_lines = true;
+    session.set_params(p);  // returns at once: the lines are computed in the background
+    wait_for_crest_lines(session);
+    QCOMPARE(finished.count(), 1);
+    const ViewerShape& s = session.state().shapes[0];
+    QVERIFY(s.crest_lines);
+    QCOMPARE(s.crest_lines->count(CrestType::ridge), 2);
+    QCOMPARE(s.crest_lines->count(CrestType::valley), 0);
+    QCOMPARE(s.crest_signatures.size(), std::size_t{2});
+    QCOMPARE(s.view->curves().size(), std::size_t{2});
+    for (const render::Curve& c : s.view->curves()) {
+      QVERIFY(c.points.size() >= 2);
+      QVERIFY(std::abs(std::abs(c.points.front().x()) - 2.0f) < 0.02f);  // on the major axis
+      QCOMPARE(c.color, (render::Rgba{0.95f, 0.55f, 0.0f, 1.0f}));       // the ridge colour
+    }
+    // only valleys: none on this shape; hiding the layer draws nothing
+    p.crest_types = 2;
+    session.set_params(p);
+    wait_for_crest_lines(session);
+    QVERIFY(s.crest_lines && s.crest_lines->lines.empty());
+    p.crest_types = 0;
+    p.show_crest_lines = false;
+    session.set_params(p);
+    QVERIFY(s.view->curves().empty());
+    QVERIFY(!session.crest_lines_busy());  // the lines are dropped, none computed while hidden
+    // cancelling shows nothing partial
+    p.show_crest_lines = true;
+    session.set_params(p);
+    QVERIFY(session.crest_lines_busy());
+    session.cancel_crest_lines();
+    QTRY_VERIFY_WITH_TIMEOUT(!session.crest_lines_busy(), 120000);
+    QVERIFY(!s.crest_lines);
+    QVERIFY(s.view->curves().empty());
+  }
+
+  void clicked_crest_line_matches_its_copy() {
+    QTemporaryDir cache;
+    Session session;
+    session.set_cache_dir(cache.path().toStdString());
+    ViewerParams p;
+    p.samples = 32;
+    p.show_crest_lines = true;
+    session.set_params(p);
+    QCOMPARE(session.load_files({kMeshes + "/spot.obj", kMeshes + "/spot.obj"}), 2);
+    session.cancel_descriptors();
+    wait_for_crest_lines(session);
+    const AppState& st = session.state();
+    const ViewerShape& a = st.shapes[0];
+    const ViewerShape& b = st.shapes[1];
+    QVERIFY(a.crest_lines && b.crest_lines);
+    const std::size_t n = a.crest_lines->lines.size();
+    QVERIFY2(n >= 3, "spot has several crest lines");
+    QCOMPARE(b.crest_lines->lines.size(), n);
+    // a click on a point of line k selects it (not the nearest vertex as a point source)
+    const int k = static_cast<int>(n / 2);
+    const CrestLine& line = a.crest_lines->lines[static_cast<std::size_t>(k)];
+    const SurfacePoint at = line.points[line.points.size() / 2];
+    QCOMPARE(session.crest_line_near(0, position(*a.mesh, at)), k);
+    QSignalSpy messages(&session, &Session::message);
+    session.pick(0, at.face, at.bary, 0);
+    QVERIFY(st.curve_query && st.curve_query->shape_id == a.id() && st.curve_query->line == k);
+    QVERIFY(st.source && !st.source->vertex);  // the line is the source
+    QCOMPARE(b.crest_distances.size(), static_cast<Eigen::Index>(n));
+    QCOMPARE(b.crest_best, k);  // its copy on the identical shape is the best match
+    QCOMPARE(b.crest_distances[k], 0.0);
+    QVERIFY(a.crest_best >= 0 && a.crest_best != k);  // on its own shape: the best other line
+    bool reported = false;
+    for (const QList<QVariant>& m : messages)
+      reported = reported || m.front().toString().contains("best curve matches");
+    QVERIFY(reported);
+    // every crest line is coloured red (near) to blue (far); the copy is pure red
+    const std::vector<render::Curve>& curves = b.view->curves();
+    QCOMPARE(curves.size(), n);
+    QCOMPARE(curves[static_cast<std::size_t>(k)].color, (render::Rgba{1.0f, 0.0f, 0.0f, 1.0f}));
+    bool some_blue = false;
+    for (const render::Curve& c : curves) some_blue = some_blue || c.color[2] > 0.5f;
+    QVERIFY(some_blue);
+    QVERIFY(b.view->markers().size() >= 1);  // the best match is marked
+    // a sketched (polyline) source is the query too: the same line as a sketch matches its copy
+    QVERIFY(session.set_source(0, line.source(), "sketch"));
+    QVERIFY(st.curve_query && st.curve_query->line == -1);
+    QCOMPARE(b.crest_best, k);
+    QVERIFY(b.crest_distances[k] < 1e-9);
+    // a finished sketch is matched against every crest line, the report in the status bar
+    messages.clear();
+    session.sketch_add(0, line.points.front().face, Eigen::Vector3d(0.2, 0.3, 0.5));
+    session.sketch_add(0, line.points.back().face, Eigen::Vector3d(0.2, 0.3, 0.5));
+    QVERIFY(session.sketch_finish());
+    QVERIFY(st.curve_query && st.curve_query->line == -1);
+    QCOMPARE(b.crest_distances.size(), static_cast<Eigen::Index>(n));
+    QVERIFY(b.crest_best >= 0);
+    QVERIFY(messages.back().front().toString().contains("best curve matches"));
+    // a point source ends the matching
+    const SurfacePoint v = vertex_point(*a.mesh, 10);
+    session.set_source(0, Source::point(v), "point");
+    QVERIFY(!st.curve_query);
+    QCOMPARE(b.crest_distances.size(), Eigen::Index{0});
+  }
+
+  void crest_lines_menu_action_toggles_the_layer() {
+    MainWindow window(false);
+    QVERIFY(window.crest_action());
+    window.crest_action()->setChecked(true);
+    QVERIFY(window.session().state().params.show_crest_lines);
+    QVERIFY(window.parameters().params().show_crest_lines);
+    window.crest_action()->setChecked(false);
+    QVERIFY(!window.session().state().params.show_crest_lines);
+  }
+
+  void soft_map_row_is_a_distribution_on_the_target() {
+    QTemporaryDir cache;
+    Session session;
+    session.set_cache_dir(cache.path().toStdString());
+    ViewerParams p;
+    p.samples = 32;
+    session.set_params(p);
+    session.add_mesh(elliptic_cylinder(24, 12), "small");  // 312 vertices
+    session.add_mesh(elliptic_cylinder(24, 12), "copy");
+    session.add_mesh(elliptic_cylinder(), "large");  // 4,704 vertices: refused
+    session.cancel_descriptors();
+    QSignalSpy errors(&session, &Session::error);
+    QVERIFY(!session.compute_soft_map(0, 2));
+    QCOMPARE(errors.count(), 1);
+    QVERIFY(errors.front().front().toString().contains("decimate"));
+    QVERIFY(!session.state().soft_map && !session.soft_map_busy());
+    QVERIFY(session.compute_soft_map(0, 1));
+    const AppState& st = session.state();
+    QVERIFY(session.soft_map_busy());  // in the background, nothing partial shown
+    QVERIFY(st.soft_map && !st.soft_map->map);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.soft_map_busy(), 120000);
+    QVERIFY(st.soft_map && st.soft_map->map);
+    const int v = 100;
+    const SurfacePoint at = vertex_point(*st.shapes[0].mesh, v);
+    session.pick(0, at.face, at.bary, v);  // a click on the source shows its row
+    QCOMPARE(st.soft_map->vertex, v);
+    QVERIFY(!st.source);
+    const ViewerShape& target = st.shapes[1];
+    QVERIFY(target.view->has_scalar());
+    const std::vector<float>& row = target.view->scalar();
+    QCOMPARE(row.size(), static_cast<std::size_t>(target.mesh->n_vertices()));
+    double sum = 0.0;
+    for (const float x : row) {
+      QVERIFY(x >= 0.0f);
+      sum += x;
+    }
+    QVERIFY(std::abs(sum - 1.0) < 1e-4);
+    QVERIFY(std::abs(st.soft_map->map->probabilities.row(v).sum() - 1.0) < 1e-9);
+    QCOMPARE(st.scene.overlays.colorbar_label, std::string("soft map probability"));
+    QVERIFY(!st.shapes[2].view->has_scalar() && !st.shapes[0].view->has_scalar());
+    // a pick on another shape is an ordinary source again
+    const SurfacePoint w = vertex_point(*st.shapes[1].mesh, 5);
+    session.pick(1, w.face, w.bary, 5);
+    QVERIFY(st.source && st.source->vertex == 5);
+    QCOMPARE(st.soft_map->vertex, -1);
+    session.close_shape(1);
+    QVERIFY(!st.soft_map);
+  }
+
+  void soft_map_menu_action_maps_the_selected_shape() {
+    QTemporaryDir cache;
+    MainWindow window(false);
+    window.set_dialogs(false);
+    window.session().set_cache_dir(cache.path().toStdString());
+    window.session().add_mesh(elliptic_cylinder(24, 12), "small");
+    window.session().cancel_descriptors();
+    window.soft_map_action()->trigger();  // one shape: refused
+    QVERIFY(window.last_error().contains("two shapes"));
+    window.session().add_mesh(elliptic_cylinder(), "large");
+    window.session().cancel_descriptors();
+    window.shape_list().setCurrentRow(0);
+    window.soft_map_action()->trigger();  // small → large: refused with the core's message
+    QVERIFY(window.last_error().contains("decimate"));
+    QVERIFY(!window.session().soft_map_busy());
+    window.session().add_mesh(elliptic_cylinder(24, 12), "copy");
+    window.session().cancel_descriptors();
+    window.shape_list().setCurrentRow(2);
+    window.soft_map_action()->trigger();  // copy → small (the next shape, wrapping)
+    QVERIFY(window.session().soft_map_busy());
+    const AppState& st = window.session().state();
+    QVERIFY(st.soft_map && st.soft_map->source_id == st.shapes[2].id() &&
+            st.soft_map->target_id == st.shapes[0].id());
+    QTRY_VERIFY_WITH_TIMEOUT(!window.session().soft_map_busy(), 120000);
+    QVERIFY(st.soft_map && st.soft_map->map);
   }
 
   void plot_exports() {
