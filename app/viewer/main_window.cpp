@@ -52,6 +52,18 @@ namespace {
 
 const char* kMeshFilter = "Meshes (*.obj *.off *.ply *.stl);;All files (*)";
 
+// A shape named on the command line by its index or its name.
+std::optional<std::size_t> find_shape(const std::vector<ViewerShape>& shapes,
+                                      const QString& shape) {
+  bool numeric = false;
+  const int n = shape.toInt(&numeric);
+  if (numeric && n >= 0 && static_cast<std::size_t>(n) < shapes.size())
+    return static_cast<std::size_t>(n);
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    if (QString::fromStdString(shapes[i].name()) == shape) return i;
+  return std::nullopt;
+}
+
 // File → Export image: path, size, supersampling, background, overlays.
 class ExportDialog : public QDialog {
  public:
@@ -594,13 +606,7 @@ void MainWindow::script_step() {
     const auto colon = spec.indexOf(':');
     const QString shape = spec.left(colon);
     const auto& shapes = session_.state().shapes;
-    std::optional<std::size_t> index;
-    bool numeric = false;
-    const int n = shape.toInt(&numeric);
-    if (numeric && n >= 0 && static_cast<std::size_t>(n) < shapes.size())
-      index = static_cast<std::size_t>(n);
-    for (std::size_t i = 0; !index && i < shapes.size(); ++i)
-      if (QString::fromStdString(shapes[i].name()) == shape) index = i;
+    const std::optional<std::size_t> index = find_shape(shapes, shape);
     if (colon < 0 || !index) {
       show_error(
           QString("--pick %1: expected SHAPE:SOURCE with SHAPE a loaded shape's index or name")
@@ -654,13 +660,7 @@ void MainWindow::script_step() {
     const auto colon = spec.lastIndexOf(':');
     const QString shape = spec.left(colon);
     const auto& shapes = session_.state().shapes;
-    std::optional<std::size_t> index;
-    bool numeric = false;
-    const int n = shape.toInt(&numeric);
-    if (numeric && n >= 0 && static_cast<std::size_t>(n) < shapes.size())
-      index = static_cast<std::size_t>(n);
-    for (std::size_t i = 0; !index && i < shapes.size(); ++i)
-      if (QString::fromStdString(shapes[i].name()) == shape) index = i;
+    const std::optional<std::size_t> index = find_shape(shapes, shape);
     bool line_ok = false;
     const int line = spec.mid(colon + 1).toInt(&line_ok);
     if (colon < 0 || !index || !line_ok || !session_.select_curve(*index, line)) {
