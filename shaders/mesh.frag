@@ -5,6 +5,7 @@
 #include "lighting.glsl"
 
 uniform bool u_use_scalar;
+uniform bool u_scalar_colors;  // false: the scalar only carries isolines
 uniform vec2 u_range;  // scalar at the colormap's ends
 uniform vec3 u_base_color;
 uniform vec3 u_iso_color;
@@ -28,7 +29,7 @@ void main() {
   vec3 base = u_base_color;
   // Unreached vertices carry +inf (or NaN); they keep the base colour.
   bool finite = !isinf(f_in.scalar) && !isnan(f_in.scalar);
-  if (u_use_scalar && finite) {
+  if (u_use_scalar && u_scalar_colors && finite) {
     float span = u_range.y - u_range.x;
     base = colormap(span != 0.0 ? (f_in.scalar - u_range.x) / span : 0.0);
   }

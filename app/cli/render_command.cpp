@@ -109,6 +109,10 @@ std::set<std::string> layers_of(const RenderCommand& c, bool has_source, std::si
   if (layers.contains("field") && layers.contains("signature-distance"))
     throw InvalidArgument(
         "--show field and signature-distance both colour the surface: choose one");
+  if (layers.contains("isolines") && layers.contains("signature-distance"))
+    throw InvalidArgument(
+        "--show isolines are drawn on the geodesic field, which signature-distance replaces: use "
+        "curves for the contours");
   return layers;
 }
 
@@ -167,6 +171,11 @@ void run(const RenderCommand& c) {
       scene.overlays.colorbar_label = "geodesic distance";
     }
     if (layers.contains("isolines")) {
+      // Isolines live on the field; without the field layer the surface keeps its base colour.
+      if (!layers.contains("field")) {
+        shape.set_scalar(app::to_float(view.field));
+        scene.scalar.colors = false;
+      }
       scene.scalar.isolines = true;
       const double scale = options.normalized ? view.signature.dmax : 1.0;
       for (Eigen::Index i = 0; i < view.signature.radii.size() && i < 128; ++i)

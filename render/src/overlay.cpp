@@ -187,7 +187,8 @@ void OverlayPainter::draw(const Scene& scene, int width, int height, float pixel
   const float scale = pixel_scale;
   bool any_scalar = false;
   for (const auto& s : scene.shapes) any_scalar = any_scalar || (s->visible && s->has_scalar());
-  if (o.colorbar && any_scalar) draw_colorbar(list, scene, width, height, scale);
+  if (o.colorbar && any_scalar && scene.scalar.colors)
+    draw_colorbar(list, scene, width, height, scale);
   if (o.shape_labels) {
     for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
       const CellRect r = Renderer::cell_rect(scene, width, height, i);

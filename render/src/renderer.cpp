@@ -120,6 +120,7 @@ struct Renderer::Impl {
     mesh.set("u_projection", p);
     mesh.set("u_viewport", viewport);
     mesh.set("u_use_scalar", gpu.has_scalar() ? 1 : 0);
+    mesh.set("u_scalar_colors", style.colors ? 1 : 0);
     mesh.set("u_range", glm::vec2(style.min, style.max));
     mesh.set("u_base_color", vec3(shape.base_color));
     mesh.set("u_flat", scene.flat_shading ? 1 : 0);

@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iostream>
 
 namespace gics {
 namespace {
@@ -89,6 +91,37 @@ TEST(CliRender, OwnScaleFramesEachShapeInItsCell) {
               1.0, 0.1);
 }
 
+TEST(CliRender, IsolinesAloneKeepTheBaseColour) {
+  const auto mesh = sphere_file();
+  const auto iso = test::temp_dir() / "iso.png", field = test::temp_dir() / "field.png";
+  const std::string args =
+      mesh.string() + " -s v:0 -n 8 --size 160x120 --supersample 1 --no-overlays";
+  ASSERT_EQ(run_command(gics(args + " --show isolines -o " + iso.string())).exit_code, 0);
+  ASSERT_EQ(run_command(gics(args + " --show field,isolines -o " + field.string())).exit_code, 0);
+  // Pixels with colour (not grey): the colormap's with the field, only the source marker's without.
+  const auto coloured = [](const render::Image& image) {
+    long long n = 0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+      const auto [lo, hi] = std::minmax({image.rgba[i], image.rgba[i + 1], image.rgba[i + 2]});
+      if (hi - lo > 30) ++n;
+    }
+    return n;
+  };
+  // Near-black pixels: the isolines (and the marker's rim); lit surface is never below 50.
+  const auto dark = [](const render::Image& image) {
+    long long n = 0;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+      if (std::max({image.rgba[i], image.rgba[i + 1], image.rgba[i + 2]}) < 35) ++n;
+    return n;
+  };
+  const render::Image a = render::read_png(iso), b = render::read_png(field);
+  const long long with_field = coloured(b);
+  EXPECT_GT(with_field, 2000);
+  EXPECT_LT(coloured(a) * 8, with_field);
+  std::cerr << "dark pixels: isolines only " << dark(a) << ", with the field " << dark(b) << '\n';
+  EXPECT_GT(dark(a), 2 * dark(b) / 3);  // the same isolines either way
+}
+
 TEST(CliRender, PerVertexValuesFromNpy) {
   const auto mesh = sphere_file();
   const Mesh m = procedural::icosphere(1.0, 2);
@@ -110,10 +143,15 @@ TEST(CliRender, BadInputIsOneLineAndLeavesNoFile) {
   const auto mesh = sphere_file();
   const auto out = test::temp_dir() / "bad.png";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--size 0x10", "--size"},           {"--size big", "--size"},
-      {"--show field", "need a --source"}, {"--show heat -s v:0", "--show 'heat'"},
-      {"-s v:99999", "out of range"},      {"--colormap rainbow", "unknown colormap"},
-      {"--camera 1,2", "--camera"},        {"--size 100000x10", "exceeds"},
+      {"--size 0x10", "--size"},
+      {"--size big", "--size"},
+      {"--show field", "need a --source"},
+      {"--show heat -s v:0", "--show 'heat'"},
+      {"--show isolines,signature-distance -s v:0", "use curves"},
+      {"-s v:99999", "out of range"},
+      {"--colormap rainbow", "unknown colormap"},
+      {"--camera 1,2", "--camera"},
+      {"--size 100000x10", "exceeds"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = run_command(gics(mesh.string() + " " + args + " -o " + out.string()));

@@ -90,8 +90,9 @@ class ShapeView {
 /// How scalars are coloured and where isolines are drawn; shared by all shapes.
 struct ScalarStyle {
   Colormap colormap = Colormap::viridis;
-  float min = 0.0f;  ///< value at the colormap's start
-  float max = 1.0f;  ///< value at its end
+  float min = 0.0f;    ///< value at the colormap's start
+  float max = 1.0f;    ///< value at its end
+  bool colors = true;  ///< colour the surface by the scalar (false: base colour, isolines only)
   bool isolines = false;
   float isoline_period = 0.0f;        ///< > 0: lines at every multiple of the period
   std::vector<float> isoline_levels;  ///< used instead of the period when not empty (≤ 128)
