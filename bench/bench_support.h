@@ -5,6 +5,8 @@
 
 #include <sys/resource.h>
 
+#include <benchmark/benchmark.h>
+
 #include <chrono>
 #include <map>
 #include <string>
@@ -15,6 +17,22 @@ namespace gics::bench {
 inline double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
+}
+
+/// Runs `work` (which handles `items` sources or right-hand sides) once per benchmark
+/// iteration, reports its wall time as the iteration time (use with UseManualTime) and returns
+/// the mean milliseconds per item.
+template <class Work>
+double ms_per_item(benchmark::State& state, std::size_t items, const Work& work) {
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    const double elapsed = ms_since(start);
+    state.SetIterationTime(elapsed * 1e-3);
+    ms += elapsed / static_cast<double>(items);
+  }
+  return ms / static_cast<double>(state.iterations());
 }
 
 /// ms per source of each method per case, filled by timing rows and read by ratio rows.

@@ -63,15 +63,9 @@ using gics::bench::timings;
 void BM_ExactSolve(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);
   const gics::ExactSolver solver(c.mesh);
-  double ms = 0.0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
+  const double ms = gics::bench::ms_per_item(state, c.sources.size(), [&] {
     for (const gics::Source& s : c.sources) benchmark::DoNotOptimize(solver.solve(s));
-    const double elapsed = ms_since(start);
-    state.SetIterationTime(elapsed * 1e-3);
-    ms += elapsed / static_cast<double>(c.sources.size());
-  }
-  ms /= static_cast<double>(state.iterations());
+  });
   timings()[name + "/ours"] = ms;
   state.counters["ms_per_source"] = ms;
   state.counters["vertices"] = c.mesh.n_vertices();
@@ -82,17 +76,11 @@ void BM_ExactSolveMany(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);
   const gics::ExactSolver solver(c.mesh);
   const auto threads = static_cast<int>(state.range(0));
-  double ms = 0.0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
+  state.counters["ms_per_source"] = gics::bench::ms_per_item(state, c.sources.size(), [&] {
     solver.solve_many(c.sources,
                       [](std::size_t, gics::DistanceField&& f) { benchmark::DoNotOptimize(f); },
                       {.threads = threads});
-    const double elapsed = ms_since(start);
-    state.SetIterationTime(elapsed * 1e-3);
-    ms += elapsed / static_cast<double>(c.sources.size());
-  }
-  state.counters["ms_per_source"] = ms / static_cast<double>(state.iterations());
+  });
   state.counters["peak_rss_MiB"] = gics::bench::peak_rss_mib();
 }
 

@@ -84,15 +84,9 @@ void BM_HeatPrecompute(benchmark::State& state, const std::string& name) {
 void BM_HeatSolve(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);
   const gics::HeatSolver solver(c.mesh);
-  double ms = 0.0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
+  const double ms = gics::bench::ms_per_item(state, c.sources.size(), [&] {
     for (const gics::Source& s : c.sources) benchmark::DoNotOptimize(solver.solve(s));
-    const double elapsed = ms_since(start);
-    state.SetIterationTime(elapsed * 1e-3);
-    ms += elapsed / static_cast<double>(c.sources.size());
-  }
-  ms /= static_cast<double>(state.iterations());
+  });
   timings()[name + "/ours_solve"] = ms;
   state.counters["ms_per_source"] = ms;
 }
@@ -101,17 +95,11 @@ void BM_HeatSolveMany(benchmark::State& state, const std::string& name) {
   const Case& c = get_case(name);
   const gics::HeatSolver solver(c.mesh);
   const auto threads = static_cast<int>(state.range(0));
-  double ms = 0.0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
+  const double ms = gics::bench::ms_per_item(state, c.sources.size(), [&] {
     solver.solve_many(c.sources,
                       [](std::size_t, gics::DistanceField&& f) { benchmark::DoNotOptimize(f); },
                       {.threads = threads});
-    const double elapsed = ms_since(start);
-    state.SetIterationTime(elapsed * 1e-3);
-    ms += elapsed / static_cast<double>(c.sources.size());
-  }
-  ms /= static_cast<double>(state.iterations());
+  });
   timings()[name + "/ours_many" + std::to_string(threads)] = ms;
   state.counters["ms_per_source"] = ms;
 }
@@ -134,21 +122,15 @@ void BM_CgalHeatSolve(benchmark::State& state, const std::string& name) {
   Case& c = get_case(name);
   CgalHeat heat(c.surface);
   auto distance = c.surface.add_property_map<VertexIndex, double>("v:bench_distance", 0.0).first;
-  double ms = 0.0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
+  const double ms = gics::bench::ms_per_item(state, c.sources.size(), [&] {
     for (const gics::Source& s : c.sources) {
       const VertexIndex v(static_cast<unsigned>(std::get<int>(s.elements.front())));
       heat.add_source(v);
       heat.estimate_geodesic_distances(distance);
       heat.remove_source(v);
     }
-    const double elapsed = ms_since(start);
-    state.SetIterationTime(elapsed * 1e-3);
-    ms += elapsed / static_cast<double>(c.sources.size());
-  }
+  });
   c.surface.remove_property_map(distance);
-  ms /= static_cast<double>(state.iterations());
   timings()[name + "/cgal_solve"] = ms;
   state.counters["ms_per_source"] = ms;
 }
@@ -256,16 +238,8 @@ BackendSystem& backend_system() {
 /// Times `solve` (k right-hand sides at once) and reports ms per right-hand side.
 template <class Solve>
 void time_backend(benchmark::State& state, const Solve& solve) {
-  const auto k = static_cast<double>(state.range(0));
-  double ms = 0.0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    solve();
-    const double elapsed = ms_since(start);
-    state.SetIterationTime(elapsed * 1e-3);
-    ms += elapsed / k;
-  }
-  state.counters["ms_per_rhs"] = ms / static_cast<double>(state.iterations());
+  state.counters["ms_per_rhs"] =
+      gics::bench::ms_per_item(state, static_cast<std::size_t>(state.range(0)), solve);
 }
 
 void BM_BackendEigenLDLT(benchmark::State& state) {

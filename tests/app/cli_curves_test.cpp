@@ -2,6 +2,7 @@
 // `gics crest-lines` and `gics match-curves` end to end.
 #include "gics/core/mesh_io.h"
 #include "gics/core/source.h"
+#include "point_sets.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
@@ -57,16 +58,7 @@ std::map<std::string, std::vector<Eigen::Vector3d>> curve_points(const std::file
   return out;
 }
 
-/// Mean distance from the points of a to their closest points of b.
-double mean_closest(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
-  double sum = 0.0;
-  for (const auto& p : a) {
-    double best = 1e300;
-    for (const auto& q : b) best = std::min(best, (p - q).norm());
-    sum += best;
-  }
-  return sum / static_cast<double>(a.size());
-}
+using test::mean_closest;
 
 TEST(CliCrestLines, WritesPolylinesThatReadBackAsSources) {
   const auto dir = test::temp_dir() / "crest";

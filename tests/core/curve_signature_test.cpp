@@ -7,6 +7,7 @@
 #include "gics/core/mesh_build.h"
 #include "gics/core/mesh_io.h"
 #include "gics/core/procedural.h"
+#include "point_sets.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
@@ -89,16 +90,7 @@ TEST(CurveSignature, InvalidCurveNamesItsIndex) {
   }
 }
 
-/// Mean distance from the points of a to their closest points of b.
-double mean_closest(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
-  double sum = 0.0;
-  for (const auto& p : a) {
-    double best = 1e300;
-    for (const auto& q : b) best = std::min(best, (p - q).norm());
-    sum += best;
-  }
-  return sum / static_cast<double>(a.size());
-}
+using test::mean_closest;
 
 // Paper §6.1 on TOSCA: two poses of the wolf share their triangulation (vertex i of one pose is
 // vertex i of the other), so a crest line of pose A, carried point by point (same face and
