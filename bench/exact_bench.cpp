@@ -8,8 +8,8 @@
 //   exact_bench --benchmark_counters_tabular=true
 //   exact_bench --benchmark_filter='ExactSolve/refined_elephant'   (our peak alone)
 #include "bench_support.h"
-#include "gics/core/exact_solver.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/geodesic/exact_solver.h"
+#include "gics/core/mesh/mesh_io.h"
 
 #include <benchmark/benchmark.h>
 #include "cgal_mesh.h"

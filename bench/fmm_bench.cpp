@@ -4,9 +4,9 @@
 // ms per source and the mean relative error over all vertices but each source's one-ring
 // (METHOD.md, "Accuracy").
 //   fmm_bench [--benchmark_filter=...]
-#include "gics/core/dijkstra_solver.h"
-#include "gics/core/fmm_solver.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/geodesic/dijkstra_solver.h"
+#include "gics/core/geodesic/fmm_solver.h"
+#include "gics/core/mesh/mesh_io.h"
 
 #include <benchmark/benchmark.h>
 #include "cgal_mesh.h"

@@ -5,12 +5,12 @@
 // CHOLMOD supernodal, our simplicial kernel) on man_6890's heat system.
 //   heat_bench --benchmark_counters_tabular=true
 #include "bench_support.h"
-#include "gics/core/cholesky.h"
-#include "gics/core/heat_solver.h"
-#include "gics/core/intrinsic_delaunay.h"
-#include "gics/core/laplacian.h"
-#include "gics/core/mesh_io.h"
-#include "gics/core/procedural.h"
+#include "gics/core/geodesic/cholesky.h"
+#include "gics/core/geodesic/heat_solver.h"
+#include "gics/core/geodesic/intrinsic_delaunay.h"
+#include "gics/core/geodesic/laplacian.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/mesh/procedural.h"
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <benchmark/benchmark.h>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Loading cost: parsing, validation and halfedge construction, per format and mesh size.
-#include "gics/core/mesh_io.h"
-#include "gics/core/topology.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/mesh/topology.h"
 
 #include <benchmark/benchmark.h>
 

@@ -2,7 +2,7 @@
 // Renderer speed on this machine's software rasterizer (Mesa llvmpipe through EGL): the frame
 // time of a 100k-face mesh with a scalar field, isolines and wireframe at 1920x1080, and the time
 // to export a 4K screenshot (with and without 2x supersampling). glFinish ends every frame.
-#include "gics/core/procedural.h"
+#include "gics/core/mesh/procedural.h"
 #include "gics/render/context.h"
 #include "gics/render/renderer.h"
 

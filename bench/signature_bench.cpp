@@ -6,11 +6,11 @@
 // all-vertex descriptors take minutes and run only with GICS_BENCH_EXACT_DESCRIPTORS=1.
 //   signature_bench --benchmark_counters_tabular=true
 #include "bench_support.h"
-#include "gics/core/descriptors.h"
-#include "gics/core/fmm_solver.h"
-#include "gics/core/heat_solver.h"
-#include "gics/core/isocontour.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/geodesic/fmm_solver.h"
+#include "gics/core/geodesic/heat_solver.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/signature/descriptors.h"
+#include "gics/core/signature/isocontour.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,50 +1,28 @@
 # SPDX-License-Identifier: MIT
 add_library(gics_core STATIC
-  src/array_io.cpp
-  src/atomic_file.cpp
-  src/cholesky.cpp
-  src/crest_lines.cpp
-  src/curvature.cpp
-  src/curve_signature.cpp
-  src/decimation.cpp
-  src/descriptor_io.cpp
-  src/descriptors.cpp
-  src/dijkstra_solver.cpp
-  src/error.cpp
-  src/evaluation.cpp
-  src/exact_field.cpp
-  src/exact_isocontours.cpp
-  src/exact_solver.cpp
-  src/exact_windows.cpp
-  src/feature_cache.cpp
-  src/fmm_solver.cpp
-  src/geodesic_descriptors.cpp
-  src/geodesic.cpp
-  src/ground_truth.cpp
-  src/heat_solver.cpp
-  src/intrinsic_delaunay.cpp
-  src/isocontour.cpp
-  src/laplacian.cpp
-  src/mesh.cpp
-  src/mesh_build.cpp
-  src/mesh_io.cpp
-  src/obj_reader.cpp
-  src/off_reader.cpp
-  src/openmesh_readers.cpp
-  src/point_descriptor.cpp
-  src/parallel_batches.cpp
-  src/procedural.cpp
-  src/signature.cpp
-  src/soft_map.cpp
-  src/solver_factory.cpp
-  src/soup_checks.cpp
-  src/soup_importer.cpp
-  src/source.cpp
-  src/spectral_descriptors.cpp
-  src/spectrum.cpp
-  src/stability.cpp
-  src/text_lines.cpp
-  src/topology.cpp
+  # support/: errors, progress, atomic files, .npy arrays, hashing, text lines, parallel batches
+  src/support/array_io.cpp src/support/atomic_file.cpp src/support/error.cpp
+  src/support/parallel_batches.cpp src/support/text_lines.cpp
+  # mesh/: the mesh, building and checking it, readers and writers, topology, procedural meshes, decimation
+  src/mesh/decimation.cpp src/mesh/mesh.cpp src/mesh/mesh_build.cpp src/mesh/mesh_io.cpp
+  src/mesh/obj_reader.cpp src/mesh/off_reader.cpp src/mesh/openmesh_readers.cpp
+  src/mesh/procedural.cpp src/mesh/soup_checks.cpp src/mesh/soup_importer.cpp src/mesh/topology.cpp
+  # geodesic/: sources, the solver interface and its four solvers with their linear algebra
+  src/geodesic/cholesky.cpp src/geodesic/dijkstra_solver.cpp src/geodesic/exact_field.cpp
+  src/geodesic/exact_solver.cpp src/geodesic/exact_windows.cpp src/geodesic/fmm_solver.cpp
+  src/geodesic/geodesic.cpp src/geodesic/heat_solver.cpp src/geodesic/intrinsic_delaunay.cpp
+  src/geodesic/laplacian.cpp src/geodesic/solver_factory.cpp src/geodesic/source.cpp
+  # signature/: isocontours, the signature and its distance, all-vertex descriptors and their files
+  src/signature/curve_signature.cpp src/signature/descriptor_io.cpp src/signature/descriptors.cpp
+  src/signature/exact_isocontours.cpp src/signature/isocontour.cpp src/signature/signature.cpp
+  # baselines/: the point-descriptor interface, GICS beside WKS, HKS, HOG and Tevs
+  src/baselines/feature_cache.cpp src/baselines/geodesic_descriptors.cpp
+  src/baselines/point_descriptor.cpp src/baselines/spectral_descriptors.cpp
+  src/baselines/spectrum.cpp
+  # evaluation/: ground truth, CMC / ROC / Princeton, decimation stability
+  src/evaluation/evaluation.cpp src/evaluation/ground_truth.cpp src/evaluation/stability.cpp
+  # applications/: the paper's section 6: curvature and crest lines, soft maps
+  src/applications/crest_lines.cpp src/applications/curvature.cpp src/applications/soft_map.cpp
 )
 add_library(gics::core ALIAS gics_core)
 target_include_directories(gics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -56,4 +34,5 @@ target_compile_definitions(gics_core PUBLIC _USE_MATH_DEFINES)
 gics_target_options(gics_core)
 # The heat method's batched solves are bit-identical to single ones only if no multiply-add is
 # fused differently in vectorized and scalar code.
-set_source_files_properties(src/cholesky.cpp src/heat_solver.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(src/geodesic/cholesky.cpp src/geodesic/heat_solver.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

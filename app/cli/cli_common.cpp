@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 
-#include "gics/core/error.h"
+#include "gics/core/support/error.h"
 
 #include <charconv>
 

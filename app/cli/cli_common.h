@@ -2,9 +2,9 @@
 // Options and parsing shared by several `gics` subcommands.
 #pragma once
 
-#include "gics/core/geodesic.h"
-#include "gics/core/signature.h"
-#include "gics/core/source.h"
+#include "gics/core/geodesic/geodesic.h"
+#include "gics/core/geodesic/source.h"
+#include "gics/core/signature/signature.h"
 
 #include <CLI/CLI.hpp>
 

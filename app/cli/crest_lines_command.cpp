@@ -2,9 +2,9 @@
 #include "commands.h"
 #include "curve_files.h"
 
-#include "gics/core/crest_lines.h"
-#include "gics/core/error.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/applications/crest_lines.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/support/error.h"
 
 #include <iostream>
 #include <memory>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "curve_files.h"
 
-#include "gics/core/array_io.h"
-#include "gics/core/atomic_file.h"
-#include "gics/core/error.h"
+#include "gics/core/support/array_io.h"
+#include "gics/core/support/atomic_file.h"
+#include "gics/core/support/error.h"
 
 #include <nlohmann/json.hpp>
 

@@ -6,8 +6,8 @@
 // (an index: file, type, strength, length, points, closed per curve).
 #pragma once
 
-#include "gics/core/crest_lines.h"
-#include "gics/core/mesh.h"
+#include "gics/core/applications/crest_lines.h"
+#include "gics/core/mesh/mesh.h"
 
 #include <filesystem>
 #include <string>

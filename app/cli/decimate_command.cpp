@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "commands.h"
 
-#include "gics/core/decimation.h"
-#include "gics/core/error.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/mesh/decimation.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/support/error.h"
 
 #include <iostream>
 #include <memory>

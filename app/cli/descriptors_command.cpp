@@ -3,8 +3,8 @@
 #include "commands.h"
 #include "progress_bar.h"
 
-#include "gics/core/descriptor_io.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/signature/descriptor_io.h"
 
 #include <iostream>
 #include <memory>

@@ -3,10 +3,10 @@
 #include "commands.h"
 #include "progress_bar.h"
 
-#include "gics/core/array_io.h"
-#include "gics/core/descriptor_io.h"
-#include "gics/core/error.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/signature/descriptor_io.h"
+#include "gics/core/support/array_io.h"
+#include "gics/core/support/error.h"
 
 #include <filesystem>
 #include <iostream>

@@ -5,14 +5,14 @@
 #include "commands.h"
 #include "progress_bar.h"
 
-#include "gics/core/array_io.h"
-#include "gics/core/atomic_file.h"
-#include "gics/core/descriptor_io.h"
-#include "gics/core/error.h"
-#include "gics/core/evaluation.h"
-#include "gics/core/feature_cache.h"
-#include "gics/core/ground_truth.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/baselines/feature_cache.h"
+#include "gics/core/evaluation/evaluation.h"
+#include "gics/core/evaluation/ground_truth.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/signature/descriptor_io.h"
+#include "gics/core/support/array_io.h"
+#include "gics/core/support/atomic_file.h"
+#include "gics/core/support/error.h"
 
 #include <nlohmann/json.hpp>
 

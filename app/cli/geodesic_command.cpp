@@ -2,10 +2,10 @@
 #include "cli_common.h"
 #include "commands.h"
 
-#include "gics/core/array_io.h"
-#include "gics/core/geodesic.h"
-#include "gics/core/mesh_io.h"
-#include "gics/core/source.h"
+#include "gics/core/geodesic/geodesic.h"
+#include "gics/core/geodesic/source.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/support/array_io.h"
 
 #include <cstdio>
 #include <memory>

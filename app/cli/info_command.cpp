@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "commands.h"
 
-#include "gics/core/mesh_io.h"
-#include "gics/core/topology.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/mesh/topology.h"
 
 #include <nlohmann/json.hpp>
 

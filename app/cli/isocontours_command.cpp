@@ -2,11 +2,11 @@
 #include "cli_common.h"
 #include "commands.h"
 
-#include "gics/core/atomic_file.h"
-#include "gics/core/error.h"
-#include "gics/core/exact_isocontours.h"
-#include "gics/core/isocontour.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/signature/exact_isocontours.h"
+#include "gics/core/signature/isocontour.h"
+#include "gics/core/support/atomic_file.h"
+#include "gics/core/support/error.h"
 
 #include <memory>
 

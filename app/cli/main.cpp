@@ -3,8 +3,8 @@
 // 2 bad usage (CLI11's message), 3 internal error, 130 cancelled (Ctrl-C).
 #include "commands.h"
 
-#include "gics/core/error.h"
-#include "gics/core/progress.h"
+#include "gics/core/support/error.h"
+#include "gics/core/support/progress.h"
 
 #include <iostream>
 

@@ -4,10 +4,10 @@
 #include "curve_files.h"
 #include "progress_bar.h"
 
-#include "gics/core/array_io.h"
-#include "gics/core/atomic_file.h"
-#include "gics/core/curve_signature.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/signature/curve_signature.h"
+#include "gics/core/support/array_io.h"
+#include "gics/core/support/atomic_file.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,7 +2,7 @@
 // A progress bar on stderr for long CLI work; doubles as the gics::Progress callback.
 #pragma once
 
-#include "gics/core/progress.h"
+#include "gics/core/support/progress.h"
 
 #include <chrono>
 #include <string>

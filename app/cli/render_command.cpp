@@ -5,11 +5,11 @@
 #include "progress_bar.h"
 
 #include "gics/app/source_view.h"
-#include "gics/core/array_io.h"
-#include "gics/core/descriptor_io.h"
-#include "gics/core/descriptors.h"
-#include "gics/core/error.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/signature/descriptor_io.h"
+#include "gics/core/signature/descriptors.h"
+#include "gics/core/support/array_io.h"
+#include "gics/core/support/error.h"
 #include "gics/render/context.h"
 #include "gics/render/renderer.h"
 

@@ -2,9 +2,9 @@
 #include "cli_common.h"
 #include "commands.h"
 
-#include "gics/core/array_io.h"
-#include "gics/core/atomic_file.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/support/array_io.h"
+#include "gics/core/support/atomic_file.h"
 
 #include <nlohmann/json.hpp>
 

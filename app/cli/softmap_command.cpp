@@ -3,11 +3,11 @@
 #include "commands.h"
 #include "progress_bar.h"
 
-#include "gics/core/array_io.h"
-#include "gics/core/atomic_file.h"
-#include "gics/core/error.h"
-#include "gics/core/mesh_io.h"
-#include "gics/core/soft_map.h"
+#include "gics/core/applications/soft_map.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/support/array_io.h"
+#include "gics/core/support/atomic_file.h"
+#include "gics/core/support/error.h"
 
 #include <chrono>
 #include <cstdio>

@@ -2,13 +2,13 @@
 #include "commands.h"
 #include "progress_bar.h"
 
-#include "gics/core/array_io.h"
-#include "gics/core/atomic_file.h"
-#include "gics/core/decimation.h"
-#include "gics/core/error.h"
-#include "gics/core/ground_truth.h"
-#include "gics/core/mesh_io.h"
-#include "gics/core/stability.h"
+#include "gics/core/evaluation/ground_truth.h"
+#include "gics/core/evaluation/stability.h"
+#include "gics/core/mesh/decimation.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/support/array_io.h"
+#include "gics/core/support/atomic_file.h"
+#include "gics/core/support/error.h"
 
 #include <nlohmann/json.hpp>
 

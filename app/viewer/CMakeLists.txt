@@ -8,6 +8,11 @@ add_library(gics_viewer_lib STATIC
   plot_export.cpp
   plot_widget.cpp
   session.cpp
+  session_crest_lines.cpp
+  session_descriptors.cpp
+  session_scene.cpp
+  session_soft_map.cpp
+  session_source.cpp
   sketch.cpp
   viewer_state.cpp
   viewport.cpp

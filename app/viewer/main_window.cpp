@@ -7,7 +7,7 @@
 #include "viewport.h"
 
 #include "gics/app/source_view.h"
-#include "gics/core/atomic_file.h"
+#include "gics/core/support/atomic_file.h"
 #include "gics/render/image.h"
 
 #include <QAction>

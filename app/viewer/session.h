@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // gics::viewer::Session: owns the AppState and every change to it — loading shapes, picking a
-// source, sketching, parameters — and the background descriptor jobs. Widgets call it and
+// source, sketching, parameters — and the background jobs (the source, descriptors, crest
+// lines, soft maps; one session_*.cpp each, records in session_jobs.h). Widgets call it and
 // repaint on changed(); it never touches GL, so it runs under QT_QPA_PLATFORM=offscreen.
 #pragma once
 
@@ -122,7 +123,7 @@ class Session : public QObject {
   void soft_map_finished();     ///< the soft map job ended (done, cancelled or failed)
 
  private:
-  struct Job;
+  struct DescriptorJob;
   struct SourceJob;
   struct CrestJob;
   struct SoftMapJob;
@@ -132,8 +133,8 @@ class Session : public QObject {
   QString recompute_curve_matches();  // returns the status bar's report, empty when none
   void add_shape(Mesh mesh, const std::string& path, const std::string& name);
   void rebuild_solvers();
-  void start_next_job();
-  void job_finished();
+  void start_next_descriptor_job();
+  void descriptor_job_finished();
   void poll_progress();
   /// A source to compute: its shape, the label shown, and what to do once it is shown.
   struct SourceRequest {
@@ -154,7 +155,7 @@ class Session : public QObject {
 
   AppState state_;
   std::filesystem::path cache_dir_;
-  std::unique_ptr<Job> job_;
+  std::unique_ptr<DescriptorJob> descriptor_job_;
   std::unique_ptr<SourceJob> source_job_;
   std::optional<SourceRequest> pending_source_;
   std::unique_ptr<CrestJob> crest_job_;

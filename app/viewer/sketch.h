@@ -4,8 +4,8 @@
 // SurfacePolyline (every two consecutive points share a face).
 #pragma once
 
-#include "gics/core/mesh.h"
-#include "gics/core/source.h"
+#include "gics/core/geodesic/source.h"
+#include "gics/core/mesh/mesh.h"
 
 #include <vector>
 

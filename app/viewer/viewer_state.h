@@ -4,13 +4,13 @@
 // and the parameters. Widgets read it and ask the Session to change it; nothing else holds state.
 #pragma once
 
-#include "gics/core/crest_lines.h"
-#include "gics/core/descriptors.h"
-#include "gics/core/geodesic.h"
-#include "gics/core/mesh.h"
-#include "gics/core/signature.h"
-#include "gics/core/soft_map.h"
-#include "gics/core/source.h"
+#include "gics/core/applications/crest_lines.h"
+#include "gics/core/applications/soft_map.h"
+#include "gics/core/geodesic/geodesic.h"
+#include "gics/core/geodesic/source.h"
+#include "gics/core/mesh/mesh.h"
+#include "gics/core/signature/descriptors.h"
+#include "gics/core/signature/signature.h"
 #include "gics/render/scene.h"
 
 #include <Eigen/Core>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "gics/render/camera.h"
 
-#include "gics/core/error.h"
+#include "gics/core/support/error.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -2,7 +2,7 @@
 #include "gics/render/colormap.h"
 
 #include "embedded_file.h"
-#include "gics/core/error.h"
+#include "gics/core/support/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "gics/render/image.h"
 
-#include "gics/core/atomic_file.h"
-#include "gics/core/error.h"
+#include "gics/core/support/atomic_file.h"
+#include "gics/core/support/error.h"
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "overlay.h"
 
-#include "gics/core/error.h"
+#include "gics/core/support/error.h"
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>

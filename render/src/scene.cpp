@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "gics/render/scene.h"
 
-#include "gics/core/error.h"
-#include "gics/core/mesh.h"
+#include "gics/core/mesh/mesh.h"
+#include "gics/core/support/error.h"
 
 #include <Eigen/Geometry>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `gics crest-lines` and `gics match-curves` end to end.
-#include "gics/core/mesh_io.h"
-#include "gics/core/source.h"
+#include "gics/core/geodesic/source.h"
+#include "gics/core/mesh/mesh_io.h"
 #include "point_sets.h"
 #include "test_paths.h"
 

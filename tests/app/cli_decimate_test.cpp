@@ -2,8 +2,8 @@
 // `gics decimate` and `gics stability` end to end: the vertex count asked for, survivors at
 // their original positions, a vertex map that pairs them, zero instability of a mesh against
 // itself, and one-line errors.
-#include "gics/core/ground_truth.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/evaluation/ground_truth.h"
+#include "gics/core/mesh/mesh_io.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `gics geodesic` end to end: the binary's output equals the library's solve on the same file.
-#include "gics/core/dijkstra_solver.h"
-#include "gics/core/exact_solver.h"
-#include "gics/core/fmm_solver.h"
-#include "gics/core/mesh_io.h"
+#include "gics/core/geodesic/dijkstra_solver.h"
+#include "gics/core/geodesic/exact_solver.h"
+#include "gics/core/geodesic/fmm_solver.h"
+#include "gics/core/mesh/mesh_io.h"
 
 #include "test_paths.h"
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `gics render` end to end (EGL, no X server): valid PNGs of the requested size, the layers it
 // is asked for, and clear refusals of bad input that leave no file behind.
-#include "gics/core/array_io.h"
-#include "gics/core/procedural.h"
+#include "gics/core/mesh/procedural.h"
+#include "gics/core/support/array_io.h"
 #include "gics/render/image.h"
 #include "test_paths.h"
 

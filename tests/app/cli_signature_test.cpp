@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // `gics signature`, `descriptors`, `distance-map` and `isocontours` end to end.
-#include "gics/core/descriptor_io.h"
-#include "gics/core/exact_solver.h"
-#include "gics/core/heat_solver.h"
-#include "gics/core/isocontour.h"
-#include "gics/core/mesh_io.h"
-#include "gics/core/procedural.h"
-#include "gics/core/signature.h"
+#include "gics/core/geodesic/exact_solver.h"
+#include "gics/core/geodesic/heat_solver.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/mesh/procedural.h"
+#include "gics/core/signature/descriptor_io.h"
+#include "gics/core/signature/isocontour.h"
+#include "gics/core/signature/signature.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>

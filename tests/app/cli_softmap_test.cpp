@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `gics softmap` end to end: a row-stochastic float32 .npy of the right shape.
-#include "gics/core/array_io.h"
-#include "gics/core/procedural.h"
+#include "gics/core/mesh/procedural.h"
+#include "gics/core/support/array_io.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>

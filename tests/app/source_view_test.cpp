@@ -2,8 +2,8 @@
 // gics::app's translation of core results into render quantities (shared by gics render and
 // gics-viewer): curves per radius, source markers, plot series and best matches.
 #include "gics/app/source_view.h"
-#include "gics/core/geodesic.h"
-#include "gics/core/procedural.h"
+#include "gics/core/geodesic/geodesic.h"
+#include "gics/core/mesh/procedural.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include "sketch.h"
 #include "viewport.h"
 
-#include "gics/core/descriptor_io.h"
+#include "gics/core/signature/descriptor_io.h"
 #include "gics/render/image.h"
 
 #include <QApplication>

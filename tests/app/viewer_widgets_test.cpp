@@ -8,9 +8,9 @@
 #include "sketch.h"
 
 #include "gics/app/source_view.h"
-#include "gics/core/mesh_build.h"
-#include "gics/core/mesh_io.h"
-#include "gics/core/procedural.h"
+#include "gics/core/mesh/mesh_build.h"
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/mesh/procedural.h"
 
 #include <QApplication>
 #include <QListWidget>
@@ -29,8 +29,8 @@ using namespace gics::viewer;
 namespace {
 const QString kMeshes = QStringLiteral(GICS_RESOURCES "/meshes");
 
-// The elliptic cylinder of tests/core/crest_lines_test.cpp: x = 2 cos θ, y = sin θ, z in
-// [0, 4]; its only crests are the two ridges (±2, 0, z).
+// The elliptic cylinder of tests/core/applications/crest_lines_test.cpp: x = 2 cos θ, y = sin θ, z
+// in [0, 4]; its only crests are the two ridges (±2, 0, z).
 Mesh elliptic_cylinder(int n_around = 96, int n_along = 48) {
   const Mesh c = procedural::cylinder(1.0, 4.0, n_around, n_along);
   Eigen::MatrixX3d V = c.V();

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The camera's geometry, without GL: standard views, turntable, trackball, fit, zoom.
 #include "gics/render/camera.h"
-#include "gics/core/error.h"
+#include "gics/core/support/error.h"
 
 #include <gtest/gtest.h>
 

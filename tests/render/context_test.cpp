@@ -3,7 +3,7 @@
 // (run under xvfb-run by ctest; skipped where no display can be opened).
 #include "golden.h"
 
-#include "gics/core/procedural.h"
+#include "gics/core/mesh/procedural.h"
 #include "gics/render/context.h"
 #include "gics/render/renderer.h"
 

@@ -4,7 +4,7 @@
 #include "golden.h"
 #include "render_fixture.h"
 
-#include "gics/core/procedural.h"
+#include "gics/core/mesh/procedural.h"
 
 #include <cmath>
 

@@ -3,7 +3,7 @@
 // small procedural meshes, and pixel helpers.
 #pragma once
 
-#include "gics/core/mesh.h"
+#include "gics/core/mesh/mesh.h"
 #include "gics/render/context.h"
 #include "gics/render/renderer.h"
 

@@ -3,7 +3,7 @@
 #include "render_fixture.h"
 
 #include "embedded_file.h"
-#include "gics/core/procedural.h"
+#include "gics/core/mesh/procedural.h"
 #include "gics/render/colormap.h"
 #include "gl_program.h"
 #include "overlay.h"

@@ -3,8 +3,8 @@
 // exact solver's tests compare against.
 #pragma once
 
-#include "gics/core/mesh.h"
-#include "gics/core/source.h"
+#include "gics/core/geodesic/source.h"
+#include "gics/core/mesh/mesh.h"
 
 #include "cgal_mesh.h"
 

@@ -3,7 +3,7 @@
 // reference or the peer (header-only; CGAL is never linked into gics::core).
 #pragma once
 
-#include "gics/core/mesh.h"
+#include "gics/core/mesh/mesh.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

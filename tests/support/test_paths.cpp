@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "test_paths.h"
 
-#include "gics/core/mesh_io.h"
+#include "gics/core/mesh/mesh_io.h"
 
 #include <gtest/gtest.h>
 

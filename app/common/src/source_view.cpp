@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "gics/app/source_view.h"
 
-#include "gics/core/exact_isocontours.h"
-#include "gics/core/isocontour.h"
+#include "gics/core/signature/exact_isocontours.h"
+#include "gics/core/signature/isocontour.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // framebuffers it creates, so neither context needs a default framebuffer.
 #pragma once
 
-#include "gics/core/error.h"
+#include "gics/core/support/error.h"
 
 #include <memory>
 #include <string>

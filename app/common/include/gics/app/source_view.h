@@ -4,10 +4,10 @@
 // re-implements a formula; this is only the translation into curves, markers and plots).
 #pragma once
 
-#include "gics/core/exact_solver.h"
-#include "gics/core/geodesic.h"
-#include "gics/core/signature.h"
-#include "gics/core/source.h"
+#include "gics/core/geodesic/exact_solver.h"
+#include "gics/core/geodesic/geodesic.h"
+#include "gics/core/geodesic/source.h"
+#include "gics/core/signature/signature.h"
 #include "gics/render/scene.h"
 
 #include <Eigen/Core>

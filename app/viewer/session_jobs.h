@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// Private to the Session's files (session*.cpp): the records of its background jobs — the
+// source, descriptors, crest lines, soft maps — each created and finished in its own file, and
+// the colour the source is drawn in.
+#pragma once
+
+#include "session.h"
+
+#include "gics/core/applications/crest_lines.h"
+#include "gics/core/applications/soft_map.h"
+#include "gics/core/signature/descriptors.h"
+
+#include <QElapsedTimer>
+#include <QFutureWatcher>
+#include <QTimer>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gics::viewer {
+
+inline const render::Rgba kSourceColor = {1.0f, 0.15f, 0.1f, 1.0f};
+
+/// A source's field, signature and curves, or why they could not be computed.
+struct SourceJobResult {
+  std::optional<SourceState> state;
+  std::string error;
+};
+
+/// One source being computed off the UI thread; the newest request waits in `pending` (only the
+/// last one counts, so fast clicks do not queue solves).
+struct Session::SourceJob {
+  SourceRequest request;
+  QElapsedTimer timer;
+  QFutureWatcher<SourceJobResult> watcher;
+};
+
+struct DescriptorJobResult {
+  std::shared_ptr<const Descriptors> descriptors;
+  std::string error;
+  bool cancelled = false;
+};
+
+struct Session::DescriptorJob {
+  std::uint64_t shape_id = 0;
+  std::uint64_t generation = 0;
+  std::string name;
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+  std::shared_ptr<std::atomic<double>> progress = std::make_shared<std::atomic<double>>(0.0);
+  QFutureWatcher<DescriptorJobResult> watcher;
+};
+
+struct CrestShapeResult {
+  std::uint64_t shape_id = 0;
+  std::shared_ptr<const CrestLines> lines;
+  std::vector<Signature> signatures;
+  std::string error;
+};
+
+struct CrestJobResult {
+  std::vector<CrestShapeResult> shapes;
+  bool cancelled = false;
+};
+
+struct Session::CrestJob {
+  std::uint64_t generation = 0;
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+  QFutureWatcher<CrestJobResult> watcher;
+};
+
+struct SoftMapJobResult {
+  std::shared_ptr<const SoftMap> map;
+  std::string error;
+  bool cancelled = false;
+  double seconds = 0.0;
+};
+
+struct Session::SoftMapJob {
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+  /// 0–0.5: the compatibility matrix, 0.5–1: the Sinkhorn iterations (of max_iterations)
+  std::shared_ptr<std::atomic<double>> progress = std::make_shared<std::atomic<double>>(0.0);
+  QTimer timer;  // reports progress to the status bar
+  QFutureWatcher<SoftMapJobResult> watcher;
+};
+
+}  // namespace gics::viewer

@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: MIT
+// What the Session's state shows: D_GICS heatmaps, the render::Scene's quantities and style,
+// the overlays, the plotted signatures and the hover readout.
+#include "session.h"
+
+#include "session_jobs.h"
+#include "sketch.h"
+
+#include "gics/app/source_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gics::viewer {
+namespace {
+
+const render::Rgba kCurrentColor = {0.05f, 0.05f, 0.05f, 1.0f};
+const render::Rgba kSketchColor = {0.05f, 0.05f, 0.05f, 1.0f};
+const render::Rgba kMatchColor = {0.0f, 0.85f, 1.0f, 1.0f};
+const render::Rgba kRidgeColor = {0.95f, 0.55f, 0.0f, 1.0f};
+const render::Rgba kValleyColor = {0.0f, 0.6f, 0.45f, 1.0f};
+
+// Curve matching: red (near) to blue (far).
+render::Rgba near_far_color(double t) {
+  const float u = static_cast<float>(std::clamp(std::isfinite(t) ? t : 1.0, 0.0, 1.0));
+  return {1.0f - u, 0.0f, u, 1.0f};
+}
+
+// Equal quantities are not set again, so the renderer does not re-upload them (STYLE.md §12).
+bool same_curves(const std::vector<render::Curve>& a, const std::vector<render::Curve>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const render::Curve& x, const render::Curve& y) {
+                      return x.points == y.points && x.colors == y.colors && x.color == y.color &&
+                             x.closed == y.closed;
+                    });
+}
+
+bool same_markers(const std::vector<render::Marker>& a, const std::vector<render::Marker>& b) {
+  return std::equal(
+      a.begin(), a.end(), b.begin(), b.end(), [](const render::Marker& x, const render::Marker& y) {
+        return x.position == y.position && x.color == y.color && x.size_px == y.size_px;
+      });
+}
+
+}  // namespace
+
+void Session::recompute_heatmaps() {
+  state_.heatmap_max = 0.0f;
+  for (ViewerShape& s : state_.shapes) {
+    s.heatmap.resize(0);
+    if (!state_.source || !s.descriptors) continue;
+    try {
+      s.heatmap = distance_map(state_.source->signature, *s.descriptors);
+    } catch (const std::exception& e) {
+      emit error(QString::fromStdString("heatmap of " + s.name() + ": " + e.what()));
+      continue;
+    }
+    for (Eigen::Index i = 0; i < s.heatmap.size(); ++i)
+      if (std::isfinite(s.heatmap[i]))
+        state_.heatmap_max = std::max(state_.heatmap_max, static_cast<float>(s.heatmap[i]));
+  }
+}
+
+std::vector<PlottedSignature> Session::plotted() const {
+  std::vector<PlottedSignature> out = state_.pinned;
+  if (state_.source) out.push_back({state_.source->label, state_.source->signature, kCurrentColor});
+  return out;
+}
+
+QString Session::readout(std::size_t shape, int vertex) const {
+  if (shape >= state_.shapes.size()) return {};
+  const ViewerShape& s = state_.shapes[shape];
+  QString text = QString("%1  vertex %2").arg(QString::fromStdString(s.name())).arg(vertex);
+  if (state_.source && state_.source->shape_id == s.id() && vertex < state_.source->field.size())
+    text += QString("  geodesic distance %1").arg(state_.source->field[vertex], 0, 'g', 5);
+  if (vertex < s.heatmap.size())
+    text += QString("  D_GICS %1").arg(s.heatmap[vertex], 0, 'g', 5);
+  else if (state_.source && !s.descriptors)
+    text += QString("  D_GICS: descriptors %1").arg(to_string(s.descriptor_status));
+  return text;
+}
+
+void Session::refresh_scene() {
+  render::Scene& scene = state_.scene;
+  const ViewerParams& p = state_.params;
+  const bool heat_mode = p.show_heatmap && state_.source &&
+                         std::any_of(state_.shapes.begin(), state_.shapes.end(),
+                                     [](const ViewerShape& s) { return s.heatmap.size() > 0; });
+  double crest_distance_max = 0.0;  // one red-to-blue scale over every shape
+  for (const ViewerShape& s : state_.shapes)
+    for (Eigen::Index i = 0; i < s.crest_distances.size(); ++i)
+      if (std::isfinite(s.crest_distances[i]))
+        crest_distance_max = std::max(crest_distance_max, s.crest_distances[i]);
+  for (ViewerShape& s : state_.shapes) {
+    const bool is_source = state_.source && state_.source->shape_id == s.id();
+    // scalar: D_GICS in heat mode, else the source's distance field on its own shape
+    const Eigen::VectorXd* values = nullptr;
+    if (heat_mode && s.heatmap.size() > 0)
+      values = &s.heatmap;
+    else if (!heat_mode && is_source)
+      values = &state_.source->field;
+    Eigen::VectorXd row;  // soft map mode: the clicked vertex's distribution on the target
+    const bool row_mode = state_.soft_map && state_.soft_map->map && state_.soft_map->vertex >= 0;
+    if (row_mode && s.id() == state_.soft_map->target_id) {
+      row = state_.soft_map->map->probabilities.row(state_.soft_map->vertex).transpose();
+      values = &row;
+    }
+    if (values) {
+      std::vector<float> scalar = app::to_float(*values);
+      if (scalar != s.view->scalar()) s.view->set_scalar(std::move(scalar));
+    } else if (s.view->has_scalar()) {
+      s.view->clear_scalar();
+    }
+    // curves: isocontours on the source shape, the sketch being drawn
+    std::vector<render::Curve> curves;
+    // matching curves: the crest lines coloured by distance say it all (no isocontours, no
+    // per-vertex best matches, which would hide them)
+    const bool curve_mode = p.show_crest_lines && state_.curve_query &&
+                            std::any_of(state_.shapes.begin(), state_.shapes.end(),
+                                        [](const ViewerShape& x) { return x.crest_best >= 0; });
+    if (is_source && p.show_curves && !curve_mode) curves = state_.source->curves;
+    if (state_.sketch && state_.sketch->shape_id == s.id() && !state_.sketch->clicks.empty()) {
+      const SurfacePolyline line = sketch_polyline(*s.mesh, state_.sketch->clicks);
+      render::Curve c;
+      c.color = kSketchColor;
+      for (const SurfacePoint& q : line.points)
+        c.points.push_back(position(*s.mesh, q).cast<float>());
+      if (c.points.size() >= 2) curves.push_back(std::move(c));
+    }
+    if (p.show_crest_lines && s.crest_lines) {
+      const bool matching = s.crest_distances.size() > 0;
+      const std::vector<CrestLine>& lines = s.crest_lines->lines;
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        render::Curve c;
+        c.closed = lines[i].closed;
+        for (const Eigen::Vector3d& q : lines[i].positions) c.points.push_back(q.cast<float>());
+        if (matching)
+          c.color = near_far_color(s.crest_distances[static_cast<Eigen::Index>(i)] /
+                                   std::max(crest_distance_max, 1e-300));
+        else
+          c.color = lines[i].type == CrestType::ridge ? kRidgeColor : kValleyColor;
+        if (c.points.size() >= 2) curves.push_back(std::move(c));
+      }
+    }
+    if (!same_curves(curves, s.view->curves())) s.view->set_curves(std::move(curves));
+    // markers: the source, the best matches, the sketch's clicks
+    std::vector<render::Marker> markers;
+    if (p.show_markers) {
+      if (s.heatmap.size() > 0 && p.best_matches > 0 && !curve_mode)
+        markers = app::best_match_markers(*s.mesh, s.heatmap, p.best_matches, kMatchColor);
+      if (is_source && !curve_mode)
+        markers.insert(markers.end(), state_.source->markers.begin(), state_.source->markers.end());
+    }
+    if (p.show_crest_lines && s.crest_lines && s.crest_best >= 0) {  // the best match, marked
+      const std::vector<Eigen::Vector3d>& q =
+          s.crest_lines->lines[static_cast<std::size_t>(s.crest_best)].positions;
+      const std::size_t step = std::max<std::size_t>(1, q.size() / 8);
+      for (std::size_t k = 0; k < q.size(); k += step)
+        markers.push_back({q[k].cast<float>(), kMatchColor, 10.0f});
+    }
+    if (state_.soft_map && state_.soft_map->map && state_.soft_map->vertex >= 0 &&
+        state_.soft_map->source_id == s.id())
+      markers.push_back({s.mesh->V().row(state_.soft_map->vertex).transpose().cast<float>(),
+                         kSourceColor, 12.0f});
+    if (state_.sketch && state_.sketch->shape_id == s.id())
+      for (const SurfacePoint& q : state_.sketch->clicks)
+        markers.push_back({position(*s.mesh, q).cast<float>(), kSketchColor, 9.0f});
+    if (!same_markers(markers, s.view->markers())) s.view->set_markers(std::move(markers));
+  }
+  // one style for every shape, so one colorbar reads them all
+  render::ScalarStyle& style = scene.scalar;
+  style.colormap = p.colormap;
+  style.isoline_width_px = p.isoline_width_px;
+  style.isolines = false;
+  style.isoline_levels.clear();
+  float max = 1.0f;
+  const bool row_mode = state_.soft_map && state_.soft_map->map && state_.soft_map->vertex >= 0;
+  if (row_mode) {
+    max = static_cast<float>(
+        state_.soft_map->map->probabilities.row(state_.soft_map->vertex).maxCoeff());
+    scene.overlays.colorbar_label = "soft map probability";
+  } else if (heat_mode) {
+    max = state_.heatmap_max;
+    scene.overlays.colorbar_label = "D_GICS";
+  } else if (state_.source) {
+    max = static_cast<float>(state_.source->signature.dmax);
+    scene.overlays.colorbar_label = "geodesic distance";
+    if (p.show_isolines) {
+      style.isolines = true;
+      const Signature& sig = state_.source->signature;
+      const double unit = p.normalized ? sig.dmax : 1.0;  // the field is in mesh units
+      const Eigen::Index step = std::max<Eigen::Index>(1, (sig.radii.size() + 127) / 128);
+      for (Eigen::Index i = 0; i < sig.radii.size(); i += step)
+        style.isoline_levels.push_back(static_cast<float>(sig.radii[i] * unit));
+    }
+  }
+  style.min = p.auto_range ? 0.0f : p.range_min;
+  style.max = p.auto_range ? std::max(max, 1e-12f) : p.range_max;
+  if (style.max <= style.min) style.max = style.min + 1e-6f;
+  scene.curve_width_px = p.curve_width_px;
+  scene.wireframe = p.wireframe;
+  refresh_overlays();
+}
+
+void Session::refresh_overlays() {
+  render::Overlays& o = state_.scene.overlays;
+  const ViewerParams& p = state_.params;
+  o.enabled = p.show_overlays;
+  o.text.clear();
+  if (state_.source) o.text.push_back("source: " + state_.source->label);
+  if (state_.soft_map)
+    if (const auto a = state_.index_of(state_.soft_map->source_id))
+      if (const auto b = state_.index_of(state_.soft_map->target_id)) {
+        // ASCII (the overlay font has no arrows), short (clear of the cell labels)
+        std::string line = "soft map " + state_.shapes[*a].name() + "->" + state_.shapes[*b].name();
+        if (!state_.soft_map->map)
+          line += " (computing)";
+        else if (state_.soft_map->vertex >= 0)
+          line = "soft map v:" + std::to_string(state_.soft_map->vertex);
+        o.text.push_back(std::move(line));
+      }
+  o.plot = p.show_plot_overlay;
+  o.plot_title = "signature";
+  o.plot_x_label = p.normalized ? "radius / d_max" : "radius";
+  o.plot_y_label = "length";
+  o.plot_series.clear();
+  for (const PlottedSignature& s : plotted())
+    o.plot_series.push_back(app::signature_series(s.signature, s.label, s.color));
+}
+
+}  // namespace gics::viewer

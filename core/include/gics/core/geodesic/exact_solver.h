@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+// Exact polyhedral geodesic distances by window propagation (METHOD.md, "Geodesics: exact").
+#pragma once
+
+#include "gics/core/geodesic/geodesic.h"
+
+#include <limits>
+#include <memory>
+
+namespace gics {
+
+/// Options of ExactSolver.
+struct ExactOptions {
+  /// Propagation stops at this geodesic distance (mesh units); vertices farther away are
+  /// +infinity, vertices within it get exactly the unrestricted values. Must be > 0.
+  double max_radius = std::numeric_limits<double>::infinity();
+};
+
+namespace detail {
+struct ExactFieldData;
+}
+
+/// One exact solve with its windows kept: the distance at every surface point, not only at the
+/// vertices (for isocontours drawn exactly and for the Princeton error). Cheap to copy (shared,
+/// immutable); independent of the solver's lifetime.
+class ExactField {
+ public:
+  /// The #V vertex distances, as ExactSolver::solve gives them.
+  const DistanceField& vertices() const { return vertices_; }
+
+  /// The exact geodesic distance at p: the minimum over the windows on p's face's edges that see
+  /// p (σ + |S − p| for a point window, σ + n·p for a segment's band), over the face's corners
+  /// (d(v) + |v − p|) and over source pieces inside the face. Equals vertices() at the corners;
+  /// +infinity where unreached or beyond max_radius. Throws InvalidArgument for a face out of
+  /// range or barycentrics that are not finite, negative or do not sum to 1 (±1e-6).
+  double distance_at(const SurfacePoint& p) const;
+
+  /// How many windows it keeps (48 bytes each).
+  std::size_t window_count() const;
+
+ private:
+  friend class ExactSolver;
+  DistanceField vertices_;
+  std::shared_ptr<const detail::ExactFieldData> data_;
+};
+
+/// Exact polyhedral geodesics: the shortest paths on the piecewise flat surface, computed by
+/// continuous-Dijkstra window propagation (Chen & Han 1990; Surazhsky et al. 2005, "Fast exact
+/// and approximate geodesics on meshes"; the vertex filters of Xin & Wang 2009, "Improving Chen
+/// and Han's algorithm on the discrete geodesic problem").
+///
+/// A window is an interval [b0, b1] of an edge with the planar unfolding S of its (pseudo-)source
+/// and the source's distance σ: the distance at p is σ + |S − p|. Windows are popped from one
+/// queue by their smallest distance (in buckets a quarter of the mean edge length wide: the order
+/// changes the work, never the result) and propagated across the face beyond their edge into at
+/// most two child windows; the vertex they see gets σ + |S − C|. Saddle vertices (total
+/// angle > 2π) and boundary vertices with angle > π become pseudo-sources that emit new windows
+/// once their distance is final, into the faces where a path arriving along the recorded last
+/// segment of their shortest path can go on straight (angle ≥ π on both sides, with 1e-6 rad of
+/// slack), the only directions in which a shortest path can leave a vertex. Why MMP's windows
+/// rather than VTP's triangle-oriented wavefront: MMP's invariants are local to one edge, so each
+/// pruning step below can be proven on its own, which is what exactness with double precision
+/// needs; and on man_6890 97.6% of the windows MMP keeps lie on the final lower envelope of
+/// their edge, so VTP's pruning would have little left to remove. A window is cut only where it
+/// is provably useless: (1) where another window of the same edge (queued earlier; or, when it is
+/// popped, queued later) is at most as long — MMP's trimming, solved as a quadratic and polished by
+/// Newton steps, and applied only to the newer window at queueing time, so that two equal windows
+/// never erase each other; (2) where an end of its edge reaches every point of it at least as
+/// cheaply (d(X) + |X p|, a real path; Xin & Wang 2009's vertex filter); (3) on the rays that cross
+/// a cheaper window's ray to the opposite vertex (Xin & Wang's "one angle, one split", applied only
+/// where the triangle inequality proves it). A shortest path cannot bend in the interior of an
+/// edge, so none of these drops a ray that carries one, and the vertex distances are exact up to
+/// rounding (~1e-12 relative; tolerances are relative to the edge length).
+///
+/// Sources: vertices, points inside faces or on edges (windows on the edges of every face that
+/// holds the point, exact distances to its corners), polylines, and sets of them. A polyline is
+/// cut into segments inside faces (source_segments), each a line source (Bommes & Kobbelt 2007):
+/// in any unfolding the distance to a segment AB is min(|X − A|, |X − B|, the perpendicular
+/// distance where X's foot falls inside AB), so a segment seeds point windows from A and B and,
+/// on each edge of its face, a line window carrying the band of rays that leave AB
+/// perpendicularly (distance σ + n·X for the unit normal n: parallel rays, unfolded exactly like
+/// a point source's). Window trimming takes the minimum of the three, exactly.
+/// Concurrent solve() calls are safe: each takes its own workspace from the solver's pool (one per
+/// solve running at once, reused by the next solve and freed with the solver); solve_many() is
+/// the base class's thread pool.
+class ExactSolver final : public GeodesicSolver {
+ public:
+  /// Precomputes the planar layout of every face seen from each of its edges and the vertices
+  /// that are pseudo-sources. Throws InvalidArgument when max_radius is not > 0 (or is NaN).
+  explicit ExactSolver(const Mesh& mesh, ExactOptions options = {});
+  ~ExactSolver() override;
+
+  Method method() const override { return Method::exact; }
+  const ExactOptions& options() const;
+
+  /// #V exact geodesic distances; +infinity on components the source does not touch and beyond
+  /// max_radius. Throws InvalidArgument on an invalid source.
+  DistanceField solve(const Source& source) const override;
+
+  /// The same solve, keeping the windows so that the distance can be evaluated anywhere on the
+  /// surface (ExactField::distance_at). Costs the windows' memory (window_count() × 48 bytes).
+  ExactField solve_field(const Source& source) const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace gics

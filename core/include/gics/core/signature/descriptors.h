@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// Signatures of many vertices of one shape (all of them by default), and the distance map
+// from one signature to every described vertex (DESIGN.md §2, "Descriptors", "DistanceMap").
+#pragma once
+
+#include "gics/core/geodesic/geodesic.h"
+#include "gics/core/signature/signature.h"
+
+#include <Eigen/Core>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace gics {
+
+struct DescriptorOptions {
+  SignatureOptions signature = {};  ///< n, f, l_s, normalization (component counts are not kept)
+  int threads = 0;                  ///< worker threads; 0 = one per core
+  int batch = 32;                   ///< sources handed to the solver at once (multi-RHS for heat)
+  Progress progress = {};           ///< fraction of vertices done; returning false cancels
+};
+
+/// The signatures of a set of vertices, as a matrix of lengths (one row per vertex) plus each
+/// row's d_max; the radii of row k are unit_radii · dmax[k] (unit_radii alone if normalized).
+struct Descriptors {
+  std::vector<int> vertices;   ///< described vertex ids, ascending
+  Eigen::MatrixXf lengths;     ///< #vertices × n, float32 (row-major on disk)
+  Eigen::VectorXd dmax;        ///< #vertices
+  Eigen::VectorXd unit_radii;  ///< n: signature_radii(1, options)
+  SignatureOptions options;
+  Method method = Method::heat;
+  std::string mesh_checksum;  ///< Mesh::checksum() of the described mesh
+
+  /// Row k as a Signature (without component counts).
+  Signature signature(Eigen::Index k) const;
+};
+
+/// Signatures of `vertices` (all vertices when empty) from fields computed by `solver`, in
+/// batches on a pool of workers; fields are streamed, never all held. Deterministic whatever
+/// the thread count. Throws InvalidArgument on a vertex out of range, Cancelled on cancel.
+Descriptors compute_descriptors(const GeodesicSolver& solver, std::span<const int> vertices = {},
+                                const DescriptorOptions& options = {});
+
+/// D_GICS from `source` to every row of `target`: #rows distances, parallel over rows. The
+/// source is compared at the descriptors' precision (float32 lengths, radii unit_radii · d_max),
+/// so a vertex's own row is at distance 0. Throws InvalidArgument when the sample counts differ.
+Eigen::VectorXd distance_map(const Signature& source, const Descriptors& target);
+
+/// Parses a vertex list "0,5,10-99" (ids and inclusive ranges) against a mesh of n vertices;
+/// returns ascending unique ids. Throws InvalidArgument quoting the bad item.
+std::vector<int> parse_vertex_list(std::string_view list, int n_vertices);
+
+}  // namespace gics

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// The Geodesic Iso-Curve Signature (Gehre, Bommes, Kobbelt 2016, §4; METHOD.md "GICS"):
+// isocontour lengths of a source's distance field at n radii r_i = f(i·δ)·d_max/f(l_s).
+#pragma once
+
+#include "gics/core/geodesic/geodesic.h"
+#include "gics/core/mesh/mesh.h"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <string>
+
+namespace gics {
+
+/// The radius sampling function f on [0, l_s]: x^p (the paper's x, x², x⁴), or any
+/// strictly increasing function with f(0) = 0.
+struct Sampling {
+  double exponent = 4.0;                   ///< f(x) = x^exponent when `function` is empty
+  std::function<double(double)> function;  ///< a user-given monotone f, overrides exponent
+  std::string name = "x4";                 ///< for reports and cache keys
+
+  static Sampling power(double p);
+  static Sampling custom(std::function<double(double)> f, std::string name);
+  double operator()(double x) const;
+};
+
+struct SignatureOptions {
+  int samples = 100;        ///< n, the number of radii
+  double ls = 2.0;          ///< l_s, the sampling domain [0, l_s]
+  Sampling sampling = {};   ///< f, x⁴ by default
+  bool normalized = false;  ///< radii and lengths divided by d_max: scale invariant (off in
+                            ///< the paper, whose lengths are absolute)
+  bool components = true;   ///< also count the components at each radius
+};
+
+/// A signature: radii, lengths l(r_i), component counts c(r_i) and d_max of one source.
+struct Signature {
+  Eigen::VectorXd radii;       ///< n, ascending, r_n = d_max (= 1 when normalized)
+  Eigen::VectorXd lengths;     ///< n
+  Eigen::VectorXi components;  ///< n, or empty when not counted
+  double dmax = 0.0;           ///< largest finite distance of the field
+};
+
+/// The n radii for a given d_max. Throws InvalidArgument on n < 1, l_s <= 0, or an f that is
+/// not increasing or has f(l_s) <= 0.
+Eigen::VectorXd signature_radii(double dmax, const SignatureOptions& options = {});
+
+/// The signature of a distance field (#V values). Throws InvalidArgument when the field has
+/// no positive finite value.
+Signature signature(const Mesh& mesh, const Eigen::VectorXd& field,
+                    const SignatureOptions& options = {});
+
+/// Solves the source's field with `solver`, then signature().
+Signature signature(const GeodesicSolver& solver, const Source& source,
+                    const SignatureOptions& options = {});
+
+/// Where y's lengths are read when compared with x's sample i.
+enum class RadiusMatching {
+  /// At x's radius r_i, linearly interpolated between y's radii (l̃_y(0) = 0), for i up to
+  /// i_max = max{i : r_i <= min(d_max(x), d_max(y))}: the paper's §4.3 and METHOD.md.
+  absolute,
+  /// At y's own sample i (the same fraction of each signature's d_max); needs equal n. Two
+  /// spheres of radii R and 2R then give exactly (n − 1)/3, the "33" quoted in METHOD.md.
+  relative,
+};
+
+/// D_g(x, y) of METHOD.md: the sum of |l_x − l̃_y| / |l_x + l̃_y| over the compared samples,
+/// 0/0 terms skipped. Throws InvalidArgument for `relative` with different sample counts.
+double signature_distance_directed(const Signature& x, const Signature& y,
+                                   RadiusMatching matching = RadiusMatching::absolute);
+
+/// D_GICS(x, y) = (D_g(x, y) + D_g(y, x)) / 2: symmetric, zero for identical signatures.
+double signature_distance(const Signature& x, const Signature& y,
+                          RadiusMatching matching = RadiusMatching::absolute);
+
+}  // namespace gics

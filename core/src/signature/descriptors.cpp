@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+#include "gics/core/signature/descriptors.h"
+
+#include "gics/core/support/error.h"
+#include "support/parallel_batches.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <charconv>
+#include <numeric>
+
+namespace gics {
+
+Signature Descriptors::signature(Eigen::Index k) const {
+  Signature s;
+  s.dmax = dmax[k];
+  s.radii = options.normalized ? unit_radii : Eigen::VectorXd(unit_radii * dmax[k]);
+  s.lengths = lengths.row(k).transpose().cast<double>();
+  return s;
+}
+
+Descriptors compute_descriptors(const GeodesicSolver& solver, std::span<const int> vertices,
+                                const DescriptorOptions& options) {
+  const Mesh& mesh = solver.mesh();
+  Descriptors out;
+  if (vertices.empty()) {
+    out.vertices.resize(static_cast<size_t>(mesh.n_vertices()));
+    std::iota(out.vertices.begin(), out.vertices.end(), 0);
+  } else {
+    out.vertices.assign(vertices.begin(), vertices.end());
+    std::sort(out.vertices.begin(), out.vertices.end());
+    out.vertices.erase(std::unique(out.vertices.begin(), out.vertices.end()), out.vertices.end());
+    for (const int v : out.vertices)
+      if (v < 0 || v >= mesh.n_vertices())
+        throw InvalidArgument("vertex " + std::to_string(v) + " out of range (mesh has " +
+                              std::to_string(mesh.n_vertices()) + " vertices)");
+  }
+  SignatureOptions sig = options.signature;
+  sig.components = false;
+  out.options = sig;
+  out.method = solver.method();
+  out.mesh_checksum = mesh.checksum();
+  out.unit_radii = signature_radii(1.0, sig);
+  const auto rows = static_cast<Eigen::Index>(out.vertices.size());
+  out.lengths.resize(rows, sig.samples);
+  out.dmax.resize(rows);
+
+  detail::parallel_batches(out.vertices.size(), static_cast<size_t>(std::max(1, options.batch)),
+                           options.threads, options.progress, [&](size_t first, size_t last) {
+                             std::vector<Source> sources;
+                             sources.reserve(last - first);
+                             for (size_t k = first; k < last; ++k)
+                               sources.push_back(Source::vertex(out.vertices[k]));
+                             // One worker per batch: the solver runs it on this thread.
+                             solver.solve_many(
+                                 sources,
+                                 [&](size_t i, DistanceField&& field) {
+                                   const auto row = static_cast<Eigen::Index>(first + i);
+                                   const Signature s = gics::signature(mesh, field.values, sig);
+                                   out.lengths.row(row) = s.lengths.transpose().cast<float>();
+                                   out.dmax[row] = s.dmax;
+                                 },
+                                 {.threads = 1});
+                           });
+  return out;
+}
+
+Eigen::VectorXd distance_map(const Signature& source, const Descriptors& target) {
+  if (source.lengths.size() != target.unit_radii.size())
+    throw InvalidArgument(
+        "distance map: the source signature has " + std::to_string(source.lengths.size()) +
+        " samples, the target descriptors " + std::to_string(target.unit_radii.size()));
+  // Compare at the precision of the descriptors: radii as unit_radii · d_max and float32
+  // lengths, so that a vertex's own descriptor row is at distance exactly 0.
+  Signature src;
+  src.dmax = source.dmax;
+  src.radii = target.options.normalized ? target.unit_radii
+                                        : Eigen::VectorXd(target.unit_radii * source.dmax);
+  src.lengths = source.lengths.cast<float>().cast<double>();
+  const auto rows = static_cast<Eigen::Index>(target.vertices.size());
+  Eigen::VectorXd d(rows);
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, rows, 256), [&](const auto& range) {
+    for (Eigen::Index k = range.begin(); k != range.end(); ++k)
+      d[k] = signature_distance(src, target.signature(k));
+  });
+  return d;
+}
+
+std::vector<int> parse_vertex_list(std::string_view list, int n_vertices) {
+  std::vector<int> ids;
+  const auto parse = [&](std::string_view item, std::string_view whole) {
+    int value = 0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
+    if (ec != std::errc() || ptr != item.data() + item.size() || item.empty())
+      throw InvalidArgument("vertex list: '" + std::string(whole) +
+                            "' is not an id or a range a-b");
+    if (value < 0 || value >= n_vertices)
+      throw InvalidArgument("vertex list: vertex " + std::to_string(value) +
+                            " out of range (mesh has " + std::to_string(n_vertices) + " vertices)");
+    return value;
+  };
+  size_t start = 0;
+  while (start <= list.size()) {
+    size_t end = list.find(',', start);
+    if (end == std::string_view::npos) end = list.size();
+    const std::string_view item = list.substr(start, end - start);
+    const size_t dash = item.find('-');
+    if (dash == std::string_view::npos) {
+      ids.push_back(parse(item, item));
+    } else {
+      const int a = parse(item.substr(0, dash), item), b = parse(item.substr(dash + 1), item);
+      if (b < a)
+        throw InvalidArgument("vertex list: range '" + std::string(item) + "' is descending");
+      for (int v = a; v <= b; ++v) ids.push_back(v);
+    }
+    start = end + 1;
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+}  // namespace gics

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: MIT
+#include "gics/core/signature/signature.h"
+
+#include "gics/core/signature/isocontour.h"
+#include "gics/core/support/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+namespace gics {
+
+Sampling Sampling::power(double p) {
+  if (!(p > 0) || !std::isfinite(p)) throw InvalidArgument("sampling exponent must be positive");
+  Sampling s;
+  s.exponent = p;
+  char name[32];
+  std::snprintf(name, sizeof name, "x%g", p);
+  s.name = p == 1.0 ? "x" : name;
+  return s;
+}
+
+Sampling Sampling::custom(std::function<double(double)> f, std::string name) {
+  Sampling s;
+  s.function = std::move(f);
+  s.name = std::move(name);
+  return s;
+}
+
+double Sampling::operator()(double x) const {
+  return function ? function(x) : std::pow(x, exponent);
+}
+
+Eigen::VectorXd signature_radii(double dmax, const SignatureOptions& options) {
+  const int n = options.samples;
+  if (n < 1) throw InvalidArgument("signature needs at least 1 sample, got " + std::to_string(n));
+  if (!(options.ls > 0)) throw InvalidArgument("l_s must be positive");
+  const double f_end = options.sampling(options.ls);
+  if (!(f_end > 0) || !std::isfinite(f_end))
+    throw InvalidArgument("sampling function " + options.sampling.name +
+                          " must be positive at l_s");
+  const double delta = options.ls / n;
+  Eigen::VectorXd radii(n);
+  double previous = options.sampling(0.0);
+  for (int i = 1; i <= n; ++i) {
+    const double f = i == n ? f_end : options.sampling(i * delta);
+    if (!(f > previous))
+      throw InvalidArgument("sampling function " + options.sampling.name +
+                            " is not increasing on [0, l_s]");
+    radii[i - 1] = f * dmax / f_end;
+    previous = f;
+  }
+  radii[n - 1] = dmax;  // exactly, whatever the rounding of f
+  return radii;
+}
+
+namespace {
+
+/// The largest finite value, or 0.
+double largest_finite(const Eigen::VectorXd& field) {
+  double largest = 0.0;
+  for (const double x : field)
+    if (std::isfinite(x)) largest = std::max(largest, x);
+  return largest;
+}
+
+}  // namespace
+
+Signature signature(const Mesh& mesh, const Eigen::VectorXd& field,
+                    const SignatureOptions& options) {
+  Signature s;
+  // Kept in s (in memory anyway), not in a local that lives across the calls below: GCC then
+  // held the running maximum of the loop in memory too, a store-to-load chain per vertex
+  // (6% of the all-vertex descriptors).
+  s.dmax = largest_finite(field);
+  if (!(s.dmax > 0)) throw InvalidArgument("distance field has no positive finite value");
+  s.radii = signature_radii(s.dmax, options);
+  auto measures = level_set_measures(
+      mesh, field, std::span<const double>(s.radii.data(), s.radii.size()), options.components);
+  s.lengths = std::move(measures.lengths);
+  s.components = std::move(measures.components);
+  if (options.normalized) {
+    s.lengths /= s.dmax;
+    s.radii /= s.dmax;
+  }
+  return s;
+}
+
+Signature signature(const GeodesicSolver& solver, const Source& source,
+                    const SignatureOptions& options) {
+  return signature(solver.mesh(), solver.solve(source).values, options);
+}
+
+namespace {
+
+double term(double lx, double ly) {
+  const double denominator = std::abs(lx + ly);
+  return denominator > 0 ? std::abs(lx - ly) / denominator : 0.0;
+}
+
+}  // namespace
+
+double signature_distance_directed(const Signature& x, const Signature& y,
+                                   RadiusMatching matching) {
+  if (matching == RadiusMatching::relative) {
+    if (x.lengths.size() != y.lengths.size())
+      throw InvalidArgument("relative radius matching needs signatures of equal size (" +
+                            std::to_string(x.lengths.size()) + " vs " +
+                            std::to_string(y.lengths.size()) + ")");
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < x.lengths.size(); ++i) sum += term(x.lengths[i], y.lengths[i]);
+    return sum;
+  }
+  if (x.radii.size() == 0 || y.radii.size() == 0) return 0.0;
+  // The last radius is d_max (1 for normalized signatures).
+  const double limit = std::min(x.radii[x.radii.size() - 1], y.radii[y.radii.size() - 1]);
+  const Eigen::Index m = y.radii.size();
+  double sum = 0.0;
+  Eigen::Index j = 0;  // first y radius >= r (x's radii ascend)
+  for (Eigen::Index i = 0; i < x.radii.size(); ++i) {
+    const double r = x.radii[i];
+    if (r > limit) break;
+    while (j < m && y.radii[j] < r) ++j;
+    // A y radius within rounding of r (copies of one field whose radii differ in the last
+    // bits, d_max included) is read directly, never interpolated: interpolating from a zero
+    // length towards a non-zero one would compare x's 0 with a tiny length, a term of 1.
+    const double tolerance = 1e-9 * r;
+    double ly;
+    if (j < m && y.radii[j] - r <= tolerance) {
+      ly = y.lengths[j];
+    } else if (j > 0 && r - y.radii[j - 1] <= tolerance) {
+      ly = y.lengths[j - 1];
+    } else if (j == m) {
+      ly = y.lengths[m - 1];
+    } else {
+      const double r0 = j > 0 ? y.radii[j - 1] : 0.0;
+      const double l0 = j > 0 ? y.lengths[j - 1] : 0.0;
+      const double r1 = y.radii[j], l1 = y.lengths[j];
+      // (1 − t) l0 + t l1 is exact at t = 1, so equal radii compare equal lengths.
+      const double t = r1 > r0 ? (r - r0) / (r1 - r0) : 1.0;
+      ly = (1.0 - t) * l0 + t * l1;
+    }
+    sum += term(x.lengths[i], ly);
+  }
+  return sum;
+}
+
+double signature_distance(const Signature& x, const Signature& y, RadiusMatching matching) {
+  return 0.5 * (signature_distance_directed(x, y, matching) +
+                signature_distance_directed(y, x, matching));
+}
+
+}  // namespace gics
