@@ -3,7 +3,7 @@ add_library(gics_core STATIC
   # support/: errors, progress, atomic files, .npy arrays, hashing, text lines, parallel batches
   src/support/array_io.cpp src/support/atomic_file.cpp src/support/error.cpp
   src/support/parallel_batches.cpp src/support/text_lines.cpp
-  # mesh/: the mesh, building and checking it, readers and writers, topology, procedural meshes, decimation
+  # mesh/: the mesh, building and checking it, readers, writer, topology, procedural, decimation
   src/mesh/decimation.cpp src/mesh/mesh.cpp src/mesh/mesh_build.cpp src/mesh/mesh_io.cpp
   src/mesh/obj_reader.cpp src/mesh/off_reader.cpp src/mesh/openmesh_readers.cpp
   src/mesh/procedural.cpp src/mesh/soup_checks.cpp src/mesh/soup_importer.cpp src/mesh/topology.cpp
