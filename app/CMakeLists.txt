@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # gics_app: what the CLI and the viewer share — core results turned into render quantities.
-add_library(gics_app STATIC common/src/source_view.cpp)
+add_library(gics_app STATIC common/src/plot_export.cpp common/src/source_view.cpp)
 add_library(gics::app ALIAS gics_app)
 target_include_directories(gics_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 target_link_libraries(gics_app PUBLIC gics::core gics::render)
@@ -14,6 +14,7 @@ add_executable(gics
   cli/descriptors_command.cpp
   cli/distance_map_command.cpp
   cli/eval_command.cpp
+  cli/figure_command.cpp
   cli/geodesic_command.cpp
   cli/info_command.cpp
   cli/isocontours_command.cpp
@@ -21,6 +22,7 @@ add_executable(gics
   cli/match_curves_command.cpp
   cli/progress_bar.cpp
   cli/render_command.cpp
+  cli/render_scene.cpp
   cli/signature_command.cpp
   cli/softmap_command.cpp
   cli/stability_command.cpp

@@ -14,3 +14,18 @@ function(gics_embed_files)
     COMMENT "Embedding ${ARG_NAME}"
     VERBATIM)
 endfunction()
+
+# gics_embed_binary(OUTPUT file.cpp NAME symbol FILE path): the same for one binary file (the
+# overlay font): `const unsigned char symbol[]` and `symbol_size`.
+set(_gics_embed_binary_script "${CMAKE_CURRENT_LIST_DIR}/embed_binary.cmake")
+
+function(gics_embed_binary)
+  cmake_parse_arguments(ARG "" "OUTPUT;NAME;FILE" "" ${ARGN})
+  add_custom_command(
+    OUTPUT ${ARG_OUTPUT}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ARG_OUTPUT} -DNAME=${ARG_NAME} -DINPUT=${ARG_FILE}
+            -P ${_gics_embed_binary_script}
+    DEPENDS ${ARG_FILE} ${_gics_embed_binary_script}
+    COMMENT "Embedding ${ARG_NAME}"
+    VERBATIM)
+endfunction()

@@ -11,20 +11,31 @@ set(_colormaps coolwarm.csv grey.csv magma.csv turbo.csv viridis.csv)
 list(TRANSFORM _colormaps PREPEND ${PROJECT_SOURCE_DIR}/resources/colormaps/)
 gics_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp NAME kShaderFiles FILES ${_shaders})
 gics_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_colormaps.cpp NAME kColormapFiles FILES ${_colormaps})
+# The overlay font: DejaVu Sans from Debian's fonts-dejavu-core (scripts/setup installs it).
+find_file(GICS_OVERLAY_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH)
+if(NOT GICS_OVERLAY_FONT)
+  message(FATAL_ERROR "DejaVuSans.ttf not found: install fonts-dejavu-core (scripts/setup), or "
+                      "pass -DGICS_OVERLAY_FONT=/path/to/DejaVuSans.ttf")
+endif()
+gics_embed_binary(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_font.cpp NAME kOverlayFont FILE ${GICS_OVERLAY_FONT})
 
 add_library(gics_render STATIC
   src/camera.cpp
   src/colormap.cpp
   src/context.cpp
   src/egl_context.cpp
+  src/font.cpp
   src/glfw_context.cpp
   src/gl_program.cpp
   src/gpu_shape.cpp
   src/image.cpp
+  src/layout.cpp
   src/overlay.cpp
+  src/plot_axes.cpp
   src/renderer.cpp
   src/scene.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_colormaps.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_font.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
 )
 add_library(gics::render ALIAS gics_render)

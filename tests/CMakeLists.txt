@@ -78,6 +78,8 @@ target_compile_definitions(gics_render_test_support PRIVATE GICS_TEST_OUTPUT="${
 gics_target_options(gics_render_test_support)
 gics_add_test(camera_test SOURCES render/camera_test.cpp)
 target_link_libraries(camera_test PRIVATE gics::render)
+gics_add_test(figure_test SOURCES render/figure_test.cpp)
+target_link_libraries(figure_test PRIVATE gics_render_test_support)
 gics_add_test(golden_test SOURCES render/golden_test.cpp)
 target_link_libraries(golden_test PRIVATE gics_render_test_support)
 gics_add_test(renderer_test SOURCES render/renderer_test.cpp)

@@ -38,6 +38,9 @@ void add_isocontours_command(CLI::App& app);
 /// `gics render MESH... [--source S] [--show ...] --out FILE.png`: headless screenshot.
 void add_render_command(CLI::App& app);
 
+/// `gics figure MESH... --source S [--width-mm W --dpi D] --out FILE.png`: a print-ready figure.
+void add_figure_command(CLI::App& app);
+
 /// `gics match-curves MESH_A CURVES_A MESH_B CURVES_B [options]`: rankings of curve signatures.
 void add_match_curves_command(CLI::App& app);
 

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   gics::cli::add_eval_command(app);
   gics::cli::add_isocontours_command(app);
   gics::cli::add_render_command(app);
+  gics::cli::add_figure_command(app);
   gics::cli::add_crest_lines_command(app);
   gics::cli::add_match_curves_command(app);
   gics::cli::add_softmap_command(app);

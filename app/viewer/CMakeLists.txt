@@ -5,7 +5,6 @@ set(CMAKE_AUTOMOC ON)
 add_library(gics_viewer_lib STATIC
   main_window.cpp
   parameters_dock.cpp
-  plot_export.cpp
   plot_widget.cpp
   session.cpp
   session_crest_lines.cpp

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "main_window.h"
 
+#include "gics/app/plot_export.h"
 #include "parameters_dock.h"
-#include "plot_export.h"
 #include "plot_widget.h"
 #include "viewport.h"
 
@@ -462,10 +462,12 @@ void MainWindow::on_quick_save() {
 
 bool MainWindow::export_plot(const QString& path) {
   std::vector<render::PlotSeries> series = plot_->series();
-  const std::string text =
-      path.endsWith(".svg", Qt::CaseInsensitive)
-          ? plot_svg(series, plot_->x_label().toStdString(), plot_->y_label().toStdString())
-          : plot_csv(series);
+  app::PlotSvgOptions svg;
+  svg.title = "GICS signature";
+  svg.x_label = plot_->x_label().toStdString();
+  svg.y_label = plot_->y_label().toStdString();
+  const std::string text = path.endsWith(".svg", Qt::CaseInsensitive) ? app::plot_svg(series, svg)
+                                                                      : app::plot_csv(series);
   try {
     write_file_atomically(path.toStdString(), [&](std::ostream& out) { out << text; });
   } catch (const std::exception& e) {

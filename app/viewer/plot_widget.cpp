@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "plot_widget.h"
 
-#include "plot_export.h"
+#include "gics/render/plot_axes.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -76,14 +76,14 @@ void PlotWidget::paintEvent(QPaintEvent*) {
   painter.setPen(palette().text().color());
   painter.drawRect(r);
   const QFontMetrics fm(font());
-  for (const double t : nice_ticks(0.0, x_max_)) {
+  for (const double t : render::nice_ticks(0.0, x_max_)) {
     const QPointF a = to_widget(t, 0.0);
     painter.drawLine(a, a + QPointF(0, 4));
     const QString label = QString::number(t, 'g', 3);
     painter.drawText(QPointF(a.x() - fm.horizontalAdvance(label) / 2.0, a.y() + 4 + fm.ascent()),
                      label);
   }
-  for (const double t : nice_ticks(0.0, y_max_)) {
+  for (const double t : render::nice_ticks(0.0, y_max_)) {
     const QPointF a = to_widget(0.0, t);
     painter.drawLine(a, a - QPointF(4, 0));
     const QString label = QString::number(t, 'g', 3);

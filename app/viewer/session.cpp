@@ -233,21 +233,23 @@ void Session::set_layout(int columns, bool shared_camera) {
   emit changed();
 }
 
-void Session::set_frame_size(int width, int height) {
+void Session::set_frame_size(int width, int height, float pixel_scale) {
   frame_width_ = width;
   frame_height_ = height;
+  pixel_scale_ = pixel_scale > 0.0f ? pixel_scale : 1.0f;
 }
 
 void Session::fit_all() {
   render::Scene& scene = state_.scene;
-  scene.fit_all();
-  if (scene.shapes.empty() || frame_width_ <= 0 || frame_height_ <= 0) return;
-  // Camera::fit frames the bounding sphere vertically; a cell narrower than tall needs more room.
-  const render::CellRect r = render::Renderer::cell_rect(scene, frame_width_, frame_height_, 0);
-  const float aspect = static_cast<float>(r.width) / static_cast<float>(std::max(1, r.height));
-  if (aspect >= 1.0f || aspect <= 0.0f) return;
-  scene.camera.zoom(1.0f / aspect);
-  for (render::Camera& c : scene.cell_cameras) c.zoom(1.0f / aspect);
+  float aspect = 1.0f;
+  if (!scene.shapes.empty() && frame_width_ > 0 && frame_height_ > 0) {
+    // The cells' aspect (all cells of a grid share it): the projections fill them.
+    const render::CellRect r =
+        render::Renderer::cell_rect(scene, frame_width_, frame_height_, 0, pixel_scale_);
+    if (r.width > 0 && r.height > 0)
+      aspect = static_cast<float>(r.width) / static_cast<float>(r.height);
+  }
+  scene.fit_all(aspect);
 }
 
 }  // namespace gics::viewer

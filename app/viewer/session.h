@@ -69,7 +69,7 @@ class Session : public QObject {
   /// Grid columns (0 = automatic) and whether one camera serves every cell.
   void set_layout(int columns, bool shared_camera);
   /// The viewport's frame size in pixels, so that fit_all() frames shapes in narrow cells too.
-  void set_frame_size(int width, int height);
+  void set_frame_size(int width, int height, float pixel_scale = 1.0f);
   /// Fits every camera to its shape (the shared one to the largest), whole in its cell.
   void fit_all();
 
@@ -168,6 +168,7 @@ class Session : public QObject {
   int pinned_colors_ = 0;
   double last_source_ms_ = 0.0;
   int frame_width_ = 0, frame_height_ = 0;
+  float pixel_scale_ = 1.0f;  // the viewport's device pixel ratio
 };
 
 }  // namespace gics::viewer

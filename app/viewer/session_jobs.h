@@ -23,7 +23,7 @@
 
 namespace gics::viewer {
 
-inline const render::Rgba kSourceColor = {1.0f, 0.15f, 0.1f, 1.0f};
+inline const render::Rgba kSourceColor = app::kSourceMarkerColor;
 
 /// A source's field, signature and curves, or why they could not be computed.
 struct SourceJobResult {

@@ -16,7 +16,7 @@ namespace {
 
 const render::Rgba kCurrentColor = {0.05f, 0.05f, 0.05f, 1.0f};
 const render::Rgba kSketchColor = {0.05f, 0.05f, 0.05f, 1.0f};
-const render::Rgba kMatchColor = {0.0f, 0.85f, 1.0f, 1.0f};
+const render::Rgba kMatchColor = app::kMatchMarkerColor;
 const render::Rgba kRidgeColor = {0.95f, 0.55f, 0.0f, 1.0f};
 const render::Rgba kValleyColor = {0.0f, 0.6f, 0.45f, 1.0f};
 
@@ -187,11 +187,10 @@ void Session::refresh_scene() {
     scene.overlays.colorbar_label = "geodesic distance";
     if (p.show_isolines) {
       style.isolines = true;
-      const Signature& sig = state_.source->signature;
-      const double unit = p.normalized ? sig.dmax : 1.0;  // the field is in mesh units
-      const Eigen::Index step = std::max<Eigen::Index>(1, (sig.radii.size() + 127) / 128);
-      for (Eigen::Index i = 0; i < sig.radii.size(); i += step)
-        style.isoline_levels.push_back(static_cast<float>(sig.radii[i] * unit));
+      // The isocontours' radii (spread evenly, in mesh units like the field), at most 128.
+      for (const double r : state_.source->contour_radii)
+        if (style.isoline_levels.size() < 128)
+          style.isoline_levels.push_back(static_cast<float>(r));
     }
   }
   style.min = p.auto_range ? 0.0f : p.range_min;
@@ -221,9 +220,11 @@ void Session::refresh_overlays() {
       }
   o.plot = p.show_plot_overlay;
   o.plot_title = "signature";
-  o.plot_x_label = p.normalized ? "radius / d_max" : "radius";
-  o.plot_y_label = "length";
+  o.plot_x_label = app::radius_axis_label(p.normalized);
+  o.plot_y_label = app::length_axis_label(p.normalized);
   o.plot_series.clear();
+  o.plot_marks.clear();
+  if (state_.source && p.show_curves) o.plot_marks = state_.source->plot_marks;
   for (const PlottedSignature& s : plotted())
     o.plot_series.push_back(app::signature_series(s.signature, s.label, s.color));
 }

@@ -16,9 +16,9 @@
 namespace gics::viewer {
 namespace {
 
-// The source's field, signature, isocontours (every k-th signature radius, so the surface
-// stays readable at n = 100; on the exact level set for exact geodesics) and markers, through
-// the logic `gics render` shares.
+// The source's field, signature, isocontours (at isocontour_count signature radii spread evenly
+// in radius, so the surface stays readable at n = 100; on the exact level set for exact
+// geodesics) and markers, through the logic `gics render` shares.
 SourceState compute_source_state(const Mesh& mesh, const GeodesicSolver& solver,
                                  const Source& source, const ViewerParams& params) {
   SourceState s;
@@ -26,13 +26,19 @@ SourceState compute_source_state(const Mesh& mesh, const GeodesicSolver& solver,
   const app::DrawnField field = app::solve_drawn_field(solver, source);
   s.field = field.values;
   s.signature = signature(mesh, s.field, params.signature_options());
-  const Eigen::Index n = s.signature.radii.size();
-  const int count = std::clamp<int>(params.isocontour_count, 0, static_cast<int>(n));
   const double scale = params.normalized ? s.signature.dmax : 1.0;  // curves in mesh units
   std::vector<double> radii;
-  for (int j = 0; j < count; ++j)
-    radii.push_back(s.signature.radii[count == 1 ? n - 1 : (j + 1) * (n - 1) / count] * scale);
-  s.curves = app::isocontour_curves(mesh, field, radii, params.curve_colormap);
+  for (const double r : s.signature.radii) radii.push_back(r * scale);
+  if (params.isocontour_count > 0)
+    s.contour_radii = app::spread_radii(radii, params.isocontour_count);
+  s.curves = app::isocontour_curves(mesh, field, s.contour_radii, params.curve_colormap);
+  const std::size_t m = s.contour_radii.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const render::Rgb c = render::colormap_color(
+        params.curve_colormap, m > 1 ? static_cast<float>(i) / static_cast<float>(m - 1) : 0.0f);
+    s.plot_marks.push_back(
+        {static_cast<float>(s.contour_radii[i] / scale), {c[0], c[1], c[2], 1.0f}});
+  }
   s.markers = app::source_markers(mesh, source, kSourceColor);
   for (const SourceSegment& seg : source_segments(mesh, source)) {  // polylines drawn as lines
     const Eigen::Vector3d a = position(mesh, SurfacePoint{seg.face, seg.a_bary});

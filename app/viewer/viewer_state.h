@@ -4,6 +4,7 @@
 // and the parameters. Widgets read it and ask the Session to change it; nothing else holds state.
 #pragma once
 
+#include "gics/app/source_view.h"
 #include "gics/core/applications/crest_lines.h"
 #include "gics/core/applications/soft_map.h"
 #include "gics/core/geodesic/geodesic.h"
@@ -37,12 +38,12 @@ struct ViewerParams {
   // style
   render::Colormap colormap = render::Colormap::viridis;      ///< heatmap and distance field
   render::Colormap curve_colormap = render::Colormap::magma;  ///< isocontours by radius
-  bool auto_range = true;         ///< range [0, largest finite value] over all shapes
-  float range_min = 0.0f;         ///< used when !auto_range
-  float range_max = 1.0f;         ///< used when !auto_range
-  int isocontour_count = 16;      ///< geometric curves drawn: every k-th signature radius
-  float isoline_width_px = 1.5f;  ///< shader isolines on the distance field
-  float curve_width_px = 2.5f;    ///< geometric isocontours
+  bool auto_range = true;  ///< range [0, largest finite value] over all shapes
+  float range_min = 0.0f;  ///< used when !auto_range
+  float range_max = 1.0f;  ///< used when !auto_range
+  int isocontour_count = app::kDefaultIsocontours;  ///< curves drawn (app::spread_radii), 0 none
+  float isoline_width_px = 1.5f;                    ///< shader isolines on the distance field
+  float curve_width_px = 2.5f;                      ///< geometric isocontours
   // layers
   bool show_heatmap = true;        ///< D_GICS on every shape (else the source's distance field)
   bool show_isolines = true;       ///< shader isolines at the signature radii (distance field)
@@ -105,8 +106,10 @@ struct SourceState {
   std::optional<int> vertex;  ///< when the source is a single vertex
   Eigen::VectorXd field;      ///< #V geodesic distances on the source shape
   Signature signature;
-  std::vector<render::Curve> curves;    ///< isocontours at the drawn radii
-  std::vector<render::Marker> markers;  ///< the source's own markers
+  std::vector<double> contour_radii;         ///< the isocontours' radii, in mesh units
+  std::vector<render::Curve> curves;         ///< isocontours at contour_radii
+  std::vector<render::PlotMark> plot_marks;  ///< contour_radii on the plot, in their colours
+  std::vector<render::Marker> markers;       ///< the source's own markers
 };
 
 /// The curve whose signature is compared with every crest line: a crest line clicked on, or

@@ -67,7 +67,7 @@ int Viewport::frame_height() const {
 }
 
 void Viewport::resizeEvent(QResizeEvent* event) {
-  session_.set_frame_size(frame_width(), frame_height());
+  session_.set_frame_size(frame_width(), frame_height(), static_cast<float>(devicePixelRatioF()));
   QOpenGLWidget::resizeEvent(event);
 }
 
@@ -89,7 +89,8 @@ std::optional<render::PickHit> Viewport::pick_at(QPoint p) {
   std::optional<render::PickHit> hit;
   try {
     hit = renderer_->pick(session_.scene(), frame_width(), frame_height(),
-                          static_cast<int>(p.x() * s), static_cast<int>(p.y() * s));
+                          static_cast<int>(p.x() * s), static_cast<int>(p.y() * s),
+                          static_cast<float>(s));
   } catch (const std::exception& e) {  // e.g. no memory for the pick buffer: report, go on
     emit gl_failed(QString("picking failed: %1").arg(e.what()));
   }
@@ -99,9 +100,10 @@ std::optional<render::PickHit> Viewport::pick_at(QPoint p) {
 
 std::optional<QPoint> Viewport::project(std::size_t shape, const Eigen::Vector3f& point) const {
   if (!renderer_ || shape >= session_.scene().shapes.size()) return std::nullopt;
-  const auto px = renderer_->project(session_.scene(), frame_width(), frame_height(), shape, point);
-  if (!px) return std::nullopt;
   const double s = devicePixelRatioF();
+  const auto px = renderer_->project(session_.scene(), frame_width(), frame_height(), shape, point,
+                                     static_cast<float>(s));
+  if (!px) return std::nullopt;
   return QPoint(static_cast<int>(std::floor(px->x / s)), static_cast<int>(std::floor(px->y / s)));
 }
 
@@ -129,7 +131,8 @@ glm::vec2 Viewport::cell_coords(QPoint p) const {
   const double s = devicePixelRatioF();
   render::CellRect r{0, 0, frame_width(), frame_height()};
   if (!scene.shapes.empty())
-    r = render::Renderer::cell_rect(scene, frame_width(), frame_height(), drag_cell_);
+    r = render::Renderer::cell_rect(scene, frame_width(), frame_height(), drag_cell_,
+                                    static_cast<float>(s));
   const float x = static_cast<float>((p.x() * s - r.x) / std::max(1, r.width));
   const float y = static_cast<float>((p.y() * s - r.y) / std::max(1, r.height));
   return {2.0f * x - 1.0f, 1.0f - 2.0f * y};
@@ -139,7 +142,8 @@ std::size_t Viewport::cell_at(QPoint p) const {
   const render::Scene& scene = session_.scene();
   const double s = devicePixelRatioF(), x = p.x() * s, y = p.y() * s;
   for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
-    const auto r = render::Renderer::cell_rect(scene, frame_width(), frame_height(), i);
+    const auto r =
+        render::Renderer::cell_rect(scene, frame_width(), frame_height(), i, static_cast<float>(s));
     if (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height) return i;
   }
   return 0;
@@ -163,7 +167,6 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   dragged_ = true;
   const QPoint d = pos - last_pos_;
   render::Camera& camera = camera_at(press_pos_);
-  const float h = static_cast<float>(std::max(1, height()));
   if (button_ == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
     if (trackball_)
       camera.trackball(cell_coords(last_pos_), cell_coords(pos));
@@ -171,9 +174,10 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
       camera.turntable(-kRadiansPerPixel * static_cast<float>(d.x()),
                        kRadiansPerPixel * static_cast<float>(d.y()));
   } else if (button_ == Qt::RightButton || button_ == Qt::MiddleButton) {
-    const auto [cols, rows] = session_.scene().grid();
-    (void)cols;
-    const float cell_h = h / static_cast<float>(rows);
+    const double dpr = devicePixelRatioF();
+    const render::CellRect cell = render::Renderer::cell_rect(
+        session_.scene(), frame_width(), frame_height(), drag_cell_, static_cast<float>(dpr));
+    const float cell_h = static_cast<float>(std::max(1.0, cell.height / dpr));
     camera.pan({static_cast<float>(d.x()) / cell_h, -static_cast<float>(d.y()) / cell_h});
   }
   last_pos_ = pos;

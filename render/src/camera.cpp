@@ -61,6 +61,34 @@ void Camera::fit(const glm::vec3& center, float radius, float aspect) {
   distance_ = 1.08f * radius_ / std::sin(half);
 }
 
+void Camera::fit_points(std::span<const glm::vec3> points, float radius, float aspect) {
+  fit(glm::vec3(0.0f), radius, aspect);
+  if (points.empty()) return;
+  const float a = aspect > 0.0f && std::isfinite(aspect) ? aspect : 1.0f;
+  const float ty = std::tan(0.5f * fov_y_), tx = a * ty;
+  constexpr float kFill = 0.94f;  // the projection's share of the narrower side
+  const glm::quat to_camera = glm::inverse(orientation_);
+  float distance = 0.0f, half_height = 0.0f;
+  for (const glm::vec3& p : points) {
+    const glm::vec3 c = to_camera * p;  // x right, y up, z towards the eye
+    distance = std::max(distance, c.z + std::max(std::abs(c.x) / tx, std::abs(c.y) / ty) / kFill);
+    half_height = std::max(half_height, std::max(std::abs(c.x) / a, std::abs(c.y)) / kFill);
+  }
+  // Orthographic views show distance·tan(fov/2) above the target: frame the extent, not depth.
+  if (orthographic_) distance = half_height / ty;
+  if (distance > 0.0f && std::isfinite(distance)) distance_ = std::max(distance, 0.05f * radius_);
+}
+
+void Camera::face(const glm::vec3& direction) {
+  const float length = glm::length(direction);
+  if (!(length > 0.0f) || !std::isfinite(length)) return;
+  const glm::vec3 d = direction / length;
+  const float azimuth = std::atan2(d.x, d.z);
+  const float elevation = std::clamp(std::asin(std::clamp(d.y, -1.0f, 1.0f)), glm::radians(-25.0f),
+                                     glm::radians(50.0f));
+  orientation_ = spherical_orientation(azimuth, elevation);
+}
+
 void Camera::turntable(float d_azimuth, float d_elevation) {
   glm::quat next = glm::angleAxis(d_azimuth, kUp) * orientation_;
   const glm::quat pitched = next * glm::angleAxis(-d_elevation, glm::vec3(1.0f, 0.0f, 0.0f));

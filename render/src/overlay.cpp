@@ -1,152 +1,199 @@
 // SPDX-License-Identifier: MIT
 #include "overlay.h"
 
+#include "font.h"
 #include "gics/core/support/error.h"
+#include "gics/render/plot_axes.h"
+#include "gics/render/renderer.h"
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <limits>
+#include <string>
 
 namespace gics::render {
 namespace {
 
+constexpr ImU32 kInk = IM_COL32(25, 25, 25, 255);
+constexpr ImU32 kGridLine = IM_COL32(225, 225, 225, 255);
+
 ImU32 to_u32(const Rgba& c) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], c[3]));
 }
-ImU32 to_u32(const Rgb& c, float alpha = 1.0f) {
-  return to_u32(Rgba{c[0], c[1], c[2], alpha});
-}
 
-std::string format_value(float v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", static_cast<double>(v));
-  return buffer;
+ImVec2 v2(float x, float y) {
+  return {x, y};
 }
 
 // Text of the background's contrast colour, so labels read on dark and light backgrounds.
 ImU32 text_color(const Scene& scene) {
   const float luminance =
       0.3f * scene.background[0] + 0.59f * scene.background[1] + 0.11f * scene.background[2];
-  return luminance > 0.5f || scene.background[3] < 0.5f ? IM_COL32(20, 20, 20, 255)
-                                                        : IM_COL32(235, 235, 235, 255);
+  return luminance > 0.5f || scene.background[3] < 0.5f ? kInk : IM_COL32(235, 235, 235, 255);
 }
 
-void draw_colorbar(ImDrawList& list, const Scene& scene, int width, int height, float scale) {
-  const CellRect r = colorbar_rect(width, height, scale);
+struct Painter {
+  ImDrawList& list;
+  float f;  // font pixels
+  float s;  // pixel scale
+
+  float width_of(const std::string& text) const {
+    return ImGui::GetFont()->CalcTextSizeA(f, 1e9f, 0.0f, text.c_str()).x;
+  }
+  void text(float x, float y, ImU32 color, const std::string& t) const {
+    list.AddText(ImGui::GetFont(), f, v2(x, y), color, t.c_str());
+  }
+  // Text centred at (cx, top).
+  void text_centred(float cx, float y, ImU32 color, const std::string& t) const {
+    text(cx - 0.5f * width_of(t), y, color, t);
+  }
+  // Text read from bottom to top, centred at (cx, cy).
+  void text_vertical(float cx, float cy, ImU32 color, const std::string& t) const {
+    const float w = width_of(t);
+    const int first = list.VtxBuffer.Size;
+    text(cx - 0.5f * w, cy - 0.5f * f, color, t);
+    for (int i = first; i < list.VtxBuffer.Size; ++i) {
+      ImVec2& p = list.VtxBuffer[i].pos;
+      const float dx = p.x - cx, dy = p.y - cy;
+      p = v2(cx + dy, cy - dx);  // a quarter turn counterclockwise on screen
+    }
+  }
+};
+
+void draw_colorbar(const Painter& p, const Scene& scene, const FrameLayout& L) {
+  const float s = p.s;
+  const CellRect& r = L.colorbar;
   const ScalarStyle& style = scene.scalar;
-  const int steps = std::max(1, r.height);
-  for (int i = 0; i < steps; ++i) {
-    // Top row is the colormap's end (t = 1), bottom row its start (t = 0).
-    const float t = 1.0f - (static_cast<float>(i) + 0.5f) / static_cast<float>(steps);
-    const ImU32 c = to_u32(colormap_color(style.colormap, t));
-    list.AddRectFilled(ImVec2(static_cast<float>(r.x), static_cast<float>(r.y + i)),
-                       ImVec2(static_cast<float>(r.x + r.width), static_cast<float>(r.y + i + 1)),
-                       c);
-  }
   const ImU32 ink = text_color(scene);
-  list.AddRect(
-      ImVec2(static_cast<float>(r.x) - 1, static_cast<float>(r.y) - 1),
-      ImVec2(static_cast<float>(r.x + r.width) + 1, static_cast<float>(r.y + r.height) + 1), ink);
-  constexpr int kTicks = 5;
-  const float font = ImGui::GetFontSize();
-  for (int k = 0; k < kTicks; ++k) {
-    const float f = static_cast<float>(k) / (kTicks - 1);
-    const float y = static_cast<float>(r.y) + (1.0f - f) * static_cast<float>(r.height);
-    const float value = style.min + f * (style.max - style.min);
-    const std::string label = format_value(value);
-    const ImVec2 size = ImGui::CalcTextSize(label.c_str());
-    list.AddLine(ImVec2(static_cast<float>(r.x) - 5 * scale, y), ImVec2(static_cast<float>(r.x), y),
-                 ink, scale);
-    list.AddText(ImVec2(static_cast<float>(r.x) - 8 * scale - size.x, y - 0.5f * font), ink,
-                 label.c_str());
+  const int steps = std::max(1, r.width);
+  for (int i = 0; i < steps; ++i) {
+    // Left column is the colormap's start (t = 0), right column its end (t = 1).
+    const float t = (static_cast<float>(i) + 0.5f) / static_cast<float>(steps);
+    const Rgb c = colormap_color(style.colormap, t);
+    p.list.AddRectFilled(v2(static_cast<float>(r.x + i), static_cast<float>(r.y)),
+                         v2(static_cast<float>(r.x + i + 1), static_cast<float>(r.y + r.height)),
+                         to_u32(Rgba{c[0], c[1], c[2], 1.0f}));
   }
-  if (!scene.overlays.colorbar_label.empty()) {
-    const ImVec2 size = ImGui::CalcTextSize(scene.overlays.colorbar_label.c_str());
-    list.AddText(
-        ImVec2(static_cast<float>(r.x + r.width) - size.x, static_cast<float>(r.y) - 1.6f * font),
-        ink, scene.overlays.colorbar_label.c_str());
+  p.list.AddRect(
+      v2(static_cast<float>(r.x) - 0.5f, static_cast<float>(r.y) - 0.5f),
+      v2(static_cast<float>(r.x + r.width) + 0.5f, static_cast<float>(r.y + r.height) + 0.5f), ink,
+      0.0f, 0, std::max(1.0f, s));
+  const int count = std::clamp(static_cast<int>(static_cast<float>(r.width) / (4.0f * p.f)), 2, 6);
+  const float span = style.max - style.min;
+  const float bottom = static_cast<float>(r.y + r.height);
+  for (const double v : nice_ticks(style.min, style.max, count)) {
+    const float x = static_cast<float>(r.x) +
+                    static_cast<float>((v - style.min) / span) * static_cast<float>(r.width);
+    p.list.AddLine(v2(x, bottom), v2(x, bottom + 4.0f * s), ink, std::max(1.0f, s));
+    p.text_centred(x, bottom + 5.0f * s, ink, format_tick(v));
   }
+  if (!scene.overlays.colorbar_label.empty())
+    p.text(static_cast<float>(L.colorbar_panel.x),
+           static_cast<float>(r.y) + 0.5f * (static_cast<float>(r.height) - p.f), ink,
+           scene.overlays.colorbar_label);
 }
 
-void draw_plot(ImDrawList& list, const Scene& scene, int width, int height, float scale) {
+void draw_plot(const Painter& p, const Scene& scene, const CellRect& r) {
   const Overlays& o = scene.overlays;
-  const float w = std::min(0.4f * static_cast<float>(width), 420.0f * scale);
-  const float h = std::min(0.35f * static_cast<float>(height), 260.0f * scale);
-  const float margin = 10.0f * scale, pad = 34.0f * scale;
-  const ImVec2 lo(margin, static_cast<float>(height) - margin - h),
-      hi(margin + w, static_cast<float>(height) - margin);
-  list.AddRectFilled(lo, hi, IM_COL32(255, 255, 255, 225), 4.0f * scale);
-  list.AddRect(lo, hi, IM_COL32(90, 90, 90, 255), 4.0f * scale);
-  float x_min = std::numeric_limits<float>::max(), x_max = -x_min, y_min = 0.0f, y_max = 0.0f;
-  for (const PlotSeries& s : o.plot_series) {
-    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      x_min = std::min(x_min, s.x[i]);
-      x_max = std::max(x_max, s.x[i]);
-      y_max = std::max(y_max, s.y[i]);
+  const float f = p.f, s = p.s;
+  const PlotAxes axes = plot_axes(o.plot_series, o.plot_marks);
+  float y_tick_w = 0.0f;
+  for (const double t : axes.y_ticks) y_tick_w = std::max(y_tick_w, p.width_of(format_tick(t)));
+  const float x_last_w = p.width_of(format_tick(axes.x1));
+  const float left = static_cast<float>(r.x), top = static_cast<float>(r.y);
+  const float right = static_cast<float>(r.x + r.width),
+              bottom = static_cast<float>(r.y + r.height);
+  float y = top;
+  if (!o.plot_title.empty()) {
+    p.text(left, y, kInk, o.plot_title);
+    y += 1.35f * f;
+  }
+  // The legend in rows above the axes, never over the curves.
+  float x = left;
+  const float swatch = 1.4f * f, gap = 0.8f * f;
+  auto legend_item = [&](const std::string& name, auto&& draw_swatch) {
+    const float w = swatch + 0.3f * f + p.width_of(name);
+    if (x > left && x + w > right) {
+      x = left;
+      y += 1.25f * f;
     }
-  }
-  if (x_min > 0.0f) x_min = 0.0f;  // radii: the axis starts at the source
-  if (!(x_max > x_min)) {
-    x_min = 0.0f;
-    x_max = 1.0f;
-  }
-  if (!(y_max > y_min)) y_max = 1.0f;
-  const ImVec2 a(lo.x + pad + 8 * scale, lo.y + 1.6f * ImGui::GetFontSize()),
-      b(hi.x - 8 * scale, hi.y - pad);
-  auto to_screen = [&](float x, float y) {
-    return ImVec2(a.x + (x - x_min) / (x_max - x_min) * (b.x - a.x),
-                  b.y - (y - y_min) / (y_max - y_min) * (b.y - a.y));
+    draw_swatch(x, y + 0.55f * f);
+    p.text(x + swatch + 0.3f * f, y, kInk, name);
+    x += w + gap;
   };
-  const ImU32 ink = IM_COL32(30, 30, 30, 255);
-  list.AddLine(ImVec2(a.x, b.y), b, ink, scale);
-  list.AddLine(ImVec2(a.x, b.y), a, ink, scale);
-  list.AddText(ImVec2(lo.x + 6 * scale, lo.y + 4 * scale), ink, o.plot_title.c_str());
-  list.AddText(ImVec2(a.x, b.y + 4 * scale), ink, format_value(x_min).c_str());
-  const std::string xmax = format_value(x_max);
-  list.AddText(ImVec2(b.x - ImGui::CalcTextSize(xmax.c_str()).x, b.y + 4 * scale), ink,
-               xmax.c_str());
-  const std::string ymax = format_value(y_max);
-  list.AddText(ImVec2(a.x - ImGui::CalcTextSize(ymax.c_str()).x - 4 * scale, a.y), ink,
-               ymax.c_str());
-  const ImVec2 xl = ImGui::CalcTextSize(o.plot_x_label.c_str());
-  list.AddText(ImVec2(0.5f * (a.x + b.x) - 0.5f * xl.x, b.y + 4 * scale), ink,
-               o.plot_x_label.c_str());
-  list.AddText(ImVec2(lo.x + 4 * scale, 0.5f * (a.y + b.y)), ink, o.plot_y_label.c_str());
-  float legend_y = a.y;
-  for (const PlotSeries& s : o.plot_series) {
-    std::vector<ImVec2> points;
-    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
-        points.push_back(to_screen(s.x[i], s.y[i]));
-    const ImU32 c = to_u32(s.color);
-    if (points.size() >= 2)
-      list.AddPolyline(points.data(), static_cast<int>(points.size()), c, 0, 1.8f * scale);
-    for (std::size_t e : s.events)
-      if (e < s.x.size() && e < s.y.size())
-        list.AddCircle(to_screen(s.x[e], s.y[e]), 3.5f * scale, c, 12, 1.5f * scale);
-    if (!s.name.empty()) {
-      const ImVec2 size = ImGui::CalcTextSize(s.name.c_str());
-      list.AddText(ImVec2(b.x - size.x, legend_y), c, s.name.c_str());
-      legend_y += size.y;
-    }
+  for (const PlotSeries& series : o.plot_series) {
+    if (series.name.empty()) continue;
+    legend_item(series.name, [&](float sx, float sy) {
+      p.list.AddLine(v2(sx, sy), v2(sx + swatch, sy), to_u32(series.color), 2.0f * s);
+    });
   }
+  if (!o.plot_marks.empty()) {
+    legend_item(o.plot_marks_label, [&](float sx, float sy) {
+      const std::size_t n = o.plot_marks.size();
+      for (int k = 0; k < 4; ++k) {
+        const std::size_t i = n == 1 ? 0 : static_cast<std::size_t>(k) * (n - 1) / 3;
+        const float mx = sx + (static_cast<float>(k) + 0.5f) * swatch / 4.0f;
+        p.list.AddLine(v2(mx, sy - 0.4f * f), v2(mx, sy + 0.4f * f), to_u32(o.plot_marks[i].color),
+                       std::max(1.5f, 2.0f * s));
+      }
+    });
+  }
+  if (x > left) y += 1.25f * f;
+  y += 0.5f * f;
+  // The axes' box: y label and tick labels at its left, tick labels and x label below.
+  const float ax0 = left + (o.plot_y_label.empty() ? 0.0f : 1.4f * f) + y_tick_w + 6.0f * s;
+  const float ax1 = right - 0.5f * x_last_w - 2.0f * s;
+  const float ay0 = y + 0.5f * f;
+  const float ay1 = bottom - 1.3f * f - (o.plot_x_label.empty() ? 0.0f : 1.3f * f);
+  if (ax1 - ax0 < 4.0f * f || ay1 - ay0 < 3.0f * f) return;  // too small to read
+  const auto X = [&](double v) {
+    return ax0 + static_cast<float>((v - axes.x0) / (axes.x1 - axes.x0)) * (ax1 - ax0);
+  };
+  const auto Y = [&](double v) {
+    return ay1 - static_cast<float>((v - axes.y0) / (axes.y1 - axes.y0)) * (ay1 - ay0);
+  };
+  const float line = std::max(1.0f, s);
+  p.list.AddRectFilled(v2(ax0, ay0), v2(ax1, ay1), IM_COL32(255, 255, 255, 255));
+  for (const double t : axes.x_ticks) {
+    p.list.AddLine(v2(X(t), ay0), v2(X(t), ay1), kGridLine, line);
+    p.list.AddLine(v2(X(t), ay1), v2(X(t), ay1 + 4.0f * s), kInk, line);
+    p.text_centred(X(t), ay1 + 5.0f * s, kInk, format_tick(t));
+  }
+  for (const double t : axes.y_ticks) {
+    p.list.AddLine(v2(ax0, Y(t)), v2(ax1, Y(t)), kGridLine, line);
+    p.list.AddLine(v2(ax0 - 4.0f * s, Y(t)), v2(ax0, Y(t)), kInk, line);
+    const std::string label = format_tick(t);
+    p.text(ax0 - 6.0f * s - p.width_of(label), Y(t) - 0.5f * f, kInk, label);
+  }
+  p.list.AddLine(v2(ax0, ay1), v2(ax1, ay1), kInk, line);
+  p.list.AddLine(v2(ax0, ay0), v2(ax0, ay1), kInk, line);
+  if (!o.plot_x_label.empty())
+    p.text_centred(0.5f * (ax0 + ax1), ay1 + 5.0f * s + 1.3f * f, kInk, o.plot_x_label);
+  if (!o.plot_y_label.empty())
+    p.text_vertical(left + 0.6f * f, 0.5f * (ay0 + ay1), kInk, o.plot_y_label);
+  p.list.PushClipRect(v2(ax0, ay0 - 4.0f * s), v2(ax1 + 4.0f * s, ay1 + 1.0f), true);
+  for (const PlotMark& m : o.plot_marks)
+    if (std::isfinite(m.x))
+      p.list.AddLine(v2(X(m.x), ay1), v2(X(m.x), ay1 - 0.7f * f), to_u32(m.color),
+                     std::max(1.5f, 2.0f * s));
+  for (const PlotSeries& series : o.plot_series) {
+    std::vector<ImVec2> points;
+    for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i)
+      if (std::isfinite(series.x[i]) && std::isfinite(series.y[i]))
+        points.push_back(v2(X(series.x[i]), Y(series.y[i])));
+    const ImU32 c = to_u32(series.color);
+    if (points.size() >= 2)
+      p.list.AddPolyline(points.data(), static_cast<int>(points.size()), c, 0, 1.8f * s);
+    for (const std::size_t e : series.events)
+      if (e < series.x.size() && e < series.y.size())
+        p.list.AddCircle(v2(X(series.x[e]), Y(series.y[e])), 3.5f * s, c, 12, 1.5f * s);
+  }
+  p.list.PopClipRect();
 }
 
 }  // namespace
-
-CellRect colorbar_rect(int width, int height, float pixel_scale) {
-  const int bar_w = static_cast<int>(std::lround(18.0f * pixel_scale));
-  const int margin = static_cast<int>(std::lround(16.0f * pixel_scale));
-  const int top = static_cast<int>(std::lround(40.0f * pixel_scale));
-  const int bar_h = std::max(8, std::min(static_cast<int>(0.5f * static_cast<float>(height)),
-                                         static_cast<int>(std::lround(300.0f * pixel_scale))));
-  return {width - margin - bar_w, top, bar_w, bar_h};
-}
 
 OverlayPainter::OverlayPainter() {
   IMGUI_CHECKVERSION();
@@ -156,7 +203,9 @@ OverlayPainter::OverlayPainter() {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // no imgui.ini beside the user's files
   io.LogFilename = nullptr;
-  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+  const bool ok =
+      ImGui_ImplOpenGL3_Init("#version 330 core") && ImGui_ImplOpenGL3_CreateDeviceObjects();
+  if (!ok) {
     ImGui::DestroyContext(context_);
     ImGui::SetCurrentContext(previous);
     throw InternalError("Dear ImGui's OpenGL 3 backend failed to initialise");
@@ -172,44 +221,58 @@ OverlayPainter::~OverlayPainter() {
   ImGui::SetCurrentContext(previous == context_ ? nullptr : previous);
 }
 
-void OverlayPainter::draw(const Scene& scene, int width, int height, float pixel_scale) {
+void OverlayPainter::use_font(float pixels) {
+  if (pixels == font_pixels_) return;
+  ImFontAtlas& atlas = *ImGui::GetIO().Fonts;
+  atlas.Clear();
+  ImFontConfig config;
+  config.FontDataOwnedByAtlas = false;          // the bytes are the embedded array
+  config.OversampleH = pixels < 24.0f ? 2 : 1;  // large text needs no subpixel oversampling
+  config.OversampleV = 1;
+  const auto font = overlay_font();
+  if (!atlas.AddFontFromMemoryTTF(const_cast<unsigned char*>(font.data()),
+                                  static_cast<int>(font.size()), pixels, &config,
+                                  overlay_glyph_ranges()))
+    throw InternalError("the embedded overlay font could not be loaded");
+  ImGui_ImplOpenGL3_DestroyFontsTexture();
+  if (!ImGui_ImplOpenGL3_CreateFontsTexture())
+    throw InternalError("the overlay font's texture could not be created");
+  font_pixels_ = pixels;
+}
+
+void OverlayPainter::draw(const Scene& scene, const FrameLayout& L, int width, int height) {
   ImGuiContext* previous = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(context_);
+  use_font(L.font_pixels);
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   io.DeltaTime = 1.0f / 60.0f;
-  io.FontGlobalScale = pixel_scale;
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
-  ImDrawList& list = *ImGui::GetForegroundDrawList();
+  const Painter p{*ImGui::GetForegroundDrawList(), L.font_pixels, L.scale};
   const Overlays& o = scene.overlays;
-  const float scale = pixel_scale;
-  bool any_scalar = false;
-  for (const auto& s : scene.shapes) any_scalar = any_scalar || (s->visible && s->has_scalar());
-  if (o.colorbar && any_scalar && scene.scalar.colors)
-    draw_colorbar(list, scene, width, height, scale);
-  if (o.shape_labels) {
-    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
-      const CellRect r = Renderer::cell_rect(scene, width, height, i);
-      const std::string& name = scene.shapes[i]->name();
-      const ImVec2 size = ImGui::CalcTextSize(name.c_str());
-      list.AddText(ImVec2(static_cast<float>(r.x) + 0.5f * (static_cast<float>(r.width) - size.x),
-                          static_cast<float>(r.y) + 6.0f * scale),
-                   text_color(scene), name.c_str());
-    }
+  if (!L.colorbar.empty()) draw_colorbar(p, scene, L);
+  for (std::size_t i = 0; i < L.titles.size() && i < scene.shapes.size(); ++i) {
+    const CellRect& r = L.titles[i];
+    if (r.empty()) continue;
+    p.list.PushClipRect(v2(static_cast<float>(r.x), static_cast<float>(r.y)),
+                        v2(static_cast<float>(r.x + r.width), static_cast<float>(r.y + r.height)),
+                        true);
+    p.text_centred(static_cast<float>(r.x) + 0.5f * static_cast<float>(r.width),
+                   static_cast<float>(r.y) + 0.5f * (static_cast<float>(r.height) - p.f),
+                   text_color(scene), scene.shapes[i]->name());
+    p.list.PopClipRect();
   }
-  if (!o.text.empty()) {
-    float y = 8.0f * scale;
+  if (!L.text.empty()) {
+    const CellRect& r = L.text;
+    float y = static_cast<float>(r.y) + 2.0f * L.scale;
     for (const std::string& line : o.text) {
-      const ImVec2 size = ImGui::CalcTextSize(line.c_str());
-      list.AddRectFilled(ImVec2(6 * scale, y - 1), ImVec2(10 * scale + size.x, y + size.y + 1),
-                         IM_COL32(255, 255, 255, 200));
-      list.AddText(ImVec2(8 * scale, y), IM_COL32(20, 20, 20, 255), line.c_str());
-      y += size.y + 2;
+      p.text(static_cast<float>(r.x) + 4.0f * L.scale, y, text_color(scene), line);
+      y += 1.3f * p.f;
     }
   }
-  if (o.plot && !o.plot_series.empty()) draw_plot(list, scene, width, height, scale);
+  if (!L.plot.empty()) draw_plot(p, scene, L.plot);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   ImGui::SetCurrentContext(previous == context_ ? nullptr : previous);

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The 2D overlays (colorbar with ticks, shape names, text lines, the signature plot), drawn with
-// Dear ImGui's OpenGL 3 backend into the frame being rendered, so screenshots include them.
+// Dear ImGui's OpenGL 3 backend into the panels of the frame's layout (layout.h), so they never
+// cover a shape and screenshots include them. Text is the embedded vector font (font.h),
+// rasterized at the frame's pixel size.
 #pragma once
 
-#include "gics/render/renderer.h"
+#include "gics/render/layout.h"
 #include "gics/render/scene.h"
 
 struct ImGuiContext;
@@ -17,15 +19,15 @@ class OverlayPainter {
   OverlayPainter(const OverlayPainter&) = delete;
   OverlayPainter& operator=(const OverlayPainter&) = delete;
 
-  /// Draws the scene's overlays over a width×height frame (the framebuffer already bound).
-  void draw(const Scene& scene, int width, int height, float pixel_scale);
+  /// Draws the scene's overlays into the panels of `layout`, a width×height frame (the
+  /// framebuffer already bound).
+  void draw(const Scene& scene, const FrameLayout& layout, int width, int height);
 
  private:
-  ImGuiContext* context_ = nullptr;
-};
+  void use_font(float pixels);  // rebuilds the atlas when the size changes
 
-/// The colorbar's rectangle in a width×height frame (origin top left): the gradient runs from
-/// the colormap's end at the top to its start at the bottom.
-CellRect colorbar_rect(int width, int height, float pixel_scale);
+  ImGuiContext* context_ = nullptr;
+  float font_pixels_ = 0.0f;
+};
 
 }  // namespace gics::render

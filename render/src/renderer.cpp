@@ -160,7 +160,8 @@ struct Renderer::Impl {
       curve.set("u_model_view", mv);
       curve.set("u_projection", p);
       curve.set("u_viewport", viewport);
-      curve.set("u_width", scene.curve_width_px * scale);
+      curve.set("u_width", (scene.curve_width_px + 2.0f * scene.curve_outline_px) * scale);
+      curve.set("u_outline", scene.curve_outline_px * scale);
       curve.set("u_depth_bias", bias);
       gpu.draw_curves();
     }
@@ -170,6 +171,7 @@ struct Renderer::Impl {
       point.set("u_projection", p);
       point.set("u_viewport", viewport);
       point.set("u_depth_bias", 4.0f * bias);
+      point.set("u_scale", scale);
       for (std::size_t m = 0; m < gpu.marker_sizes().size(); ++m) {
         point.set("u_size", gpu.marker_sizes()[m] * scale);
         gpu.draw_marker(m);
@@ -193,9 +195,11 @@ struct Renderer::Impl {
     glDepthFunc(GL_LEQUAL);
     glDisable(GL_CULL_FACE);
     glEnable(GL_SCISSOR_TEST);
+    const bool overlays_on = with_overlays && scene.overlays.enabled;
+    const FrameLayout layout = layout_frame(scene, width, height, scale, overlays_on);
     for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
       if (!scene.shapes[i]->visible) continue;
-      const CellRect r = cell_rect(scene, width, height, i);
+      const CellRect r = layout.cells[i];
       if (r.width <= 0 || r.height <= 0) continue;
       set_cell_viewport(r, height);
       draw_cell(scene, i, r, scale);
@@ -203,7 +207,7 @@ struct Renderer::Impl {
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
     glViewport(0, 0, width, height);
-    if (with_overlays && scene.overlays.enabled) overlays->draw(scene, width, height, scale);
+    if (overlays_on) overlays->draw(scene, layout, width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   }
 };
@@ -216,12 +220,14 @@ void Renderer::draw(const Scene& scene, int width, int height, unsigned framebuf
   impl_->draw(scene, width, height, framebuffer, pixel_scale, scene.background, true);
 }
 
-std::optional<PickHit> Renderer::pick(const Scene& scene, int width, int height, int x, int y) {
+std::optional<PickHit> Renderer::pick(const Scene& scene, int width, int height, int x, int y,
+                                      float pixel_scale) {
   if (x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
   std::size_t cell = scene.shapes.size();
   CellRect rect;
+  const FrameLayout layout = layout_frame(scene, width, height, pixel_scale);
   for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
-    rect = cell_rect(scene, width, height, i);
+    rect = layout.cells[i];
     if (x >= rect.x && x < rect.x + rect.width && y >= rect.y && y < rect.y + rect.height) {
       cell = i;
       break;
@@ -303,8 +309,9 @@ Image Renderer::render_image(const Scene& scene, const ExportOptions& options) {
   Target target(static_cast<int>(w), static_cast<int>(h), {GL_RGBA8});
   Rgba background = scene.background;
   if (options.transparent) background[3] = 0.0f;
-  impl_->draw(scene, target.width, target.height, target.framebuffer.get(), static_cast<float>(s),
-              background, options.overlays);
+  const float scale = options.scale > 0.0f && std::isfinite(options.scale) ? options.scale : 1.0f;
+  impl_->draw(scene, target.width, target.height, target.framebuffer.get(),
+              static_cast<float>(s) * scale, background, options.overlays);
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.get());
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -323,8 +330,9 @@ Image Renderer::render_image(const Scene& scene, const ExportOptions& options) {
 }
 
 std::optional<glm::vec2> Renderer::project(const Scene& scene, int width, int height,
-                                           std::size_t shape, const Eigen::Vector3f& point) const {
-  const CellRect r = cell_rect(scene, width, height, shape);
+                                           std::size_t shape, const Eigen::Vector3f& point,
+                                           float pixel_scale) const {
+  const CellRect r = cell_rect(scene, width, height, shape, pixel_scale);
   const glm::vec4 clip = projection(scene, shape, r) * model_view(scene, shape) *
                          glm::vec4(point.x(), point.y(), point.z(), 1.0f);
   if (clip.w <= 0.0f) return std::nullopt;
@@ -341,18 +349,25 @@ int Renderer::max_image_size() const {
   return impl_->max_size;
 }
 
-CellRect Renderer::cell_rect(const Scene& scene, int width, int height, std::size_t shape) {
-  const auto [cols, rows] = scene.grid();
-  const int i = static_cast<int>(shape);
-  const int col = i % cols, row = i / cols;
-  const int x0 = col * width / cols, x1 = (col + 1) * width / cols;
-  const int y0 = row * height / rows, y1 = (row + 1) * height / rows;
-  return {x0, y0, x1 - x0, y1 - y0};
+float figure_scale(int width, int height) {
+  const double area = static_cast<double>(std::max(width, 1)) * std::max(height, 1);
+  return std::max(0.5f, static_cast<float>(std::sqrt(area / (1280.0 * 720.0))));
+}
+
+CellRect Renderer::cell_rect(const Scene& scene, int width, int height, std::size_t shape,
+                             float pixel_scale) {
+  const FrameLayout layout = layout_frame(scene, width, height, pixel_scale);
+  return shape < layout.cells.size() ? layout.cells[shape] : CellRect{};
 }
 
 glm::mat4 Renderer::model_view(const Scene& scene, std::size_t shape) {
-  const Eigen::Vector3f c = scene.shapes[shape]->center();
-  return scene.camera_for(shape).view_matrix() *
+  const ShapeView& s = *scene.shapes[shape];
+  const Eigen::Vector3f c = s.center();
+  const Eigen::Matrix3f r = up_rotation(s.up);
+  glm::mat4 upright(1.0f);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) upright[j][i] = r(i, j);  // glm is column-major
+  return scene.camera_for(shape).view_matrix() * upright *
          glm::translate(glm::mat4(1.0f), glm::vec3(-c.x(), -c.y(), -c.z()));
 }
 

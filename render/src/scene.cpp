@@ -6,8 +6,12 @@
 
 #include <Eigen/Geometry>
 
+#include <glm/glm.hpp>
+
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 namespace gics::render {
 namespace {
@@ -17,7 +21,87 @@ std::uint64_t next_shape_id() {
   return counter++;
 }
 
+// The shape's vertices as its cell shows them: centred and turned upright.
+std::vector<glm::vec3> framed_points(const ShapeView& shape) {
+  const Eigen::Matrix3f r = up_rotation(shape.up);
+  const Eigen::Vector3f c = shape.center();
+  std::vector<glm::vec3> points;
+  points.reserve(static_cast<std::size_t>(shape.positions().rows()));
+  for (Eigen::Index v = 0; v < shape.positions().rows(); ++v) {
+    const Eigen::Vector3f p = r * (shape.positions().row(v).transpose() - c);
+    points.emplace_back(p.x(), p.y(), p.z());
+  }
+  return points;
+}
+
 }  // namespace
+
+UpAxis parse_up_axis(std::string_view text) {
+  const std::string t(text);
+  if (t == "+x" || t == "x") return UpAxis::pos_x;
+  if (t == "-x") return UpAxis::neg_x;
+  if (t == "+y" || t == "y") return UpAxis::pos_y;
+  if (t == "-y") return UpAxis::neg_y;
+  if (t == "+z" || t == "z") return UpAxis::pos_z;
+  if (t == "-z") return UpAxis::neg_z;
+  throw InvalidArgument("up axis '" + t + "': expected +x, -x, +y, -y, +z or -z");
+}
+
+std::string_view to_string(UpAxis up) {
+  switch (up) {
+    case UpAxis::pos_x:
+      return "+x";
+    case UpAxis::neg_x:
+      return "-x";
+    case UpAxis::pos_y:
+      return "+y";
+    case UpAxis::neg_y:
+      return "-y";
+    case UpAxis::pos_z:
+      return "+z";
+    case UpAxis::neg_z:
+      return "-z";
+  }
+  return "+y";
+}
+
+Eigen::Matrix3f up_rotation(UpAxis up) {
+  const auto about = [](const Eigen::Vector3f& axis, float degrees) {
+    return Eigen::AngleAxisf(degrees * static_cast<float>(M_PI) / 180.0f, axis).toRotationMatrix();
+  };
+  switch (up) {
+    case UpAxis::pos_x:
+      return about(Eigen::Vector3f::UnitZ(), 90.0f);
+    case UpAxis::neg_x:
+      return about(Eigen::Vector3f::UnitZ(), -90.0f);
+    case UpAxis::pos_y:
+      return Eigen::Matrix3f::Identity();
+    case UpAxis::neg_y:
+      return about(Eigen::Vector3f::UnitX(), 180.0f);
+    case UpAxis::pos_z:
+      return about(Eigen::Vector3f::UnitX(), -90.0f);
+    case UpAxis::neg_z:
+      return about(Eigen::Vector3f::UnitX(), 90.0f);
+  }
+  return Eigen::Matrix3f::Identity();
+}
+
+UpAxis guess_up_axis(const Eigen::MatrixX3f& positions) {
+  if (positions.rows() == 0) return UpAxis::pos_y;
+  const Eigen::Vector3f lo = positions.colwise().minCoeff(), hi = positions.colwise().maxCoeff();
+  const float diagonal = (hi - lo).norm();
+  const auto lowest_slab_spread = [&](int axis) {
+    const float limit = lo[axis] + 0.02f * (hi[axis] - lo[axis]);
+    Eigen::Vector3f a = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), b = -a;
+    for (Eigen::Index v = 0; v < positions.rows(); ++v)
+      if (positions(v, axis) <= limit) {
+        a = a.cwiseMin(positions.row(v).transpose());
+        b = b.cwiseMax(positions.row(v).transpose());
+      }
+    return (b - a).norm() / std::max(diagonal, 1e-30f);
+  };
+  return lowest_slab_spread(2) > lowest_slab_spread(1) ? UpAxis::pos_z : UpAxis::pos_y;
+}
 
 ShapeView::ShapeView(std::string name, const Mesh& mesh)
     : name_(std::move(name)), id_(next_shape_id()) {
@@ -93,19 +177,17 @@ const Camera& Scene::camera_for(std::size_t cell) const {
 
 void Scene::fit_all(float cell_aspect) {
   float radius = 0.0f;
-  for (const auto& s : shapes) radius = std::max(radius, s->radius());
-  camera.fit(glm::vec3(0.0f), radius > 0.0f ? radius : 1.0f, cell_aspect);
+  std::vector<glm::vec3> all;
+  std::vector<std::vector<glm::vec3>> each;
+  for (const auto& s : shapes) {
+    radius = std::max(radius, s->radius());
+    each.push_back(framed_points(*s));
+    all.insert(all.end(), each.back().begin(), each.back().end());
+  }
+  camera.fit_points(all, radius > 0.0f ? radius : 1.0f, cell_aspect);
   cell_cameras.resize(shapes.size(), camera);
   for (std::size_t i = 0; i < shapes.size(); ++i)
-    cell_cameras[i].fit(glm::vec3(0.0f), shapes[i]->radius(), cell_aspect);
-}
-
-std::pair<int, int> Scene::grid() const {
-  const int n = std::max<int>(1, static_cast<int>(shapes.size()));
-  int cols = columns > 0 ? std::min(columns, n)
-                         : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  cols = std::max(cols, 1);
-  return {cols, (n + cols - 1) / cols};
+    cell_cameras[i].fit_points(each[i], shapes[i]->radius(), cell_aspect);
 }
 
 }  // namespace gics::render

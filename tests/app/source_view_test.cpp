@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -34,6 +35,47 @@ TEST(SourceView, IsocontourCurvesAreOneClosedLoopPerRadiusOnAPlane) {
     EXPECT_FLOAT_EQ(curves.front().color[k], lo[k]);
     EXPECT_FLOAT_EQ(curves.back().color[k], hi[k]);
   }
+}
+
+TEST(SourceView, SpreadRadiiPicksEvenlySpacedSignatureRadii) {
+  // x⁴ sampling of 100 radii: half of them lie within 6% of r_max of the source.
+  std::vector<double> radii;
+  for (int i = 1; i <= 100; ++i) radii.push_back(std::pow(i / 100.0, 4.0) * 2.0);
+  const std::vector<double> chosen = app::spread_radii(radii, app::kDefaultIsocontours);
+  ASSERT_EQ(chosen.size(), static_cast<std::size_t>(app::kDefaultIsocontours));
+  EXPECT_DOUBLE_EQ(chosen.back(), 2.0);
+  const double even = 2.0 / app::kDefaultIsocontours;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    EXPECT_NE(std::find(radii.begin(), radii.end(), chosen[k]), radii.end());  // a sample
+    // Each within a sample spacing of its even target (x⁴ spacing at the top is 4%·r_max).
+    EXPECT_NEAR(chosen[k], even * static_cast<double>(k + 1), 0.5 * even);
+    if (k > 0) EXPECT_GT(chosen[k] - chosen[k - 1], 0.5 * even);  // neighbours stay apart
+  }
+  EXPECT_EQ(app::spread_radii(radii, 0).size(), radii.size());    // 0: all of them
+  EXPECT_EQ(app::spread_radii(radii, 500).size(), radii.size());  // more than there are
+}
+
+TEST(SourceView, ASourceViewDrawsTheDefaultNumberOfIsocontours) {
+  const Mesh sphere = procedural::icosphere(1.0, 3);
+  const auto solver = make_solver(sphere, Method::heat);
+  SignatureOptions options;
+  options.samples = 100;
+  const app::SourceView view =
+      app::compute_source_view(sphere, *solver, Source::vertex(0), options);
+  EXPECT_EQ(view.contour_radii.size(), static_cast<std::size_t>(app::kDefaultIsocontours));
+  EXPECT_EQ(view.plot_marks.size(), view.contour_radii.size());
+  // One loop per radius on a sphere (the last, near the antipode, may vanish between vertices).
+  EXPECT_GE(view.curves.size(), view.contour_radii.size() - 1);
+  EXPECT_LE(view.curves.size(), view.contour_radii.size());
+  const app::SourceView all =
+      app::compute_source_view(sphere, *solver, Source::vertex(0), options, 0);
+  EXPECT_EQ(all.contour_radii.size(), 100u);
+}
+
+TEST(SourceView, SourceNormalIsTheSurfaceNormal) {
+  const Mesh sphere = procedural::icosphere(1.0, 3);
+  const Eigen::Vector3d p = sphere.V().row(7).transpose();
+  EXPECT_GT(app::source_normal(sphere, Source::vertex(7)).dot(p.normalized()), 0.99);
 }
 
 TEST(SourceView, MarkersSitAtPointsAndPolylineEnds) {

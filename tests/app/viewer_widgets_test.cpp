@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The viewer's GL-free parts under QT_QPA_PLATFORM=offscreen: the Session (loading, picking,
 // heatmaps, errors), sketched polylines, the parameters dock and the plot's CSV and SVG.
+#include "gics/app/plot_export.h"
 #include "main_window.h"
 #include "parameters_dock.h"
-#include "plot_export.h"
 #include "session.h"
 #include "sketch.h"
 
@@ -98,7 +98,9 @@ class ViewerWidgetsTest : public QObject {
     session.set_params(field);
     session.wait_for_source();
     QCOMPARE(s.scene.overlays.colorbar_label, std::string("geodesic distance"));
-    QCOMPARE(s.scene.scalar.isoline_levels.size(), std::size_t{100});
+    // isolines at the isocontours' radii: a legible number, spread evenly up to d_max
+    QCOMPARE(s.scene.scalar.isoline_levels.size(),
+             static_cast<std::size_t>(app::kDefaultIsocontours));
     QCOMPARE(s.scene.scalar.isoline_levels.back(), static_cast<float>(s.source->signature.dmax));
     QCOMPARE(s.source->signature.radii[99], 1.0);
     QVERIFY(s.shapes[0].view->has_scalar() && !s.shapes[1].view->has_scalar());
@@ -447,11 +449,14 @@ class ViewerWidgetsTest : public QObject {
     const auto series = app::signature_series(sig, "spot v:1", {0, 0, 1, 1});
     QCOMPARE(series.x.size(), std::size_t{4});
     QCOMPARE(series.events.size(), std::size_t{2});  // 1→2 and 2→0 components
-    const std::string csv = plot_csv({series});
+    const std::string csv = app::plot_csv({series});
     QCOMPARE(std::count(csv.begin(), csv.end(), '\n'), 5L);
     QVERIFY(csv.rfind("series,index,radius,length,event\n", 0) == 0);
     QVERIFY(csv.find("spot v:1,1,0.5,2,1") != std::string::npos);
-    const std::string svg = plot_svg({series}, "radius", "length <l>");
+    app::PlotSvgOptions options;
+    options.x_label = "radius";
+    options.y_label = "length <l>";
+    const std::string svg = app::plot_svg({series}, options);
     QVERIFY(svg.find("<svg") != std::string::npos);
     QVERIFY(svg.find("<polyline") != std::string::npos);
     QVERIFY(svg.find("length &lt;l&gt;") != std::string::npos);

@@ -39,6 +39,42 @@ TEST(Camera, StandardViewsLookAlongTheAxes) {
   EXPECT_THROW(render::parse_standard_view("diagonal"), InvalidArgument);
 }
 
+TEST(Camera, FaceLooksAgainstTheNormalWithinTheElevationLimits) {
+  Camera c;
+  c.face({1.0f, 0.0f, 0.0f});
+  EXPECT_GT(glm::dot(forward(c), glm::vec3(-1.0f, 0.0f, 0.0f)), 0.9999f);
+  c.face({0.0f, 0.2f, -1.0f});
+  EXPECT_GT(glm::dot(-forward(c), glm::normalize(glm::vec3(0.0f, 0.2f, -1.0f))), 0.9999f);
+  c.face({0.0f, 1.0f, 0.0f});  // straight up: seen from 50° above, not from the pole
+  EXPECT_NEAR(std::asin(-forward(c).y), glm::radians(50.0f), 1e-4f);
+  c.face({0.0f, -1.0f, 0.0f});
+  EXPECT_NEAR(std::asin(-forward(c).y), glm::radians(-25.0f), 1e-4f);
+}
+
+TEST(Camera, FitPointsFramesAnElongatedShapeTighterThanItsSphere) {
+  // A 4×1 box seen from the front in a 4:1 view: its bounding sphere (radius √17/2) is framed by
+  // the view's height and wastes most of it; the projection of the points fills 94% of it.
+  std::vector<glm::vec3> points;
+  for (const float x : {-2.0f, 2.0f})
+    for (const float y : {-0.5f, 0.5f})
+      for (const float z : {-0.1f, 0.1f}) points.emplace_back(x, y, z);
+  Camera by_points, by_sphere;
+  by_points.set_view(render::StandardView::front);
+  by_sphere.set_view(render::StandardView::front);
+  by_points.fit_points(points, std::sqrt(17.0f) / 2.0f, 4.0f);
+  by_sphere.fit(glm::vec3(0.0f), std::sqrt(17.0f) / 2.0f, 4.0f);
+  EXPECT_LT(by_points.distance(), 0.5f * by_sphere.distance());
+  const glm::mat4 pv = by_points.projection_matrix(4.0f) * by_points.view_matrix();
+  float widest = 0.0f;
+  for (const glm::vec3& p : points) {
+    const glm::vec4 clip = pv * glm::vec4(p, 1.0f);
+    widest = std::max({widest, std::abs(clip.x / clip.w), std::abs(clip.y / clip.w)});
+    EXPECT_LE(std::abs(clip.x / clip.w), 1.0f);
+    EXPECT_LE(std::abs(clip.y / clip.w), 1.0f);
+  }
+  EXPECT_NEAR(widest, 0.94f, 0.01f);
+}
+
 TEST(Camera, TurntableKeepsTheWorldUpAndStopsShortOfThePoles) {
   Camera c = Camera::from_spherical(0, 0, 3);
   c.turntable(0.7f, 0.3f);

@@ -60,16 +60,16 @@ TEST_F(RendererTest, ColorbarEndsMatchTheColormapEnds) {
   scene.overlays.shape_labels = false;
   const int w = 400, h = 300;
   const render::Image image = renderer().render_image(scene, {w, h, 1, false, true});
-  const render::CellRect bar = render::colorbar_rect(w, h, 1.0f);
-  const int cx = bar.x + bar.width / 2;
-  // The top row is t = 1 - 0.5/height, the bottom t = 0.5/height: both within a table step of the
-  // ends.
-  const render::Rgb top = render::colormap_color(render::Colormap::magma, 1.0f);
-  const render::Rgb bottom = render::colormap_color(render::Colormap::magma, 0.0f);
-  EXPECT_LE(channel_distance(image.pixel(cx, bar.y), {top[0], top[1], top[2], 1.0f}), 3);
-  EXPECT_LE(channel_distance(image.pixel(cx, bar.y + bar.height - 1),
-                             {bottom[0], bottom[1], bottom[2], 1.0f}),
-            3);
+  const render::CellRect bar = render::layout_frame(scene, w, h, 1.0f).colorbar;
+  ASSERT_FALSE(bar.empty());
+  const int cy = bar.y + bar.height / 2;
+  // Column i shows t = (i + 0.5) / width, from the colormap's start at the left to its end at
+  // the right (the border covers the outermost columns).
+  for (const int i : {2, bar.width / 2, bar.width - 3}) {
+    const float t = (static_cast<float>(i) + 0.5f) / static_cast<float>(bar.width);
+    const render::Rgb c = render::colormap_color(render::Colormap::magma, t);
+    EXPECT_LE(channel_distance(image.pixel(bar.x + i, cy), {c[0], c[1], c[2], 1.0f}), 2) << i;
+  }
 }
 
 // A flat square seen from straight above (orthographic), its scalar the x coordinate.
@@ -119,18 +119,16 @@ TEST_F(RendererTest, GridExportHasOneNonEmptyCellPerShape) {
   const Mesh torus_mesh = torus(1.0, 0.3, 24, 12);
   const Mesh plane = plane_patch(1.0, 1.0, 4, 4);
   render::Scene scene = scene_of({&sphere, &torus_mesh, &plane});
-  ASSERT_EQ(scene.grid(), (std::pair{2, 2}));
   const int w = 300, h = 200;
+  const render::FrameLayout layout = render::layout_frame(scene, w, h);
+  ASSERT_EQ(layout.columns, 3);  // one row: square cells as large as 2x2 and no empty cell
+  ASSERT_EQ(layout.rows, 1);
   const render::Image image = renderer().render_image(scene, {w, h, 1, false, false});
   for (std::size_t i = 0; i < 3; ++i) {
     const render::CellRect r = render::Renderer::cell_rect(scene, w, h, i);
     EXPECT_GT(count_not(image, r.x, r.y, r.x + r.width, r.y + r.height, scene.background, 0), 100)
         << "cell " << i;
   }
-  const render::CellRect empty = render::Renderer::cell_rect(scene, w, h, 3);
-  EXPECT_EQ(count_not(image, empty.x, empty.y, empty.x + empty.width, empty.y + empty.height,
-                      scene.background, 0),
-            0);
 }
 
 TEST_F(RendererTest, PickingAProjectedVertexReturnsAnIncidentFace) {

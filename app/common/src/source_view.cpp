@@ -4,6 +4,8 @@
 #include "gics/core/signature/exact_isocontours.h"
 #include "gics/core/signature/isocontour.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -33,6 +35,9 @@ void append_curves(const Isocontours& level, const render::Rgb& rgb,
     out.push_back(std::move(curve));
   }
 }
+
+// The isocontours' colours: by radius, from the colormap's dark start to its bright end.
+constexpr render::Colormap kContourColormap = render::Colormap::turbo;
 
 /// Curves for every radius, level(r) giving the level set, coloured by radius.
 template <class Level>
@@ -98,8 +103,69 @@ std::vector<render::Marker> source_markers(const Mesh& mesh, const Source& sourc
   return markers;
 }
 
+std::vector<double> spread_radii(std::span<const double> radii, int count) {
+  std::vector<double> all(radii.begin(), radii.end());
+  std::sort(all.begin(), all.end());
+  if (count <= 0 || static_cast<std::size_t>(count) >= all.size() || all.empty()) return all;
+  const double r_max = all.back();
+  std::vector<double> chosen;
+  std::vector<bool> used(all.size(), false);
+  for (int k = 1; k <= count; ++k) {
+    const double target = r_max * static_cast<double>(k) / static_cast<double>(count);
+    std::size_t best = all.size();
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (!used[i] &&
+          (best == all.size() || std::abs(all[i] - target) < std::abs(all[best] - target)))
+        best = i;
+    if (best == all.size()) break;
+    used[best] = true;
+    chosen.push_back(all[best]);
+  }
+  std::sort(chosen.begin(), chosen.end());
+  chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+  return chosen;
+}
+
+Eigen::Vector3d source_normal(const Mesh& mesh, const Source& source) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  const auto add_vertex = [&](int v, double w) {
+    // Area-weighted normals of the faces around v.
+    for (const auto fh : mesh.halfedges().vf_range(OpenMesh::VertexHandle(v))) {
+      const int f = fh.idx();
+      const Eigen::Vector3d a = mesh.V().row(mesh.F()(f, 0)), b = mesh.V().row(mesh.F()(f, 1)),
+                            c = mesh.V().row(mesh.F()(f, 2));
+      sum += w * (b - a).cross(c - a);
+    }
+  };
+  for (const SourceElement& e : source.elements) {
+    std::visit(
+        [&](const auto& element) {
+          using T = std::decay_t<decltype(element)>;
+          if constexpr (std::is_same_v<T, int>) {
+            add_vertex(element, 1.0);
+          } else if constexpr (std::is_same_v<T, SurfacePoint>) {
+            for (int k = 0; k < 3; ++k) add_vertex(mesh.F()(element.face, k), element.bary[k]);
+          } else {
+            for (const SurfacePoint& q : element.points)
+              for (int k = 0; k < 3; ++k) add_vertex(mesh.F()(q.face, k), q.bary[k]);
+          }
+        },
+        e);
+  }
+  const double n = sum.norm();
+  return n > 0.0 && std::isfinite(n) ? Eigen::Vector3d(sum / n) : Eigen::Vector3d::Zero();
+}
+
+std::string radius_axis_label(bool normalized) {
+  return normalized ? "geodesic radius r / d_max" : "geodesic radius r (mesh units)";
+}
+
+std::string length_axis_label(bool normalized) {
+  return normalized ? "isocontour length / d_max" : "isocontour length (mesh units)";
+}
+
 SourceView compute_source_view(const Mesh& mesh, const GeodesicSolver& solver, const Source& source,
-                               const SignatureOptions& options) {
+                               const SignatureOptions& options, int isocontours) {
   SourceView view;
   DrawnField field = solve_drawn_field(solver, source);
   view.field = field.values;
@@ -111,7 +177,15 @@ SourceView compute_source_view(const Mesh& mesh, const GeodesicSolver& solver, c
   const double scale = options.normalized ? view.signature.dmax : 1.0;
   std::vector<double> radii(static_cast<std::size_t>(r.size()));
   for (Eigen::Index i = 0; i < r.size(); ++i) radii[static_cast<std::size_t>(i)] = r[i] * scale;
-  view.curves = isocontour_curves(mesh, field, radii);
+  view.contour_radii = spread_radii(radii, isocontours);
+  view.curves = isocontour_curves(mesh, field, view.contour_radii, kContourColormap);
+  const std::size_t n = view.contour_radii.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const render::Rgb c = render::colormap_color(
+        kContourColormap, n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f);
+    view.plot_marks.push_back(
+        {static_cast<float>(view.contour_radii[i] / scale), {c[0], c[1], c[2], 1.0f}});
+  }
   view.markers = source_markers(mesh, source);
   return view;
 }

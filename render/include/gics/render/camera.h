@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <span>
 #include <string_view>
 
 namespace gics::render {
@@ -27,6 +28,14 @@ class Camera {
   /// Frames a sphere of `radius` about `center` (keeps the orientation) in a view of the given
   /// aspect (width / height): vertically, or horizontally when the view is narrower than tall.
   void fit(const glm::vec3& center, float radius, float aspect = 1.0f);
+  /// Frames `points` (about the origin, which becomes the target; keeps the orientation) so
+  /// that their projection fills the view of the given aspect with a small margin: tighter
+  /// than fit() for elongated shapes. `radius` bounds them and sets the clip planes.
+  void fit_points(std::span<const glm::vec3> points, float radius, float aspect = 1.0f);
+  /// Turns the camera (about its target, +y kept up) to look along -direction, so a surface
+  /// whose normal is `direction` faces the viewer; the elevation is kept within [-25°, 50°] so
+  /// the shape is not seen from straight above or below.
+  void face(const glm::vec3& direction);
   /// Turntable: rotate about world +y by d_azimuth and about the camera's right axis by
   /// d_elevation (radians); elevation is kept within ±89°.
   void turntable(float d_azimuth, float d_elevation);

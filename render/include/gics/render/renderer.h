@@ -5,6 +5,7 @@
 #pragma once
 
 #include "gics/render/image.h"
+#include "gics/render/layout.h"
 #include "gics/render/scene.h"
 
 #include <glm/glm.hpp>
@@ -14,11 +15,6 @@
 #include <optional>
 
 namespace gics::render {
-
-/// A cell's rectangle in pixels, origin at the top left of the frame.
-struct CellRect {
-  int x = 0, y = 0, width = 0, height = 0;
-};
 
 /// What lies under a pixel.
 struct PickHit {
@@ -41,7 +37,14 @@ struct ExportOptions {
   int supersample = 2;       ///< render at this multiple and average down (1 = off)
   bool transparent = false;  ///< alpha 0 where nothing is drawn
   bool overlays = true;
+  /// Multiplies text, panels, line widths and marker sizes (on top of the supersampling):
+  /// 1 draws them at their screen size; figure_scale() makes them proportional to the image.
+  float scale = 1.0f;
 };
+
+/// The scale at which a width×height export reads like a 1280×720 one: sqrt(w·h / (1280·720)),
+/// at least 0.5, so an image 4x larger each side has text, lines and markers 4x larger.
+float figure_scale(int width, int height);
 
 class Renderer {
  public:
@@ -53,30 +56,34 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// Draws the scene into `framebuffer` (a GL framebuffer name; 0 is the default) of
-  /// width×height pixels. `pixel_scale` multiplies line widths, marker sizes and text (for
-  /// supersampled exports and high-DPI windows).
+  /// width×height pixels, laid out by layout_frame(). `pixel_scale` multiplies line widths,
+  /// marker sizes, text and panels (for supersampled exports and high-DPI windows).
   void draw(const Scene& scene, int width, int height, unsigned framebuffer = 0,
             float pixel_scale = 1.0f);
 
   /// The shape, face and barycentric point under pixel (x, y) of a width×height frame (origin
   /// top left), or nothing over the background.
-  std::optional<PickHit> pick(const Scene& scene, int width, int height, int x, int y);
+  std::optional<PickHit> pick(const Scene& scene, int width, int height, int x, int y,
+                              float pixel_scale = 1.0f);
 
   /// Renders the scene offscreen at any size up to the GL limit. Throws RenderError beyond it.
   Image render_image(const Scene& scene, const ExportOptions& options);
 
   /// Pixel position (origin top left) of a point of shape `shape`, or nothing when behind the eye.
   std::optional<glm::vec2> project(const Scene& scene, int width, int height, std::size_t shape,
-                                   const Eigen::Vector3f& point) const;
+                                   const Eigen::Vector3f& point, float pixel_scale = 1.0f) const;
 
   RenderStats stats() const;
 
   /// Largest width or height render_image() accepts after supersampling.
   int max_image_size() const;
 
-  /// The cell of `shape` in a width×height frame.
-  static CellRect cell_rect(const Scene& scene, int width, int height, std::size_t shape);
-  /// View and projection matrices of a shape's cell (the shape centred at the origin).
+  /// The 3D viewport of `shape` in a width×height frame drawn at `pixel_scale` (below its
+  /// title, beside the panels: layout_frame()).
+  static CellRect cell_rect(const Scene& scene, int width, int height, std::size_t shape,
+                            float pixel_scale = 1.0f);
+  /// View and projection matrices of a shape's cell (the shape centred at the origin and turned
+  /// so that its ShapeView::up is +y).
   static glm::mat4 model_view(const Scene& scene, std::size_t shape);
   static glm::mat4 projection(const Scene& scene, std::size_t shape, const CellRect& cell);
 

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gics {
@@ -20,6 +21,26 @@ class Mesh;
 }
 
 namespace gics::render {
+
+/// Which axis of a mesh's own coordinates points up on screen (OBJ files from graphics are
+/// usually +y up; scans and TOSCA/FAUST-style datasets +z).
+enum class UpAxis { pos_x, neg_x, pos_y, neg_y, pos_z, neg_z };
+
+/// Parses "+x", "-x", "+y", "-y", "+z", "-z" (the sign may be left out for +); throws
+/// InvalidArgument.
+UpAxis parse_up_axis(std::string_view text);
+std::string_view to_string(UpAxis up);
+
+/// The rotation that turns `up` into +y (the camera's up) in a right-handed frame; for +z it
+/// maps (x, y, z) to (x, z, -y), so the front view looks at the mesh's -y side.
+Eigen::Matrix3f up_rotation(UpAxis up);
+
+/// The automatic choice when none is given: +y or +z, whichever axis has the widest lowest slab
+/// (the vertices within 2% of the extent from its minimum, measured by their bounding-box
+/// diagonal). A shape stands on its feet, wide apart (four paws, two feet, a flat base), while
+/// its length axis ends in a nose or a tail. +y for spot, bob, the Stanford bunny and armadillo;
+/// +z for TOSCA and CGAL's man. Never x and never a negative axis: pass one explicitly.
+UpAxis guess_up_axis(const Eigen::MatrixX3f& positions);
 
 /// A polyline drawn as a screen-space ribbon; one colour per point (or one for all).
 struct Curve {
@@ -69,6 +90,7 @@ class ShapeView {
   std::uint64_t markers_version() const { return markers_version_; }
 
   bool visible = true;
+  UpAxis up = UpAxis::pos_y;  ///< its axis drawn upward (Renderer::model_view rotates it to +y)
   Rgb base_color{0.78f, 0.78f, 0.80f};
 
  private:
@@ -108,7 +130,15 @@ struct PlotSeries {
   std::vector<std::size_t> events;  ///< indices marked (split/merge events of a signature)
 };
 
-/// What is drawn over the 3D cells: colorbar, shape names, text lines, a plot.
+/// A value marked on the plot's x axis in a colour: the radius of an isocontour drawn on the
+/// shape, so the plot is the legend of the curves' colours.
+struct PlotMark {
+  float x = 0.0f;
+  Rgba color{0.0f, 0.0f, 0.0f, 1.0f};
+};
+
+/// What is drawn in the panels beside the 3D cells (layout.h): colorbar, shape names, text
+/// lines, a plot.
 struct Overlays {
   bool enabled = true;
   bool colorbar = true;  ///< when any shape has a scalar
@@ -118,11 +148,13 @@ struct Overlays {
   bool plot = false;
   std::string plot_title, plot_x_label, plot_y_label;
   std::vector<PlotSeries> plot_series;
+  std::vector<PlotMark> plot_marks;  ///< e.g. the isocontour radii drawn, in their colours
+  std::string plot_marks_label = "isocontours drawn";
 };
 
 struct Scene {
   std::vector<std::shared_ptr<ShapeView>> shapes;
-  int columns = 0;            ///< grid columns; 0 picks ceil(sqrt(#shapes))
+  int columns = 0;            ///< grid columns; 0: chosen by layout_frame() for the frame
   bool shared_camera = true;  ///< one camera for all cells, else `cell_cameras`
   Camera camera;
   std::vector<Camera> cell_cameras;  ///< one per shape when !shared_camera
@@ -132,16 +164,16 @@ struct Scene {
   float wireframe_width_px = 1.0f;
   Rgb wireframe_color{0.15f, 0.15f, 0.18f};
   float curve_width_px = 3.0f;
+  float curve_outline_px = 0.0f;  ///< a dark edge on each side of every curve (0: none)
   Rgba background{1.0f, 1.0f, 1.0f, 1.0f};
   Overlays overlays;
 
   /// The camera of cell i.
   const Camera& camera_for(std::size_t cell) const;
-  /// Fits the shared camera to the largest shape and each cell camera to its shape, for cells
-  /// of the given aspect (width / height).
+  /// Fits the shared camera to every shape (each centred in its cell, turned upright) and each
+  /// cell camera to its shape, for cells of the given aspect (width / height): the framed
+  /// shapes' projections fill the cell, keeping the cameras' orientations.
   void fit_all(float cell_aspect = 1.0f);
-  /// Number of (columns, rows) of the grid for the current shapes.
-  std::pair<int, int> grid() const;
 };
 
 }  // namespace gics::render

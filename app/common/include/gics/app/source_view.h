@@ -42,22 +42,49 @@ std::vector<render::Curve> isocontour_curves(const Mesh& mesh, const DrawnField&
 
 /// Markers at the source's points: its vertices and surface points, and the two ends of each
 /// of its polylines.
+/// Marker colours: bright fills (the rings of the marker shader make them stand out on any
+/// colormap), the source red-orange, the best matches yellow.
+constexpr render::Rgba kSourceMarkerColor{1.0f, 0.3f, 0.1f, 1.0f};
+constexpr render::Rgba kMatchMarkerColor{1.0f, 0.88f, 0.1f, 1.0f};
+
 std::vector<render::Marker> source_markers(const Mesh& mesh, const Source& source,
-                                           render::Rgba color = {0.95f, 0.15f, 0.1f, 1.0f});
+                                           render::Rgba color = kSourceMarkerColor);
+
+/// How many isocontours a picture shows by default: enough to read the field's shape, few
+/// enough that neighbours stay apart on screen.
+constexpr int kDefaultIsocontours = 14;
+
+/// `count` of the signature's `radii`, spread evenly in radius (the one nearest to each of
+/// r_max·k/count, k = 1..count, without repeats), ascending: with x⁴ sampling most radii lie
+/// near the source, and drawing all of them merges them into a solid patch. count ≤ 0 or at
+/// least radii.size() keeps them all.
+std::vector<double> spread_radii(std::span<const double> radii, int count);
 
 /// Everything a pick shows on the shape it was made on.
 struct SourceView {
-  Eigen::VectorXd field;                ///< #V geodesic distances (+inf unreached)
-  Signature signature;                  ///< with component counts
-  std::vector<render::Curve> curves;    ///< isocontours at the signature's radii
-  std::vector<render::Marker> markers;  ///< the source itself
+  Eigen::VectorXd field;                     ///< #V geodesic distances (+inf unreached)
+  Signature signature;                       ///< with component counts
+  std::vector<double> contour_radii;         ///< the radii drawn, in mesh units
+  std::vector<render::Curve> curves;         ///< isocontours at contour_radii, coloured by radius
+  std::vector<render::PlotMark> plot_marks;  ///< contour_radii in the plot's units and colours
+  std::vector<render::Marker> markers;       ///< the source itself
 };
 
-/// Solves the source's field, its signature and the isocontour curves at the signature's
-/// radii (on the exact level set when the solver is an ExactSolver). Throws what the solver and
-/// signature() throw (InvalidArgument on a bad source).
+/// Solves the source's field, its signature and the isocontour curves at `isocontours` of the
+/// signature's radii (spread_radii; 0 or less: all of them), on the exact level set when the
+/// solver is an ExactSolver. Throws what the solver and signature() throw (InvalidArgument on a
+/// bad source).
 SourceView compute_source_view(const Mesh& mesh, const GeodesicSolver& solver, const Source& source,
-                               const SignatureOptions& options = {});
+                               const SignatureOptions& options = {},
+                               int isocontours = kDefaultIsocontours);
+
+/// The mean unit normal of the surface at the source's points (vertex normals, area-weighted),
+/// for a camera that faces the source; zero when undefined.
+Eigen::Vector3d source_normal(const Mesh& mesh, const Source& source);
+
+/// Axis labels of the signature plot, with the mesh's unit or d_max.
+std::string radius_axis_label(bool normalized);
+std::string length_axis_label(bool normalized);
 
 /// A signature as a plot series: x = radii, y = lengths; events at the samples where the
 /// component count changes (the contour splits or merges).
@@ -66,8 +93,7 @@ render::PlotSeries signature_series(const Signature& signature, std::string name
 
 /// Markers at the k vertices of smallest finite distance (the best matches), best first.
 std::vector<render::Marker> best_match_markers(const Mesh& mesh, const Eigen::VectorXd& distances,
-                                               int k = 1,
-                                               render::Rgba color = {0.1f, 0.9f, 0.2f, 1.0f});
+                                               int k = 1, render::Rgba color = kMatchMarkerColor);
 
 /// Single-precision copy (infinities kept) for ShapeView::set_scalar.
 std::vector<float> to_float(const Eigen::VectorXd& values);

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// The scene `gics render` and `gics figure` draw: meshes upright in a grid, a source's field or
+// descriptor-distance maps, legible isocontours, markers, the signature plot, cameras framed on
+// the shapes and turned to the source. Shared so both commands draw the same picture.
+#pragma once
+
+#include "cli_common.h"
+
+#include "gics/app/plot_export.h"
+#include "gics/render/scene.h"
+
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace gics::cli {
+
+struct RenderSceneOptions {
+  std::vector<std::string> meshes;
+  std::vector<std::string> sources;
+  std::vector<std::string> show;     ///< layers as given (empty: the defaults)
+  std::vector<std::string> scalars;  ///< one .npy per mesh, or none
+  SignatureFlags flags;
+  std::string colormap = "viridis";
+  std::string range;
+  std::string up = "auto";      ///< +x … -z, or auto (render::guess_up_axis per mesh)
+  std::string isolines = "14";  ///< a count of isocontours, or "all"
+  float line_width = 2.0f;      ///< isocontour and isoline width in pixels at scale 1
+  bool flat = false;
+  int columns = 0;
+  bool own_scale = false;
+  int best = 1;
+  std::string cache_dir;
+  bool no_cache = false;
+};
+
+/// Adds the options of RenderSceneOptions shared by both commands (all but meshes and show).
+void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& o);
+
+struct RenderScene {
+  render::Scene scene;
+  app::PlotSvgOptions plot;  ///< the signature plot's labels and marks, for --plot-svg
+  /// The source's surface normal turned upright with the first shape (zero: no source).
+  Eigen::Vector3f facing = Eigen::Vector3f::Zero();
+};
+
+/// Loads the meshes, solves the source and descriptors as the layers ask and builds the scene
+/// (cameras not fitted: see frame_cameras). Throws InvalidArgument on bad options.
+RenderScene build_render_scene(const RenderSceneOptions& o);
+
+/// Fits the cameras for cells of `cell_aspect`: `view` (a standard view) or `camera`
+/// ("az,el,dist") when given, else facing the source on the first shape when there is one,
+/// else the default three-quarter view.
+void frame_cameras(RenderScene& scene, float cell_aspect, const std::string& view,
+                   const std::string& camera, bool orthographic);
+
+/// Writes the signature plot of the scene as SVG (atomically), `width_mm`×`height_mm`.
+void write_plot_svg(const RenderScene& scene, const std::filesystem::path& path, double width_mm,
+                    double height_mm);
+
+/// "WIDTHxHEIGHT"; throws InvalidArgument.
+std::pair<int, int> parse_size(const std::string& text);
+/// `count` comma-separated numbers; throws InvalidArgument naming `flag`.
+std::vector<float> parse_floats(const std::string& text, std::size_t count,
+                                const std::string& flag);
+
+}  // namespace gics::cli
