@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
+#include <cmath>
 #include <memory>
 
 namespace {
@@ -82,6 +83,52 @@ void BM_Export4K(benchmark::State& state) {
   state.SetLabel(supersample > 1 ? "3840x2160, 2x supersampling" : "3840x2160");
 }
 BENCHMARK(BM_Export4K)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The figure at 4K: three shapes in a row with isocontour curves, markers, every panel (plot
+// with 100 samples, legend and marks, colorbar, titles) and text at figure_scale (3 at 4K,
+// so the font atlas is rebuilt at 45 px·supersampling once, then reused).
+void BM_Figure4K(benchmark::State& state) {
+  Fixture& f = fixture();
+  const int supersample = static_cast<int>(state.range(0));
+  render::Scene scene = f.scene;
+  scene.shapes = {f.scene.shapes[0], f.scene.shapes[0], f.scene.shapes[0]};
+  std::vector<render::Curve> curves;
+  for (int k = 1; k <= 14; ++k) {
+    render::Curve c;
+    const float y = -1.0f + 2.0f * static_cast<float>(k) / 15.0f, r = std::sqrt(1.0f - y * y);
+    for (int i = 0; i < 128; ++i) {
+      const float a = 6.2831853f * static_cast<float>(i) / 128.0f;
+      c.points.emplace_back(r * std::cos(a), y, r * std::sin(a));
+    }
+    c.closed = true;
+    curves.push_back(std::move(c));
+  }
+  scene.shapes[0]->set_curves(curves);
+  scene.shapes[0]->set_markers({{Eigen::Vector3f(0.0f, 1.0f, 0.0f), {1, 0.3f, 0.1f, 1}, 12.0f}});
+  scene.columns = 3;
+  scene.overlays.colorbar_label = "D_GICS to the source";
+  scene.overlays.plot = true;
+  scene.overlays.plot_title = "GICS signature of sphere v:0";
+  scene.overlays.plot_x_label = "geodesic radius r (mesh units)";
+  scene.overlays.plot_y_label = "isocontour length (mesh units)";
+  render::PlotSeries series;
+  for (int i = 1; i <= 100; ++i) {
+    const float r = 3.14159f * std::pow(static_cast<float>(i) / 100.0f, 4.0f);
+    series.x.push_back(r);
+    series.y.push_back(6.2831853f * std::sin(r));
+  }
+  scene.overlays.plot_series = {series};
+  for (int k = 1; k <= 14; ++k) scene.overlays.plot_marks.push_back({0.22f * k, {0, 0, 0, 1}});
+  scene.fit_all();
+  const float scale = render::figure_scale(3840, 2160);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        f.renderer.render_image(scene, {3840, 2160, supersample, false, true, scale}));
+  f.scene.shapes[0]->set_curves({});
+  f.scene.shapes[0]->set_markers({});
+  state.SetLabel(supersample > 1 ? "3 shapes, 3840x2160, 2x supersampling" : "3 shapes, 3840x2160");
+}
+BENCHMARK(BM_Figure4K)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 # suites drive the same windows the program shows.
 set(CMAKE_AUTOMOC ON)
 add_library(gics_viewer_lib STATIC
+  export_dialog.cpp
   main_window.cpp
   parameters_dock.cpp
   plot_widget.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "main_window.h"
 
+#include "export_dialog.h"
 #include "gics/app/plot_export.h"
 #include "parameters_dock.h"
 #include "plot_widget.h"
@@ -63,68 +64,6 @@ std::optional<std::size_t> find_shape(const std::vector<ViewerShape>& shapes,
     if (QString::fromStdString(shapes[i].name()) == shape) return i;
   return std::nullopt;
 }
-
-// File → Export image: path, size, supersampling, background, overlays.
-class ExportDialog : public QDialog {
- public:
-  ExportDialog(QWidget* parent, const QString& path, QSize size) : QDialog(parent) {
-    setWindowTitle("Export image");
-    setObjectName("export_dialog");
-    auto* form = new QFormLayout(this);
-    path_ = new QLineEdit(path);
-    path_->setObjectName("path");
-    auto* browse = new QPushButton("…");
-    connect(browse, &QPushButton::clicked, this, [this] {
-      const QString p =
-          QFileDialog::getSaveFileName(this, "Export image", path_->text(), "PNG (*.png)");
-      if (!p.isEmpty()) path_->setText(p);
-    });
-    auto* row = new QHBoxLayout;
-    row->addWidget(path_);
-    row->addWidget(browse);
-    form->addRow("file", row);
-    width_ = new QSpinBox;
-    height_ = new QSpinBox;
-    for (QSpinBox* s : {width_, height_}) s->setRange(16, 16384);
-    width_->setObjectName("width");
-    height_->setObjectName("height");
-    width_->setValue(size.width());
-    height_->setValue(size.height());
-    form->addRow("width", width_);
-    form->addRow("height", height_);
-    supersample_ = new QComboBox;
-    supersample_->addItems({"1×", "2×", "3×", "4×"});
-    supersample_->setCurrentIndex(1);
-    form->addRow("supersampling", supersample_);
-    transparent_ = new QCheckBox("transparent background");
-    overlays_ = new QCheckBox("overlays (colorbar, labels, plot)");
-    overlays_->setChecked(true);
-    form->addRow(transparent_);
-    form->addRow(overlays_);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Cancel);
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    form->addRow(buttons);
-  }
-  QString path() const { return path_->text(); }
-  render::ExportOptions options() const {
-    render::ExportOptions o;
-    o.width = width_->value();
-    o.height = height_->value();
-    o.supersample = supersample_->currentIndex() + 1;
-    o.transparent = transparent_->isChecked();
-    o.overlays = overlays_->isChecked();
-    return o;
-  }
-
- private:
-  QLineEdit* path_;
-  QSpinBox* width_;
-  QSpinBox* height_;
-  QComboBox* supersample_;
-  QCheckBox* transparent_;
-  QCheckBox* overlays_;
-};
 
 }  // namespace
 
@@ -263,6 +202,20 @@ void MainWindow::build_menus() {
       for (auto& c : session_.scene().cell_cameras) c.set_view(v);
       viewport_->update();
     });
+  QMenu* up = view->addMenu("&Up axis");
+  auto* up_group = new QActionGroup(this);
+  for (const char* name : {"automatic", "+y", "+z", "+x", "-y", "-z", "-x"}) {
+    QAction* a = up->addAction(name, this, [this, name] {
+      const std::string n = name;
+      session_.set_up_axis(n == "automatic" ? std::nullopt
+                                            : std::optional(render::parse_up_axis(n)));
+      viewport_->update();
+    });
+    a->setObjectName(QString("up_") + name);
+    a->setCheckable(true);
+    a->setChecked(std::string(name) == "automatic");
+    up_group->addAction(a);
+  }
   QMenu* layout = view->addMenu("&Layout");
   auto* group = new QActionGroup(this);
   const std::pair<const char*, int> layouts[] = {{"automatic", 0}, {"1 column", 1},
@@ -457,6 +410,7 @@ void MainWindow::on_quick_save() {
   o.width = viewport_->frame_width();
   o.height = viewport_->frame_height();
   o.supersample = 2;
+  o.scale = static_cast<float>(viewport_->devicePixelRatioF());  // as the window shows it
   export_image(QDir(last_dir()).filePath(name), o);
 }
 

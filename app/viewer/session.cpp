@@ -95,6 +95,7 @@ void Session::add_shape(Mesh built, const std::string& path, const std::string& 
   shape.mesh = mesh;
   shape.solver = std::shared_ptr<const GeodesicSolver>(make_solver(*mesh, state_.params.method));
   shape.view = std::make_shared<render::ShapeView>(name, *mesh);
+  shape.view->up = up_axis_ ? *up_axis_ : render::guess_up_axis(shape.view->positions());
   state_.shapes.push_back(std::move(shape));
   state_.scene.shapes.push_back(state_.shapes.back().view);
   state_.scene.cell_cameras.push_back(state_.scene.camera);
@@ -231,6 +232,13 @@ void Session::set_layout(int columns, bool shared_camera) {
   state_.scene.columns = columns;
   state_.scene.shared_camera = shared_camera;
   emit changed();
+}
+
+void Session::set_up_axis(std::optional<render::UpAxis> up) {
+  up_axis_ = up;
+  for (ViewerShape& s : state_.shapes)
+    s.view->up = up ? *up : render::guess_up_axis(s.view->positions());
+  fit_all();
 }
 
 void Session::set_frame_size(int width, int height, float pixel_scale) {

@@ -68,6 +68,10 @@ class Session : public QObject {
   void set_params(const ViewerParams& params);
   /// Grid columns (0 = automatic) and whether one camera serves every cell.
   void set_layout(int columns, bool shared_camera);
+  /// The axis of every mesh drawn upward, or none for each mesh's render::guess_up_axis()
+  /// (also what new meshes get); refits the cameras.
+  void set_up_axis(std::optional<render::UpAxis> up);
+  std::optional<render::UpAxis> up_axis() const { return up_axis_; }
   /// The viewport's frame size in pixels, so that fit_all() frames shapes in narrow cells too.
   void set_frame_size(int width, int height, float pixel_scale = 1.0f);
   /// Fits every camera to its shape (the shared one to the largest), whole in its cell.
@@ -168,7 +172,8 @@ class Session : public QObject {
   int pinned_colors_ = 0;
   double last_source_ms_ = 0.0;
   int frame_width_ = 0, frame_height_ = 0;
-  float pixel_scale_ = 1.0f;  // the viewport's device pixel ratio
+  float pixel_scale_ = 1.0f;               // the viewport's device pixel ratio
+  std::optional<render::UpAxis> up_axis_;  // none: guessed per mesh
 };
 
 }  // namespace gics::viewer

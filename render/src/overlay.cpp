@@ -171,8 +171,13 @@ void draw_plot(const Painter& p, const Scene& scene, const CellRect& r) {
   p.list.AddLine(v2(ax0, ay0), v2(ax0, ay1), kInk, line);
   if (!o.plot_x_label.empty())
     p.text_centred(0.5f * (ax0 + ax1), ay1 + 5.0f * s + 1.3f * f, kInk, o.plot_x_label);
-  if (!o.plot_y_label.empty())
-    p.text_vertical(left + 0.6f * f, 0.5f * (ay0 + ay1), kInk, o.plot_y_label);
+  if (!o.plot_y_label.empty()) {
+    // Along the axis when it fits; else without its parenthesis (the unit); else not at all.
+    std::string label = o.plot_y_label;
+    if (p.width_of(label) > ay1 - ay0) label = label.substr(0, label.find(" ("));
+    if (p.width_of(label) <= ay1 - ay0)
+      p.text_vertical(left + 0.6f * f, 0.5f * (ay0 + ay1), kInk, label);
+  }
   p.list.PushClipRect(v2(ax0, ay0 - 4.0f * s), v2(ax1 + 4.0f * s, ay1 + 1.0f), true);
   for (const PlotMark& m : o.plot_marks)
     if (std::isfinite(m.x))

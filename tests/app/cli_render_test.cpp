@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 
 namespace gics {
 namespace {
@@ -152,6 +154,12 @@ TEST(CliRender, BadInputIsOneLineAndLeavesNoFile) {
       {"--colormap rainbow", "unknown colormap"},
       {"--camera 1,2", "--camera"},
       {"--size 100000x10", "exceeds"},
+      {"--up w", "up axis 'w'"},
+      {"--isolines 0 -s v:0", "--isolines '0'"},
+      {"--isolines many -s v:0", "--isolines 'many'"},
+      {"--line-width -1 -s v:0", "--line-width"},
+      {"--scale 0", "--scale '0'"},
+      {"--plot-svg p.txt -s v:0", "must name a .svg"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = run_command(gics(mesh.string() + " " + args + " -o " + out.string()));
@@ -164,6 +172,38 @@ TEST(CliRender, BadInputIsOneLineAndLeavesNoFile) {
   EXPECT_EQ(r.exit_code, 1);
   const auto missing = run_command(gics("/no/such.off -o " + out.string()));
   EXPECT_EQ(missing.exit_code, 1);
+}
+
+std::string figure(const std::string& args) {
+  return test::cli_path().string() + " figure " + args;
+}
+
+TEST(CliFigure, ARowOfShapesSizedForPrintWithItsPlotAsSvg) {
+  const auto a = sphere_file(1.0, "fig_a.off"), b = sphere_file(0.8, "fig_b.off");
+  const auto out = test::temp_dir() / "figure.png", svg = test::temp_dir() / "figure.svg";
+  std::filesystem::remove(svg);
+  // 60 mm at 200 dpi: 472 pixels wide, text of 8 pt = 22 px.
+  const auto r = run_command(figure(a.string() + " " + b.string() + " " + a.string() +
+                                    " -s v:0 -n 16 --no-cache --supersample 1 --width-mm 60 --dpi "
+                                    "200 --plot-svg " +
+                                    svg.string() + " -o " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const render::Image image = render::read_png(out);
+  EXPECT_EQ(image.width, 472);
+  EXPECT_GT(image.height, 60);
+  EXPECT_LT(image.height, image.width);  // a row, not a grid
+  std::ifstream in(svg);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("width=\"80mm\""), std::string::npos);
+  EXPECT_NE(text.find("<polyline"), std::string::npos);
+  EXPECT_NE(text.find("geodesic radius r (mesh units)"), std::string::npos);
+  EXPECT_NE(text.find("isocontour length (mesh units)"), std::string::npos);
+  EXPECT_NE(text.find("isocontours drawn"), std::string::npos);
+  // without a source there is nothing to show
+  const auto none = run_command(figure(a.string() + " -o " + out.string()));
+  EXPECT_NE(none.exit_code, 0);  // a usage error
+  EXPECT_NE(none.err.find("--source"), std::string::npos) << none.err;
 }
 
 }  // namespace

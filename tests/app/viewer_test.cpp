@@ -11,6 +11,7 @@
 #include "gics/render/image.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QDialog>
 #include <QElapsedTimer>
 #include <QFile>
@@ -166,6 +167,7 @@ class ViewerTest : public QObject {
       auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
       QVERIFY(dialog);
       dialog->findChild<QLineEdit*>("path")->setText(path);
+      dialog->findChild<QCheckBox*>("keep_aspect")->setChecked(false);  // a size of its own
       dialog->findChild<QSpinBox*>("width")->setValue(320);
       dialog->findChild<QSpinBox*>("height")->setValue(200);
       dialog->accept();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The viewer's GL-free parts under QT_QPA_PLATFORM=offscreen: the Session (loading, picking,
 // heatmaps, errors), sketched polylines, the parameters dock and the plot's CSV and SVG.
+#include "export_dialog.h"
 #include "gics/app/plot_export.h"
 #include "main_window.h"
 #include "parameters_dock.h"
@@ -13,9 +14,11 @@
 #include "gics/core/mesh/procedural.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QListWidget>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -363,6 +366,23 @@ class ViewerWidgetsTest : public QObject {
     QVERIFY(!window.session().state().params.show_crest_lines);
   }
 
+  void up_axis_menu_turns_every_shape() {
+    MainWindow window(false);
+    QCOMPARE(window.session().load_files({kMeshes + "/spot.obj"}), 1);
+    render::ShapeView& spot = *window.session().state().shapes[0].view;
+    QCOMPARE(spot.up, render::UpAxis::pos_y);  // guessed on load
+    QAction* z = window.findChild<QAction*>("up_+z");
+    QAction* automatic = window.findChild<QAction*>("up_automatic");
+    QVERIFY(z && automatic && automatic->isChecked());
+    z->trigger();
+    QCOMPARE(spot.up, render::UpAxis::pos_z);
+    QCOMPARE(window.session().up_axis(), std::optional(render::UpAxis::pos_z));
+    window.session().add_mesh(procedural::icosphere(1.0, 1), "ball");  // new shapes follow it
+    QCOMPARE(window.session().state().shapes[1].view->up, render::UpAxis::pos_z);
+    automatic->trigger();
+    QCOMPARE(spot.up, render::UpAxis::pos_y);
+  }
+
   void soft_map_row_is_a_distribution_on_the_target() {
     QTemporaryDir cache;
     Session session;
@@ -438,6 +458,28 @@ class ViewerWidgetsTest : public QObject {
             st.soft_map->target_id == st.shapes[0].id());
     QTRY_VERIFY_WITH_TIMEOUT(!window.session().soft_map_busy(), 120000);
     QVERIFY(st.soft_map && st.soft_map->map);
+  }
+
+  void export_dialog_keeps_the_aspect_and_scales_the_overlays() {
+    ExportDialog dialog(nullptr, "x.png", QSize(400, 300));
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    auto* width = dialog.findChild<QSpinBox*>("width");
+    auto* height = dialog.findChild<QSpinBox*>("height");
+    auto* keep = dialog.findChild<QCheckBox*>("keep_aspect");
+    QVERIFY(width && height && keep && keep->isChecked());
+    width->setFocus();
+    width->selectAll();
+    QTest::keyClicks(width, "800");  // typed: the height follows, 4:3
+    QCOMPARE(height->value(), 600);
+    QCOMPARE(dialog.options().scale, 2.0f);  // text, lines and markers twice the window's
+    QTest::mouseClick(keep, Qt::LeftButton, {}, QPoint(4, keep->height() / 2));
+    QVERIFY(!keep->isChecked());
+    height->setFocus();
+    height->selectAll();
+    QTest::keyClicks(height, "150");
+    QCOMPARE(width->value(), 800);           // unlocked: the width stays
+    QCOMPARE(dialog.options().scale, 0.5f);  // the smaller ratio: text fits the shorter side
   }
 
   void plot_exports() {
