@@ -16,13 +16,6 @@ using namespace procedural;
 
 class FigureTest : public RenderTest {};
 
-std::vector<float> coordinate(const Mesh& mesh, int axis) {
-  std::vector<float> v(static_cast<std::size_t>(mesh.n_vertices()));
-  for (int i = 0; i < mesh.n_vertices(); ++i)
-    v[static_cast<std::size_t>(i)] = static_cast<float>(mesh.V()(i, axis));
-  return v;
-}
-
 // Every overlay on: colorbar, shape names, two text lines, a plot with a legend and marks.
 void all_overlays_on(render::Scene& scene) {
   scene.overlays.enabled = true;

@@ -15,13 +15,6 @@ using namespace procedural;
 
 class GoldenTest : public RenderTest {};
 
-std::vector<float> coordinate(const Mesh& mesh, int axis) {
-  std::vector<float> v(static_cast<std::size_t>(mesh.n_vertices()));
-  for (int i = 0; i < mesh.n_vertices(); ++i)
-    v[static_cast<std::size_t>(i)] = static_cast<float>(mesh.V()(i, axis));
-  return v;
-}
-
 TEST_F(GoldenTest, SphereWithScalarAndIsolines) {
   const Mesh sphere = icosphere(1.0, 3);
   render::Scene scene = scene_of({&sphere});

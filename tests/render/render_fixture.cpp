@@ -32,6 +32,13 @@ render::Scene RenderTest::scene_of(const std::vector<const Mesh*>& meshes) {
   return scene;
 }
 
+std::vector<float> coordinate(const Mesh& mesh, int axis) {
+  std::vector<float> v(static_cast<std::size_t>(mesh.n_vertices()));
+  for (int i = 0; i < mesh.n_vertices(); ++i)
+    v[static_cast<std::size_t>(i)] = static_cast<float>(mesh.V()(i, axis));
+  return v;
+}
+
 int channel_distance(const std::uint8_t* pixel, const render::Rgba& color) {
   int worst = 0;
   for (int c = 0; c < 4; ++c)

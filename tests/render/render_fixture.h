@@ -28,6 +28,8 @@ class RenderTest : public ::testing::Test {
   static std::unique_ptr<render::Renderer> renderer_;
 };
 
+/// One coordinate of every vertex, as a per-vertex scalar.
+std::vector<float> coordinate(const Mesh& mesh, int axis);
 /// Largest per-channel difference between a pixel and a colour in [0, 1].
 int channel_distance(const std::uint8_t* pixel, const render::Rgba& color);
 /// True when every pixel of the rectangle equals `color` to within `tolerance` per channel.
