@@ -13,6 +13,7 @@ add_library(gics_viewer_lib STATIC
   session_scene.cpp
   session_soft_map.cpp
   session_source.cpp
+  shape_row.cpp
   sketch.cpp
   viewer_state.cpp
   viewport.cpp

@@ -5,6 +5,7 @@
 #include "gics/app/plot_export.h"
 #include "parameters_dock.h"
 #include "plot_widget.h"
+#include "shape_row.h"
 #include "viewport.h"
 
 #include "gics/app/source_view.h"
@@ -80,7 +81,27 @@ MainWindow::MainWindow(bool use_settings, QWidget* parent)
   connect(&session_, &Session::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 5000); });
   connect(&session_, &Session::shapes_changed, this, &MainWindow::refresh_shape_list);
+  connect(&session_, &Session::shape_progress, this, &MainWindow::refresh_shape_progress);
+  connect(&session_, &Session::exact_estimate_ready, this, [this](const QString& question) {
+    statusBar()->showMessage(question, 15000);
+    if (!dialogs_) return;  // scripted sessions and tests answer through the Session
+    auto* box = new QMessageBox(QMessageBox::Question, "Exact descriptors", question,
+                                QMessageBox::Yes | QMessageBox::No, this);
+    box->setObjectName("exact_question");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    connect(box, &QMessageBox::finished, this, [this](int answer) {
+      if (answer == QMessageBox::Yes)
+        session_.confirm_exact_descriptors();
+      else
+        session_.decline_exact_descriptors();
+    });
+    box->open();  // the window stays live meanwhile
+  });
   connect(&session_, &Session::changed, this, &MainWindow::refresh_plot);
+  connect(&session_, &Session::changed, this, [this] {
+    const render::ScalarStyle& style = session_.state().scene.scalar;
+    parameters_->set_current_range(style.min, style.max);
+  });
   connect(&session_, &Session::descriptor_progress, this, &MainWindow::on_progress);
   connect(&session_, &Session::descriptors_idle, this, [this] {
     progress_->hide();
@@ -335,13 +356,40 @@ void MainWindow::on_progress(double fraction, const QString& shape, int queued) 
 void MainWindow::refresh_shape_list() {
   const int row = shape_list_->currentRow();
   shape_list_->clear();
-  for (const ViewerShape& s : session_.state().shapes)
-    shape_list_->addItem(QString("%1\n   %2 vertices, %3 faces, descriptors %4")
-                             .arg(QString::fromStdString(s.name()))
-                             .arg(s.mesh->n_vertices())
-                             .arg(s.mesh->n_faces())
-                             .arg(to_string(s.descriptor_status)));
+  const auto& shapes = session_.state().shapes;
+  const Method method = session_.state().params.method;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const ViewerShape& s = shapes[i];
+    auto* item = new QListWidgetItem(QString::fromStdString(s.name()));
+    item->setToolTip(QString::fromStdString(s.path));
+    auto* widget = new ShapeRow(s, method);
+    const std::uint64_t id = s.id();
+    connect(widget, &ShapeRow::visibility_toggled, this, [this, id](bool on) {
+      if (const auto index = session_.state().index_of(id)) session_.set_visible(*index, on);
+      viewport_->update();
+    });
+    connect(widget, &ShapeRow::cancel_clicked, this,
+            [this, id] { session_.cancel_descriptors(id); });
+    item->setSizeHint(widget->sizeHint());
+    item->setText({});  // the row widget shows it
+    item->setData(Qt::UserRole, QString::fromStdString(s.name()));
+    shape_list_->addItem(item);
+    shape_list_->setItemWidget(item, widget);
+  }
   if (row >= 0 && row < shape_list_->count()) shape_list_->setCurrentRow(row);
+}
+
+void MainWindow::refresh_shape_progress() {
+  const auto& shapes = session_.state().shapes;
+  const Method method = session_.state().params.method;
+  for (int i = 0; i < shape_list_->count() && i < static_cast<int>(shapes.size()); ++i)
+    if (auto* row = qobject_cast<ShapeRow*>(shape_list_->itemWidget(shape_list_->item(i))))
+      row->update(shapes[static_cast<std::size_t>(i)], method);
+}
+
+ShapeRow* MainWindow::shape_row(int index) const {
+  if (index < 0 || index >= shape_list_->count()) return nullptr;
+  return qobject_cast<ShapeRow*>(shape_list_->itemWidget(shape_list_->item(index)));
 }
 
 void MainWindow::refresh_plot() {

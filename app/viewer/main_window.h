@@ -25,6 +25,7 @@ namespace gics::viewer {
 
 class ParametersWidget;
 class PlotWidget;
+class ShapeRow;
 class Viewport;
 
 /// What the command line asks for once the shapes are loaded.
@@ -51,6 +52,8 @@ class MainWindow : public QMainWindow {
   PlotWidget& plot() { return *plot_; }
   ParametersWidget& parameters() { return *parameters_; }
   QListWidget& shape_list() { return *shape_list_; }
+  /// The row widget of shape `index` in the Shapes list (its visibility box, status, Cancel).
+  ShapeRow* shape_row(int index) const;
 
   /// Opens mesh files: what File → Open, drag and drop and the command line all call.
   int open_files(const QStringList& paths);
@@ -89,6 +92,7 @@ class MainWindow : public QMainWindow {
   void build_status_bar();
   void show_error(const QString& message);
   void refresh_shape_list();
+  void refresh_shape_progress();
   void refresh_plot();
   void on_open();
   void on_export_image();

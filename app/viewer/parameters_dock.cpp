@@ -4,6 +4,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QSignalBlocker>
@@ -35,6 +36,22 @@ QComboBox* colormap_combo() {
                                  static_cast<int>(render::colormap_name(m).size())));
   return c;
 }
+
+// Wheel events over a spin box or combo box that does not have the focus go on to the scroll
+// area: one notch while scrolling the dock must not turn n = 100 into 99 and restart every
+// descriptor. Once clicked (focused), the wheel edits as usual.
+class WheelGuard : public QObject {
+ public:
+  using QObject::QObject;
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::Wheel)
+      if (const auto* w = qobject_cast<QWidget*>(watched); w && !w->hasFocus()) {
+        event->ignore();  // propagates to the parent: the dock scrolls
+        return true;
+      }
+    return QObject::eventFilter(watched, event);
+  }
+};
 
 }  // namespace
 
@@ -73,6 +90,7 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
   colormap_ = colormap_combo();
   sf->addRow("colormap", colormap_);
   auto_range_ = new QCheckBox("automatic range");
+  auto_range_->setObjectName("auto_range");
   sf->addRow(auto_range_);
   range_min_ = spin(-1e9, 1e9, 0.1, 4);
   range_max_ = spin(-1e9, 1e9, 0.1, 4);
@@ -120,6 +138,15 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
   layout->addWidget(crest);
   layout->addStretch(1);
 
+  auto* guard = new WheelGuard(this);
+  for (QWidget* w : findChildren<QWidget*>())
+    if (qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w)) {
+      w->setFocusPolicy(Qt::StrongFocus);  // the wheel does not take the focus
+      w->installEventFilter(guard);
+    }
+  // Typed values apply on Enter or when the box loses the focus, not at every keystroke: typing
+  // "100" must not compute descriptors for n = 1 and n = 10 on the way.
+  for (QAbstractSpinBox* s : findChildren<QAbstractSpinBox*>()) s->setKeyboardTracking(false);
   debounce_.setSingleShot(true);
   debounce_.setInterval(200);
   connect(&debounce_, &QTimer::timeout, this, [this] { emit params_changed(params()); });
@@ -130,10 +157,22 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParametersWidget::on_edit);
   for (QComboBox* c : {sampling_, method_, colormap_, curve_colormap_, crest_types_})
     connect(c, &QComboBox::currentIndexChanged, this, &ParametersWidget::on_edit);
+  connect(auto_range_, &QCheckBox::toggled, this, [this](bool automatic) {
+    if (automatic || !(current_max_ > current_min_)) return;
+    // Manual from the range on screen, not from 0–1 (which turned a heatmap all one colour).
+    const QSignalBlocker a(range_min_), b(range_max_);
+    range_min_->setValue(current_min_);
+    range_max_->setValue(current_max_);
+  });
   for (QCheckBox* c : {normalized_, snap_, auto_range_, heatmap_, isolines_, curves_, markers_,
                        overlays_, plot_overlay_, wireframe_, crest_lines_})
     connect(c, &QCheckBox::toggled, this, &ParametersWidget::on_edit);
   set_params(ViewerParams{});
+}
+
+void ParametersWidget::set_current_range(double min, double max) {
+  current_min_ = min;
+  current_max_ = max;
 }
 
 void ParametersWidget::on_edit() {

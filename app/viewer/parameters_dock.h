@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The parameters dock: signature options (n, sampling f, l_s, method, normalized), picking,
 // style (colormap, range, isocontours, isoline width) and layers. Edits are debounced and
-// handed on as a whole ViewerParams; the Session recomputes only what depends on them.
+// handed on as a whole ViewerParams; the Session recomputes only what depends on them. Typed
+// values apply on Enter or focus-out, and the wheel edits only a focused box.
 #pragma once
 
 #include "viewer_state.h"
@@ -25,6 +26,8 @@ class ParametersWidget : public QWidget {
   /// Shows `params` without emitting params_changed().
   void set_params(const ViewerParams& params);
   ViewerParams params() const;
+  /// The colour range on screen: where the range boxes start when automatic range is unticked.
+  void set_current_range(double min, double max);
 
  signals:
   void params_changed(const ViewerParams& params);
@@ -61,6 +64,7 @@ class ParametersWidget : public QWidget {
   QDoubleSpinBox* crest_min_length_;
   QComboBox* crest_types_;
   QTimer debounce_;
+  double current_min_ = 0.0, current_max_ = 1.0;
 };
 
 }  // namespace gics::viewer

@@ -11,6 +11,7 @@
 #include "gics/render/renderer.h"
 
 #include <QFileInfo>
+#include <QThread>
 
 #include <algorithm>
 
@@ -26,7 +27,12 @@ constexpr float kInitialAzimuth = 135.0f;  // degrees about +y: spot and bob fac
 
 }  // namespace
 
-Session::Session(QObject* parent) : QObject(parent), cache_dir_(default_cache_dir()) {
+Session::Session(QObject* parent)
+    : QObject(parent),
+      cache_dir_(default_cache_dir()),
+      max_descriptor_jobs_(std::max(1, QThread::idealThreadCount())) {
+  // the running jobs, plus the estimate and the disk-cache reads that start beside them
+  descriptor_pool_.setMaxThreadCount(max_descriptor_jobs_ + 2);
   progress_timer_.setInterval(100);
   connect(&progress_timer_, &QTimer::timeout, this, &Session::poll_progress);
   state_.scene.background = {1.0f, 1.0f, 1.0f, 1.0f};
@@ -49,10 +55,14 @@ Session::~Session() {
     crest_job_->watcher.disconnect();
     crest_job_->watcher.waitForFinished();
   }
-  if (descriptor_job_) {
-    descriptor_job_->cancel->store(true);
-    descriptor_job_->watcher.disconnect();
-    descriptor_job_->watcher.waitForFinished();
+  for (const auto& job : descriptor_jobs_) {
+    job->cancel->store(true);
+    job->watcher.disconnect();
+  }
+  for (const auto& job : descriptor_jobs_) job->watcher.waitForFinished();
+  if (estimate_job_) {
+    estimate_job_->watcher.disconnect();
+    estimate_job_->watcher.waitForFinished();
   }
 }
 
@@ -100,8 +110,7 @@ void Session::add_shape(Mesh built, const std::string& path, const std::string& 
   state_.scene.shapes.push_back(state_.shapes.back().view);
   state_.scene.cell_cameras.push_back(state_.scene.camera);
   state_.scene.cell_cameras.back().fit(glm::vec3(0.0f), state_.shapes.back().view->radius());
-  queue_.push_back(state_.shapes.back().id());
-  state_.shapes.back().descriptor_status = DescriptorStatus::queued;
+  queue_descriptors(state_.shapes.back());
 }
 
 void Session::add_mesh(Mesh mesh, const std::string& name) {
@@ -122,7 +131,8 @@ void Session::close_shape(std::size_t index) {
   if (index >= state_.shapes.size()) return;
   const std::uint64_t id = state_.shapes[index].id();
   std::erase(queue_, id);
-  if (descriptor_job_ && descriptor_job_->shape_id == id) descriptor_job_->cancel->store(true);
+  for (const auto& job : descriptor_jobs_)
+    if (job->shape_id == id) job->cancel->store(true);
   if (state_.source && state_.source->shape_id == id) state_.source.reset();
   if (state_.sketch && state_.sketch->shape_id == id) state_.sketch.reset();
   if (state_.curve_query && state_.curve_query->shape_id == id) state_.curve_query.reset();
@@ -183,18 +193,20 @@ void Session::set_params(const ViewerParams& params) {
   const bool method = params.method != state_.params.method;
   const ViewerParams old = state_.params;
   state_.params = params;
-  if (method) rebuild_solvers();
+  if (method) {
+    rebuild_solvers();
+    exact_confirmed_ = false;  // exact descriptors ask again each time exact is chosen
+  }
   if (computation) {
     // Descriptors of the old options no longer match: drop them (nothing stale is shown) and
     // compute the new ones; the running job is cancelled.
     ++generation_;
-    if (descriptor_job_) descriptor_job_->cancel->store(true);
+    for (const auto& job : descriptor_jobs_) job->cancel->store(true);
     queue_.clear();
     for (ViewerShape& s : state_.shapes) {
       s.descriptors.reset();
       s.heatmap.resize(0);
-      s.descriptor_status = DescriptorStatus::queued;
-      queue_.push_back(s.id());
+      queue_descriptors(s);  // from memory at once when computed for these options before
     }
     // The source again with the new options, off the UI thread: a sketch stays the curve query
     // (with its new signature); a crest line's signature comes with the new lines.
@@ -206,7 +218,7 @@ void Session::set_params(const ViewerParams& params) {
     recompute_heatmaps();
     if (state_.soft_map) clear_soft_map();  // its compatibility used the old signatures
     emit shapes_changed();
-    if (!descriptor_job_) start_next_descriptor_job();
+    start_next_descriptor_job();
   }
   if (params.crest_differs(old)) clear_crest_lines();
   if (params.show_crest_lines && (!old.show_crest_lines || params.crest_differs(old)))
@@ -231,6 +243,12 @@ void Session::rebuild_solvers() {
 void Session::set_layout(int columns, bool shared_camera) {
   state_.scene.columns = columns;
   state_.scene.shared_camera = shared_camera;
+  emit changed();
+}
+
+void Session::set_visible(std::size_t index, bool visible) {
+  if (index >= state_.shapes.size()) return;
+  state_.shapes[index].view->visible = visible;
   emit changed();
 }
 

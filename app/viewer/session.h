@@ -10,6 +10,7 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <QThreadPool>
 #include <QTimer>
 
 #include <filesystem>
@@ -66,6 +67,8 @@ class Session : public QObject {
   void sketch_cancel();
 
   void set_params(const ViewerParams& params);
+  /// Shows or hides shape `index` (a hidden shape gives its cell to the others).
+  void set_visible(std::size_t index, bool visible);
   /// Grid columns (0 = automatic) and whether one camera serves every cell.
   void set_layout(int columns, bool shared_camera);
   /// The axis of every mesh drawn upward, or none for each mesh's render::guess_up_axis()
@@ -80,9 +83,20 @@ class Session : public QObject {
   /// Descriptors: where they are cached, (re)start those missing, cancel the running ones.
   void set_cache_dir(std::filesystem::path dir) { cache_dir_ = std::move(dir); }
   const std::filesystem::path& cache_dir() const { return cache_dir_; }
+  /// Queues every shape without descriptors (smallest first; those in the disk cache load at
+  /// once, the others run concurrently up to max_descriptor_jobs()).
   void compute_missing_descriptors();
+  /// Cancels every shape's descriptor work (queued and running).
   void cancel_descriptors();
+  /// Cancels one shape's: it is marked cancelled at once and its result, if any, dropped.
+  void cancel_descriptors(std::uint64_t shape_id);
   bool descriptors_busy() const;
+  /// Exact all-vertex descriptors take minutes to hours: they wait (DescriptorStatus::awaiting)
+  /// until the user says go, after exact_estimate_ready() has said how long they would take.
+  void confirm_exact_descriptors();
+  void decline_exact_descriptors();
+  /// Shapes whose descriptors are computed at the same time: one per core.
+  int max_descriptor_jobs() const { return max_descriptor_jobs_; }
 
   /// Crest lines of every shape that lacks them, in one background job (cancellable; shown
   /// only when every shape's lines and signatures are done). Starts when the layer is on.
@@ -123,6 +137,10 @@ class Session : public QObject {
   /// Descriptor work: fraction of the running job, the shape's name, shapes still queued.
   void descriptor_progress(double fraction, const QString& shape, int queued);
   void descriptors_idle();
+  /// The measured cost of the awaiting exact descriptors, as a question for the user.
+  void exact_estimate_ready(const QString& question);
+  /// Per-shape descriptor progress changed (ViewerShape::descriptor_fraction and its estimate).
+  void shape_progress();
   void crest_lines_finished();  ///< the crest job ended (done, cancelled or failed)
   void soft_map_finished();     ///< the soft map job ended (done, cancelled or failed)
 
@@ -138,7 +156,11 @@ class Session : public QObject {
   void add_shape(Mesh mesh, const std::string& path, const std::string& name);
   void rebuild_solvers();
   void start_next_descriptor_job();
-  void descriptor_job_finished();
+  void start_descriptor_job(ViewerShape& shape);
+  void descriptor_job_finished(DescriptorJob* job);
+  void queue_descriptors(ViewerShape& shape);
+  std::string descriptor_key(const ViewerShape& shape) const;
+  void start_exact_estimate();
   void poll_progress();
   /// A source to compute: its shape, the label shown, and what to do once it is shown.
   struct SourceRequest {
@@ -159,13 +181,21 @@ class Session : public QObject {
 
   AppState state_;
   std::filesystem::path cache_dir_;
-  std::unique_ptr<DescriptorJob> descriptor_job_;
+  std::vector<std::unique_ptr<DescriptorJob>> descriptor_jobs_;  // running, one per shape
   std::unique_ptr<SourceJob> source_job_;
   std::optional<SourceRequest> pending_source_;
   std::unique_ptr<CrestJob> crest_job_;
   std::unique_ptr<SoftMapJob> soft_map_job_;
-  bool crest_again_ = false;  // shapes were added while the crest job ran
-  std::vector<std::uint64_t> queue_;
+  bool crest_again_ = false;          // shapes were added while the crest job ran
+  std::vector<std::uint64_t> queue_;  // waiting, smallest shape first
+  int max_descriptor_jobs_ = 1;
+  // Descriptor and estimate jobs run on their own threads: Qt paints with the global pool's, so
+  // long jobs there would freeze the window until one finished.
+  QThreadPool descriptor_pool_;
+  bool exact_confirmed_ =
+      false;  // the user said go for exact descriptors (until the method changes)
+  struct EstimateJob;
+  std::unique_ptr<EstimateJob> estimate_job_;
   QTimer progress_timer_;
   std::uint64_t generation_ = 0;        // bumped when descriptor options change
   std::uint64_t crest_generation_ = 0;  // bumped when crest options change

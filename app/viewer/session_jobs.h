@@ -49,9 +49,18 @@ struct Session::DescriptorJob {
   std::uint64_t shape_id = 0;
   std::uint64_t generation = 0;
   std::string name;
+  std::string key;      ///< the descriptor cache key of its parameters
+  bool cached = false;  ///< a read of the disk cache, not a computation
+  QElapsedTimer timer;
   std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
   std::shared_ptr<std::atomic<double>> progress = std::make_shared<std::atomic<double>>(0.0);
   QFutureWatcher<DescriptorJobResult> watcher;
+};
+
+/// Seconds an exact all-vertex descriptor computation would take, per shape, from the time of
+/// its first sources.
+struct Session::EstimateJob {
+  QFutureWatcher<std::vector<std::pair<std::uint64_t, double>>> watcher;
 };
 
 struct CrestShapeResult {

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "viewer_state.h"
 
+#include <cmath>
+#include <string>
+
 #include <sstream>
 
 namespace gics::viewer {
@@ -33,10 +36,20 @@ bool ViewerParams::crest_differs(const ViewerParams& other) const {
          crest_types != other.crest_types || computation_differs(other);
 }
 
+std::string format_duration(double seconds) {
+  if (!(seconds >= 0.0) || !std::isfinite(seconds)) return "?";
+  if (seconds < 59.5) return std::to_string(std::max(1L, std::lround(seconds))) + " s";
+  if (seconds < 3570.0) return std::to_string(std::lround(seconds / 60.0)) + " min";
+  const long minutes = std::lround(seconds / 60.0);
+  return std::to_string(minutes / 60) + " h " + std::to_string(minutes % 60) + " min";
+}
+
 const char* to_string(DescriptorStatus status) {
   switch (status) {
     case DescriptorStatus::missing:
       return "missing";
+    case DescriptorStatus::awaiting:
+      return "awaiting your go";
     case DescriptorStatus::queued:
       return "queued";
     case DescriptorStatus::computing:

@@ -66,9 +66,16 @@ struct ViewerParams {
   bool computation_differs(const ViewerParams& other) const;
 };
 
-/// Where a shape's all-vertex descriptors are.
-enum class DescriptorStatus { missing, queued, computing, ready, cancelled, failed };
+/// Where a shape's all-vertex descriptors are. `awaiting`: exact descriptors, whose cost is being
+/// estimated or waits for the user's go (Session::confirm_exact_descriptors).
+enum class DescriptorStatus { missing, awaiting, queued, computing, ready, cancelled, failed };
 const char* to_string(DescriptorStatus status);
+
+/// "12 s", "4 min", "2 h 10 min": a duration as an estimate reads.
+std::string format_duration(double seconds);
+
+/// Descriptor sets each shape keeps in memory for earlier parameters.
+constexpr std::size_t kDescriptorMemo = 4;
 
 /// One loaded shape and its quantities.
 struct ViewerShape {
@@ -79,6 +86,11 @@ struct ViewerShape {
   DescriptorStatus descriptor_status = DescriptorStatus::missing;
   std::shared_ptr<const Descriptors> descriptors;  ///< null unless ready: nothing partial
   std::string descriptor_error;
+  double descriptor_fraction = 0.0;       ///< of the running job
+  double descriptor_seconds_left = -1.0;  ///< its estimate (< 0: not known yet)
+  /// Descriptors of earlier options, by cache key, so that going back to them is instant (the
+  /// last kDescriptorMemo sets, the current one included).
+  std::vector<std::pair<std::string, std::shared_ptr<const Descriptors>>> descriptor_memo;
   Eigen::VectorXd heatmap;  ///< D_GICS from the source to every vertex; empty when not known
   /// Crest lines and the signature of each (the line as the source); null until the whole
   /// background job is done: nothing partial.

@@ -52,7 +52,6 @@ FrameLayout layout_frame(const Scene& scene, int width, int height, float pixel_
   L.scale = s;
   L.font_pixels = std::max(6.0f, std::round(kFontPixels * s));
   const float f = L.font_pixels;
-  const int n = static_cast<int>(scene.shapes.size());
   if (width <= 0 || height <= 0) return L;
   const Overlays& o = scene.overlays;
   const bool on = overlays && o.enabled;
@@ -124,24 +123,30 @@ FrameLayout layout_frame(const Scene& scene, int width, int height, float pixel_
     }
   }
 
-  if (n == 0) return L;
+  // Only visible shapes get a cell: hiding one closes its gap.
+  std::vector<std::size_t> shown;
+  for (std::size_t i = 0; i < scene.shapes.size(); ++i)
+    if (scene.shapes[i]->visible) shown.push_back(i);
+  L.cells.resize(scene.shapes.size());
+  L.titles.resize(scene.shapes.size());
+  const int k = static_cast<int>(shown.size());
+  if (k == 0) return L;
   const int title = want_titles ? px(1.6f * f) : 0;
-  const int c = choose_columns(scene, n, grid.width, grid.height, title);
-  const int r = (n + c - 1) / c;
+  const int c = choose_columns(scene, k, grid.width, grid.height, title);
+  const int r = (k + c - 1) / c;
   L.columns = c;
   L.rows = r;
-  L.cells.resize(static_cast<std::size_t>(n));
-  L.titles.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < k; ++i) {
     const int row = i / c, col = i % c;
-    const int in_row = row == r - 1 ? n - c * (r - 1) : c;
+    const int in_row = row == r - 1 ? k - c * (r - 1) : c;
     // An incomplete last row is centred: half a cell of offset per missing cell.
     const int x0 = grid.x + (2 * col + (c - in_row)) * grid.width / (2 * c);
     const int x1 = grid.x + (2 * (col + 1) + (c - in_row)) * grid.width / (2 * c);
     const int y0 = grid.y + row * grid.height / r, y1 = grid.y + (row + 1) * grid.height / r;
     const int t = std::min(title, y1 - y0);
-    if (want_titles) L.titles[static_cast<std::size_t>(i)] = {x0, y0, x1 - x0, t};
-    L.cells[static_cast<std::size_t>(i)] = {x0, y0 + t, x1 - x0, y1 - y0 - t};
+    const std::size_t shape = shown[static_cast<std::size_t>(i)];
+    if (want_titles) L.titles[shape] = {x0, y0, x1 - x0, t};
+    L.cells[shape] = {x0, y0 + t, x1 - x0, y1 - y0 - t};
   }
   return L;
 }

@@ -20,6 +20,7 @@
 #include <QListWidget>
 #include <QMimeData>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QSurfaceFormat>
@@ -205,12 +206,36 @@ class ViewerTest : public QObject {
   }
 
   void cancelled_descriptors_show_nothing_partial() {
+    // Exact descriptors (a minute of work on spot and bob) ask first, with an estimate measured
+    // from their first sources; after the go, Cancel stops them within half a second.
     ViewerParams p = session().state().params;
     p.samples = kSamples + 1;  // new options: new descriptors
+    p.method = Method::exact;
+    QSignalSpy asked(&session(), &Session::exact_estimate_ready);
     session().set_params(p);
+    for (const ViewerShape& s : session().state().shapes)
+      QCOMPARE(s.descriptor_status, DescriptorStatus::awaiting);
+    QVERIFY(!session().descriptors_busy());  // nothing runs before the go
+    QTRY_COMPARE_WITH_TIMEOUT(asked.count(), 1, 30000);
+    QVERIFY2(asked[0][0].toString().contains("spot about"), qPrintable(asked[0][0].toString()));
+    for (const ViewerShape& s : session().state().shapes) QVERIFY(s.descriptor_seconds_left > 0.0);
+    session().confirm_exact_descriptors();
     QVERIFY(session().descriptors_busy());
+    // Both run, and the window stays live meanwhile: 300 ms of events take about 300 ms (they
+    // took until a job finished while the jobs held Qt's global pool, which paints).
+    QElapsedTimer live;
+    live.start();
+    QTest::qWait(300);
+    QVERIFY2(live.elapsed() < 1500, qPrintable(QString::number(live.elapsed())));
+    QElapsedTimer timer;
+    timer.start();
     window_->findChild<QPushButton*>("cancel_descriptors")->click();
-    wait_for_descriptors();
+    for (const ViewerShape& s : session().state().shapes)  // marked at once
+      QCOMPARE(s.descriptor_status, DescriptorStatus::cancelled);
+    QTRY_VERIFY_WITH_TIMEOUT(!session().descriptors_busy(), 5000);
+    const qint64 stopped_ms = timer.elapsed();
+    qInfo("exact descriptors stopped %lld ms after Cancel", static_cast<long long>(stopped_ms));
+    QVERIFY2(stopped_ms < 500, qPrintable(QString::number(stopped_ms)));
     for (const ViewerShape& s : session().state().shapes) {
       QCOMPARE(s.descriptor_status, DescriptorStatus::cancelled);
       QVERIFY(!s.descriptors);
@@ -222,6 +247,15 @@ class ViewerTest : public QObject {
     QVERIFY(session().state().source.has_value());
     QCOMPARE(session().state().source->signature.radii.size(), Eigen::Index{kSamples + 1});
     QCOMPARE(session().state().scene.overlays.colorbar_label, std::string("geodesic distance"));
+    // back to the first options: their descriptors come back from memory, at once
+    p.samples = kSamples;
+    p.method = Method::heat;
+    session().set_params(p);
+    for (const ViewerShape& s : session().state().shapes) {
+      QCOMPARE(s.descriptor_status, DescriptorStatus::ready);
+      QVERIFY(s.descriptors);
+    }
+    QVERIFY(!session().descriptors_busy());
   }
 
   void dropped_files_are_opened() {

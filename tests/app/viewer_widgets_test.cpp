@@ -16,11 +16,14 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QListWidget>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -221,6 +224,62 @@ class ViewerWidgetsTest : public QObject {
     QCOMPARE(q.colormap, render::Colormap::turbo);
     QVERIFY(!q.show_isolines);
     QVERIFY(!q.computation_differs(p));
+  }
+
+  void the_wheel_over_the_dock_scrolls_instead_of_editing() {
+    // The dock as the window has it: the parameters in a scroll area shorter than they are.
+    QScrollArea area;
+    auto* widget = new ParametersWidget;
+    area.setWidget(widget);
+    area.setWidgetResizable(true);
+    area.resize(300, 200);
+    area.show();
+    area.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&area));
+    QSignalSpy changed(widget, &ParametersWidget::params_changed);
+    QSpinBox* samples = nullptr;
+    for (QSpinBox* s : widget->findChildren<QSpinBox*>())
+      if (s->value() == ViewerParams{}.samples) samples = s;
+    QVERIFY(samples);
+    const int scrolled = area.verticalScrollBar()->value();
+    // a wheel notch downwards with the pointer over samples n, which has not been clicked
+    const QPoint at(samples->width() / 2, samples->height() / 2);
+    const auto notch = [&](int delta) {
+      QWheelEvent wheel(QPointF(at), QPointF(samples->mapToGlobal(at)), QPoint(), QPoint(0, delta),
+                        Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+      QApplication::sendEvent(samples, &wheel);
+      return wheel.isAccepted();
+    };
+    // Left unaccepted, the windowing system's wheel event goes on to the scroll area (Qt does
+    // not propagate a synthesized one, so the scrolling itself is Qt's and not checked here).
+    samples->clearFocus();  // activating the window focused the first box
+    QVERIFY(!samples->hasFocus());
+    QVERIFY(!notch(-120));
+    QCOMPARE(samples->value(), ViewerParams{}.samples);
+    QCOMPARE(area.verticalScrollBar()->value(), scrolled);
+    QTest::qWait(300);  // past the debounce
+    QCOMPARE(changed.count(), 0);
+    // typed digits apply on Enter, not at each keystroke
+    QTest::mouseClick(samples, Qt::LeftButton, {}, at);
+    QVERIFY(samples->hasFocus());
+    samples->selectAll();
+    QTest::keyClicks(samples, "64");
+    QTest::qWait(300);
+    QCOMPARE(changed.count(), 0);
+    QTest::keyClick(samples, Qt::Key_Return);
+    QTRY_COMPARE(changed.count(), 1);
+    QCOMPARE(widget->params().samples, 64);
+    // focused, the wheel edits
+    QVERIFY(notch(120));
+    QCOMPARE(samples->value(), 65);
+  }
+
+  void unticking_automatic_range_starts_from_the_range_on_screen() {
+    ParametersWidget widget;
+    widget.set_current_range(0.0, 21.5);
+    widget.findChild<QCheckBox*>("auto_range")->setChecked(false);
+    QTRY_COMPARE(widget.params().range_max, 21.5f);
+    QCOMPARE(widget.params().range_min, 0.0f);
   }
 
   void settings_persist() {

@@ -63,7 +63,7 @@ TEST_F(FigureTest, NoOverlayMeetsAShapeAndEveryShapeIsWholeInItsCell) {
   const Mesh strip = bent_strip(3.0, 0.5, 12, 3, 1.0);
   const std::vector<const Mesh*> all = {&sphere, &ring, &tall, &plane, &small, &strip};
   for (std::size_t n = 1; n <= all.size(); ++n)
-    for (const auto [w, h] : {std::pair{1280, 720}, std::pair{700, 1000}, std::pair{1920, 1080}})
+    for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{700, 1000}, std::pair{1920, 1080}})
       for (const float scale : {1.0f, 2.0f}) {
         SCOPED_TRACE(std::to_string(n) + " shapes, " + std::to_string(w) + "x" + std::to_string(h) +
                      " at scale " + std::to_string(scale));

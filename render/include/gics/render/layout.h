@@ -28,7 +28,7 @@ constexpr float kFontPixels = 15.0f;
 
 struct FrameLayout {
   int columns = 1, rows = 1;
-  std::vector<CellRect> cells;   ///< each shape's 3D viewport (empty when it has none)
+  std::vector<CellRect> cells;   ///< each shape's 3D viewport (empty for a hidden shape)
   std::vector<CellRect> titles;  ///< each shape's name band, just above its viewport
   CellRect plot;                 ///< the signature plot's panel (empty: no plot)
   CellRect colorbar;             ///< the gradient itself, horizontal (empty: no colorbar)
@@ -43,7 +43,8 @@ struct FrameLayout {
 
 /// The layout of `scene` in a width×height frame at `pixel_scale` (text, margins and marker
 /// sizes multiply by it). `overlays` false (an export without overlays) gives the whole frame
-/// to the grid. The grid has as many cells as visible-or-not shapes; its column count is
+/// to the grid. The grid has a cell for each visible shape (a hidden one leaves no gap); its
+/// column count is
 /// Scene::columns when set, else the one that gives the largest cells (ties to a count that
 /// fills every row); an incomplete last row is centred, so no empty cell shows.
 FrameLayout layout_frame(const Scene& scene, int width, int height, float pixel_scale = 1.0f,
