@@ -118,7 +118,8 @@ void BM_Figure4K(benchmark::State& state) {
     series.y.push_back(6.2831853f * std::sin(r));
   }
   scene.overlays.plot_series = {series};
-  for (int k = 1; k <= 14; ++k) scene.overlays.plot_marks.push_back({0.22f * k, {0, 0, 0, 1}});
+  for (int k = 1; k <= 14; ++k)
+    scene.overlays.plot_marks.push_back({0.22f * static_cast<float>(k), {0, 0, 0, 1}});
   scene.fit_all();
   const float scale = render::figure_scale(3840, 2160);
   for (auto _ : state)

@@ -237,6 +237,22 @@ void MainWindow::build_menus() {
     a->setChecked(std::string(name) == "automatic");
     up_group->addAction(a);
   }
+  QMenu* scale = view->addMenu("&Normalize scale");
+  auto* scale_group = new QActionGroup(this);
+  const std::pair<const char*, Session::ScaleMode> scales[] = {
+      {"automatic (when sizes differ by more than 3×)", Session::ScaleMode::automatic},
+      {"on: every shape at unit area", Session::ScaleMode::on},
+      {"off: true sizes", Session::ScaleMode::off}};
+  for (const auto& [name, mode] : scales) {
+    QAction* a = scale->addAction(name, this, [this, m = mode] {
+      session_.set_scale_mode(m);
+      viewport_->update();
+    });
+    a->setObjectName(QString("scale_%1").arg(static_cast<int>(mode)));
+    a->setCheckable(true);
+    a->setChecked(mode == Session::ScaleMode::automatic);
+    scale_group->addAction(a);
+  }
   QMenu* layout = view->addMenu("&Layout");
   auto* group = new QActionGroup(this);
   const std::pair<const char*, int> layouts[] = {{"automatic", 0}, {"1 column", 1},

@@ -14,6 +14,8 @@
 #include <QThread>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace gics::viewer {
 namespace {
@@ -85,9 +87,12 @@ int Session::load_files(const QStringList& paths) {
     }
   }
   if (loaded == 0) return 0;
+  const bool rescaled = update_display_scales();
   if (first) {  // a three-quarter view from slightly above; later shapes keep the camera
     state_.scene.camera = render::Camera::from_spherical(kInitialAzimuth, 20.0f, 3.0f);
     fit_all();
+  } else if (rescaled) {
+    fit_all();  // every shape changed size on screen
   }
   emit message(QString("loaded %1 shape%2").arg(loaded).arg(loaded == 1 ? "" : "s"));
   refresh_scene();
@@ -116,8 +121,11 @@ void Session::add_shape(Mesh built, const std::string& path, const std::string& 
 void Session::add_mesh(Mesh mesh, const std::string& name) {
   const bool first = state_.shapes.empty();
   add_shape(std::move(mesh), name, name);
+  const bool rescaled = update_display_scales();
   if (first) {
     state_.scene.camera = render::Camera::from_spherical(kInitialAzimuth, 20.0f, 3.0f);
+    fit_all();
+  } else if (rescaled) {
     fit_all();
   }
   refresh_scene();
@@ -145,6 +153,7 @@ void Session::close_shape(std::size_t index) {
                                     static_cast<std::ptrdiff_t>(index));
   if (!state_.source)
     for (ViewerShape& s : state_.shapes) s.heatmap.resize(0);
+  if (update_display_scales()) fit_all();
   recompute_heatmaps();
   recompute_curve_matches();
   refresh_scene();
@@ -243,6 +252,34 @@ void Session::rebuild_solvers() {
 void Session::set_layout(int columns, bool shared_camera) {
   state_.scene.columns = columns;
   state_.scene.shared_camera = shared_camera;
+  emit changed();
+}
+
+bool Session::update_display_scales() {
+  double lo = std::numeric_limits<double>::max(), hi = 0.0;
+  for (const ViewerShape& s : state_.shapes) {
+    const double size = std::sqrt(s.mesh->total_area());
+    lo = std::min(lo, size);
+    hi = std::max(hi, size);
+  }
+  scale_normalized_ =
+      scale_mode_ == ScaleMode::on ||
+      (scale_mode_ == ScaleMode::automatic && !state_.shapes.empty() && hi > kScaleRatio * lo);
+  bool changed = false;
+  for (ViewerShape& s : state_.shapes) {
+    const double area = s.mesh->total_area();
+    const float k =
+        scale_normalized_ && area > 0.0 ? static_cast<float>(1.0 / std::sqrt(area)) : 1.0f;
+    changed = changed || k != s.view->display_scale;
+    s.view->display_scale = k;
+  }
+  return changed;
+}
+
+void Session::set_scale_mode(ScaleMode mode) {
+  scale_mode_ = mode;
+  update_display_scales();
+  fit_all();
   emit changed();
 }
 

@@ -74,6 +74,15 @@ class Session : public QObject {
   /// The axis of every mesh drawn upward, or none for each mesh's render::guess_up_axis()
   /// (also what new meshes get); refits the cameras.
   void set_up_axis(std::optional<render::UpAxis> up);
+  /// Normalize scale: each shape drawn at unit area (render::ShapeView::display_scale =
+  /// 1/√area) so that one shared camera shows them all. automatic: on while the shapes' sizes
+  /// (√area) differ by more than kScaleRatio, off otherwise (sizes then compare).
+  enum class ScaleMode { automatic, on, off };
+  static constexpr double kScaleRatio = 3.0;
+  void set_scale_mode(ScaleMode mode);
+  ScaleMode scale_mode() const { return scale_mode_; }
+  /// Whether shapes are drawn normalized now.
+  bool scale_normalized() const { return scale_normalized_; }
   std::optional<render::UpAxis> up_axis() const { return up_axis_; }
   /// The viewport's frame size in pixels, so that fit_all() frames shapes in narrow cells too.
   void set_frame_size(int width, int height, float pixel_scale = 1.0f);
@@ -204,6 +213,10 @@ class Session : public QObject {
   int frame_width_ = 0, frame_height_ = 0;
   float pixel_scale_ = 1.0f;               // the viewport's device pixel ratio
   std::optional<render::UpAxis> up_axis_;  // none: guessed per mesh
+  ScaleMode scale_mode_ = ScaleMode::automatic;
+  bool scale_normalized_ = false;
+  /// Sets every shape's display scale for scale_mode_; true when one changed.
+  bool update_display_scales();
 };
 
 }  // namespace gics::viewer

@@ -154,7 +154,7 @@ struct Renderer::Impl {
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
-    const float bias = 0.004f * shape.radius();
+    const float bias = 0.004f * shape.radius() * shape.display_scale;
     if (gpu.has_curves()) {
       curve.use();
       curve.set("u_model_view", mv);
@@ -367,7 +367,9 @@ glm::mat4 Renderer::model_view(const Scene& scene, std::size_t shape) {
   glm::mat4 upright(1.0f);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) upright[j][i] = r(i, j);  // glm is column-major
+  const float k = s.display_scale > 0.0f && std::isfinite(s.display_scale) ? s.display_scale : 1.0f;
   return scene.camera_for(shape).view_matrix() * upright *
+         glm::scale(glm::mat4(1.0f), glm::vec3(k)) *
          glm::translate(glm::mat4(1.0f), glm::vec3(-c.x(), -c.y(), -c.z()));
 }
 

@@ -23,7 +23,7 @@ std::uint64_t next_shape_id() {
 
 // The shape's vertices as its cell shows them: centred and turned upright.
 std::vector<glm::vec3> framed_points(const ShapeView& shape) {
-  const Eigen::Matrix3f r = up_rotation(shape.up);
+  const Eigen::Matrix3f r = up_rotation(shape.up) * shape.display_scale;
   const Eigen::Vector3f c = shape.center();
   std::vector<glm::vec3> points;
   points.reserve(static_cast<std::size_t>(shape.positions().rows()));
@@ -180,14 +180,15 @@ void Scene::fit_all(float cell_aspect) {
   std::vector<glm::vec3> all;
   std::vector<std::vector<glm::vec3>> each;
   for (const auto& s : shapes) {
-    radius = std::max(radius, s->radius());
+    radius = std::max(radius, s->radius() * s->display_scale);
     each.push_back(framed_points(*s));
     all.insert(all.end(), each.back().begin(), each.back().end());
   }
   camera.fit_points(all, radius > 0.0f ? radius : 1.0f, cell_aspect);
   cell_cameras.resize(shapes.size(), camera);
   for (std::size_t i = 0; i < shapes.size(); ++i)
-    cell_cameras[i].fit_points(each[i], shapes[i]->radius(), cell_aspect);
+    cell_cameras[i].fit_points(each[i], shapes[i]->radius() * shapes[i]->display_scale,
+                               cell_aspect);
 }
 
 }  // namespace gics::render

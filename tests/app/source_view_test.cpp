@@ -49,7 +49,9 @@ TEST(SourceView, SpreadRadiiPicksEvenlySpacedSignatureRadii) {
     EXPECT_NE(std::find(radii.begin(), radii.end(), chosen[k]), radii.end());  // a sample
     // Each within a sample spacing of its even target (x⁴ spacing at the top is 4%·r_max).
     EXPECT_NEAR(chosen[k], even * static_cast<double>(k + 1), 0.5 * even);
-    if (k > 0) EXPECT_GT(chosen[k] - chosen[k - 1], 0.5 * even);  // neighbours stay apart
+    if (k > 0) {
+      EXPECT_GT(chosen[k] - chosen[k - 1], 0.5 * even);  // neighbours stay apart
+    }
   }
   EXPECT_EQ(app::spread_radii(radii, 0).size(), radii.size());    // 0: all of them
   EXPECT_EQ(app::spread_radii(radii, 500).size(), radii.size());  // more than there are

@@ -91,6 +91,9 @@ class ShapeView {
 
   bool visible = true;
   UpAxis up = UpAxis::pos_y;  ///< its axis drawn upward (Renderer::model_view rotates it to +y)
+  /// Drawn scaled by this about its centre (the viewer's "normalize scale" sets 1/√area so
+  /// shapes of very different sizes share one camera); picking still returns mesh coordinates.
+  float display_scale = 1.0f;
   Rgb base_color{0.78f, 0.78f, 0.80f};
 
  private:
