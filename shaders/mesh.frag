@@ -21,6 +21,7 @@ in FragmentData {
   vec3 barycentric;
   noperspective vec3 edge_pixels;
   flat vec3 face_normal;
+  flat float wire_strength;
 } f_in;
 
 layout(location = 0) out vec4 o_color;
@@ -40,7 +41,8 @@ void main() {
   if (u_wireframe) {
     float d = min(f_in.edge_pixels.x, min(f_in.edge_pixels.y, f_in.edge_pixels.z));
     float half_width = 0.5 * u_wire_width;
-    color = mix(color, u_wire_color, 1.0 - smoothstep(half_width - 0.5, half_width + 0.5, d));
+    color = mix(color, u_wire_color,
+                f_in.wire_strength * (1.0 - smoothstep(half_width - 0.5, half_width + 0.5, d)));
   }
   o_color = vec4(color, 1.0);
 }

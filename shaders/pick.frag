@@ -8,6 +8,7 @@ in FragmentData {
   vec3 barycentric;
   noperspective vec3 edge_pixels;
   flat vec3 face_normal;
+  flat float wire_strength;
 } f_in;
 
 layout(location = 0) out uint o_face;

@@ -10,11 +10,13 @@
 
 #include "gics/app/source_view.h"
 #include "gics/core/support/atomic_file.h"
+#include "gics/core/support/error.h"
 #include "gics/render/image.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QBuffer>
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -29,6 +31,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QImage>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -41,6 +44,7 @@
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolButton>
@@ -65,6 +69,23 @@ std::optional<std::size_t> find_shape(const std::vector<ViewerShape>& shapes,
     if (QString::fromStdString(shapes[i].name()) == shape) return i;
   return std::nullopt;
 }
+
+// Help → Keyboard and mouse.
+const char* const kShortcutHelp =
+    "Mouse\n"
+    "  left click: pick the source (the nearest vertex unless unticked)\n"
+    "  left drag: rotate (turntable; View → trackball)   right or middle drag: pan\n"
+    "  wheel: zoom   Shift+click: add a sketch point\n"
+    "  hover: vertex readout in the status bar\n"
+    "\n"
+    "Keys\n"
+    "  F: fit every shape   P: pin the signature   S: sketch mode\n"
+    "  Enter: finish the sketch   Backspace: remove its last point   Esc: cancel it\n"
+    "  Ctrl+Z: undo the source (pick, sketch or clear)\n"
+    "  Ctrl+O: open   Ctrl+S: quick save image   Ctrl+W: close shape   Ctrl+Q: quit\n"
+    "  F1: this help\n"
+    "\n"
+    "Spin boxes change with the wheel only once clicked; typed values apply on Enter.";
 
 }  // namespace
 
@@ -108,6 +129,8 @@ MainWindow::MainWindow(bool use_settings, QWidget* parent)
     cancel_button_->hide();
   });
   connect(viewport_, &Viewport::hovered, hover_label_, &QLabel::setText);
+  connect(viewport_, &Viewport::status, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 4000); });
   connect(viewport_, &Viewport::gl_failed, this, &MainWindow::show_error);
   resize(1280, 800);
   if (use_settings_) load_settings();
@@ -201,6 +224,13 @@ void MainWindow::build_menus() {
   export_action_ = file->addAction("&Export image…", this, &MainWindow::on_export_image);
   quick_save_action_ =
       file->addAction("&Quick save image", QKeySequence::Save, this, &MainWindow::on_quick_save);
+  file->addAction("Quick-save &folder…", this, [this] { choose_quick_save_dir(); });
+  file->addAction("Save &window screenshot…", this, [this] {
+    const QString p =
+        QFileDialog::getSaveFileName(this, "Save window screenshot",
+                                     QDir(last_dir()).filePath("gics-window.png"), "PNG (*.png)");
+    if (!p.isEmpty()) save_window_screenshot(p);
+  });
   file->addAction("Export signature plot as &CSV…", this, [this] { on_export_plot("csv"); });
   file->addAction("Export signature plot as S&VG…", this, [this] { on_export_plot("svg"); });
   file->addSeparator();
@@ -297,13 +327,43 @@ void MainWindow::build_menus() {
     viewport_->update();
   });
 
+  QAction* flat = view->addAction("F&lat shading");
+  flat->setObjectName("flat_shading");
+  flat->setCheckable(true);
+  connect(flat, &QAction::toggled, this, [this](bool on) {
+    session_.scene().flat_shading = on;
+    viewport_->update();
+  });
+  QMenu* background = view->addMenu("&Background");
+  auto* background_group = new QActionGroup(this);
+  const std::pair<const char*, render::Rgba> backgrounds[] = {
+      {"white", {1.0f, 1.0f, 1.0f, 1.0f}},
+      {"light grey", {0.85f, 0.85f, 0.87f, 1.0f}},
+      {"dark grey", {0.2f, 0.2f, 0.22f, 1.0f}},
+      {"black", {0.0f, 0.0f, 0.0f, 1.0f}}};
+  for (const auto& [name, colour] : backgrounds) {
+    QAction* a = background->addAction(name, this, [this, c = colour] {
+      session_.scene().background = c;  // labels switch to light text on dark backgrounds
+      viewport_->update();
+    });
+    a->setObjectName(QString("background_") + QString(name).replace(' ', '_'));
+    a->setCheckable(true);
+    a->setChecked(std::string(name) == "white");
+    background_group->addAction(a);
+  }
+
   QMenu* source = menuBar()->addMenu("&Source");
+  QAction* undo = source->addAction("&Undo source", QKeySequence::Undo, this, [this] {
+    if (!session_.undo_source()) statusBar()->showMessage("nothing to undo", 3000);
+  });
+  undo->setObjectName("undo_source");
   source->addAction("&Pin signature", QKeySequence(Qt::Key_P), this,
                     [this] { session_.pin_source(); });
   source->addAction("C&lear pinned signatures", this, [this] { session_.clear_pins(); });
   source->addAction("Clear &source", this, [this] { session_.clear_source(); });
   source->addSeparator();
   QAction* sketch = source->addAction("S&ketch mode (clicks add polyline points)");
+  sketch->setObjectName("sketch_mode");
   sketch->setCheckable(true);
   sketch->setShortcut(QKeySequence(Qt::Key_S));
   connect(sketch, &QAction::toggled, this, [this](bool on) {
@@ -331,6 +391,18 @@ void MainWindow::build_menus() {
   });
   source->addAction("Cancel soft map", this, [this] { session_.cancel_soft_map(); });
   source->addAction("Clear soft map", this, [this] { session_.clear_soft_map(); });
+
+  QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&Keyboard and mouse", QKeySequence::HelpContents, this,
+                  [this] { QMessageBox::information(this, "Keyboard and mouse", kShortcutHelp); });
+  help->addAction("&About GICS Studio", this, [this] {
+    QMessageBox::about(
+        this, "About GICS Studio",
+        "<b>GICS Studio</b><p>The Geodesic Iso-Curve Signature (Gehre, Bommes, Kobbelt, VMV "
+        "2016): exact and heat geodesics, isocontours, signatures and descriptor-distance maps "
+        "on several shapes side by side.</p><p>MIT licence. Meshes keep their own licences "
+        "(see the data's README).</p>");
+  });
 }
 
 void MainWindow::build_status_bar() {
@@ -468,14 +540,64 @@ void MainWindow::on_export_image() {
   export_image(dialog.path(), dialog.options());
 }
 
+bool MainWindow::choose_quick_save_dir() {
+  const QString start = screenshot_dir_.isEmpty() ? default_screenshot_dir() : screenshot_dir_;
+  const QString dir =
+      QFileDialog::getExistingDirectory(this, "Folder for quick saves (Ctrl+S)", start);
+  if (dir.isEmpty()) return false;
+  screenshot_dir_ = dir;
+  return true;
+}
+
+QString MainWindow::default_screenshot_dir() {
+  const QString pictures = QStandardPaths::writableLocation(QStandardPaths::PicturesLocation);
+  return QDir(pictures.isEmpty() ? QDir::homePath() : pictures).filePath("GICS Studio");
+}
+
 void MainWindow::on_quick_save() {
+  // Never silently into a mesh's folder (it may be the repository's or a dataset's): the first
+  // Ctrl+S asks where; later ones go there and say so.
+  if (screenshot_dir_.isEmpty()) {
+    if (dialogs_) {
+      if (!choose_quick_save_dir()) return;
+    } else {
+      screenshot_dir_ = default_screenshot_dir();
+    }
+  }
+  if (!QDir().mkpath(screenshot_dir_)) {
+    show_error(QString("cannot create the quick-save folder %1").arg(screenshot_dir_));
+    return;
+  }
   const QString name = "gics-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss") + ".png";
   render::ExportOptions o;
   o.width = viewport_->frame_width();
   o.height = viewport_->frame_height();
   o.supersample = 2;
   o.scale = static_cast<float>(viewport_->devicePixelRatioF());  // as the window shows it
-  export_image(QDir(last_dir()).filePath(name), o);
+  const QString path = QDir(screenshot_dir_).filePath(name);
+  if (export_image(path, o))
+    statusBar()->showMessage(
+        QString("saved %1 (File → Quick-save folder… changes where)").arg(path), 8000);
+}
+
+bool MainWindow::save_window_screenshot(const QString& path) {
+  refresh_plot();
+  QApplication::processEvents();
+  const QImage image = grab().toImage();
+  try {
+    write_file_atomically(path.toStdString(), [&](std::ostream& out) {
+      QByteArray bytes;
+      QBuffer buffer(&bytes);
+      buffer.open(QIODevice::WriteOnly);
+      if (!image.save(&buffer, "PNG")) throw IoError(path.toStdString() + ": PNG encoding failed");
+      out.write(bytes.constData(), bytes.size());
+    });
+  } catch (const std::exception& e) {
+    show_error(QString("saving the window failed: %1").arg(e.what()));
+    return false;
+  }
+  statusBar()->showMessage("wrote " + path, 5000);
+  return true;
 }
 
 bool MainWindow::export_plot(const QString& path) {
@@ -510,6 +632,7 @@ void MainWindow::set_columns(int columns) {
 void MainWindow::load_settings() {
   QSettings s;
   last_dir_ = s.value("last_dir").toString();
+  screenshot_dir_ = s.value("screenshot_dir").toString();
   if (s.contains("geometry")) restoreGeometry(s.value("geometry").toByteArray());
   if (s.contains("window_state")) restoreState(s.value("window_state").toByteArray());
   shared_camera_action_->setChecked(s.value("shared_camera", true).toBool());
@@ -554,6 +677,7 @@ void MainWindow::load_settings() {
 void MainWindow::save_settings() const {
   QSettings s;
   s.setValue("last_dir", last_dir_);
+  s.setValue("screenshot_dir", screenshot_dir_);
   s.setValue("geometry", saveGeometry());
   s.setValue("window_state", saveState());
   s.setValue("shared_camera", session_.scene().shared_camera);
@@ -702,10 +826,7 @@ void MainWindow::script_step() {
   if (!script_->window_shot.isEmpty()) {
     refresh_plot();
     QApplication::processEvents();
-    if (!grab().save(script_->window_shot, "PNG")) {
-      show_error(QString("cannot write %1").arg(script_->window_shot));
-      status = 1;
-    }
+    if (!save_window_screenshot(script_->window_shot)) status = 1;
   }
   const bool quit = script_->quit;
   script_.reset();

@@ -74,6 +74,11 @@ class MainWindow : public QMainWindow {
   QAction* open_action() const { return open_action_; }
   QAction* export_action() const { return export_action_; }
   QAction* quick_save_action() const { return quick_save_action_; }
+  /// Where Ctrl+S writes (asked on first use; in settings). Empty until chosen.
+  const QString& quick_save_dir() const { return screenshot_dir_; }
+  void set_quick_save_dir(const QString& dir) { screenshot_dir_ = dir; }
+  /// The whole window (docks, plot, status bar) as a PNG, written atomically.
+  bool save_window_screenshot(const QString& path);
   QAction* cancel_action() const { return cancel_action_; }
   QAction* crest_action() const { return crest_action_; }
   QAction* soft_map_action() const { return soft_map_action_; }
@@ -97,6 +102,8 @@ class MainWindow : public QMainWindow {
   void on_open();
   void on_export_image();
   void on_quick_save();
+  bool choose_quick_save_dir();
+  static QString default_screenshot_dir();
   void on_export_plot(const QString& extension);
   void on_progress(double fraction, const QString& shape, int queued);
   void set_columns(int columns);
@@ -126,6 +133,7 @@ class MainWindow : public QMainWindow {
   QString last_error_;
   int error_count_ = 0;
   QString last_dir_;
+  QString screenshot_dir_;  // Ctrl+S's folder
   std::optional<Script> script_;
   bool script_picked_ = false;
   bool script_soft_map_started_ = false;

@@ -53,7 +53,11 @@ class Session : public QObject {
   /// for scripted use and tests.
   bool source_busy() const;
   void wait_for_source();
-  void clear_source();
+  /// Removes the source (recorded for undo_source unless `remember` is false).
+  void clear_source(bool remember = true);
+  /// Back to the source before the last pick, sketch or clear (Ctrl+Z); false when none.
+  bool undo_source();
+  std::size_t undo_depth() const { return source_history_.size(); }
   /// Keeps the current source's signature in the plot.
   void pin_source();
   void clear_pins();
@@ -177,7 +181,16 @@ class Session : public QObject {
     Source source;
     std::string label;
     std::function<void()> then;
+    bool undo = false;  // restores an earlier source: not itself recorded for undo
   };
+  // Earlier sources, newest last (none: there was no source), for undo_source().
+  struct SourceRecord {
+    std::uint64_t shape_id = 0;
+    Source source;
+    std::string label;
+  };
+  std::vector<std::optional<SourceRecord>> source_history_;
+  void remember_source();
   bool request_source(std::size_t shape, const Source& source, std::string label,
                       std::function<void()> then);
   void start_source_job(SourceRequest request);

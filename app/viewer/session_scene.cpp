@@ -15,7 +15,9 @@ namespace gics::viewer {
 namespace {
 
 const render::Rgba kCurrentColor = {0.05f, 0.05f, 0.05f, 1.0f};
-const render::Rgba kSketchColor = {0.05f, 0.05f, 0.05f, 1.0f};
+// Bright, and every curve gets a dark edge (curve_outline_px): the sketch reads on dark heatmaps
+// (it was black, invisible on viridis' dark end) and on light ones.
+const render::Rgba kSketchColor = {1.0f, 0.55f, 0.0f, 1.0f};
 const render::Rgba kMatchColor = app::kMatchMarkerColor;
 const render::Rgba kRidgeColor = {0.95f, 0.55f, 0.0f, 1.0f};
 const render::Rgba kValleyColor = {0.0f, 0.6f, 0.45f, 1.0f};
@@ -197,6 +199,7 @@ void Session::refresh_scene() {
   style.max = p.auto_range ? std::max(max, 1e-12f) : p.range_max;
   if (style.max <= style.min) style.max = style.min + 1e-6f;
   scene.curve_width_px = p.curve_width_px;
+  scene.curve_outline_px = 0.6f;
   scene.wireframe = p.wireframe;
   refresh_overlays();
 }

@@ -169,6 +169,9 @@ void Session::source_job_finished() {
     return;
   }
   SourceState& next = *result.state;
+  const bool same = state_.source && state_.source->shape_id == request.shape_id &&
+                    state_.source->label == request.label;  // recomputed with new options
+  if (!request.undo && !same) remember_source();
   next.shape_id = request.shape_id;
   next.label = request.label;
   if (request.source.elements.size() == 1)
@@ -210,7 +213,38 @@ void Session::recompute_source(std::function<void()> then) {
   request_source(*index, state_.source->source, state_.source->label, std::move(then));
 }
 
-void Session::clear_source() {
+void Session::remember_source() {
+  constexpr std::size_t kUndoDepth = 100;
+  if (state_.source)
+    source_history_.push_back(
+        SourceRecord{state_.source->shape_id, state_.source->source, state_.source->label});
+  else
+    source_history_.push_back(std::nullopt);
+  if (source_history_.size() > kUndoDepth) source_history_.erase(source_history_.begin());
+}
+
+bool Session::undo_source() {
+  while (!source_history_.empty()) {
+    const std::optional<SourceRecord> record = source_history_.back();
+    source_history_.pop_back();
+    if (!record) {
+      clear_source(false);
+      return true;
+    }
+    const std::optional<std::size_t> index = state_.index_of(record->shape_id);
+    if (!index) continue;  // its shape was closed: the one before
+    SourceRequest request{record->shape_id, record->source, record->label, {}, true};
+    if (source_job_)
+      pending_source_ = std::move(request);
+    else
+      start_source_job(std::move(request));
+    return true;
+  }
+  return false;
+}
+
+void Session::clear_source(bool remember) {
+  if (remember && state_.source) remember_source();
   state_.source.reset();
   state_.curve_query.reset();
   for (ViewerShape& s : state_.shapes) {

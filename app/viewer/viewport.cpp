@@ -189,10 +189,14 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   button_ = Qt::NoButton;
   if (!click) return;
   const auto hit = pick_at(event->position().toPoint());
-  if (!hit) return;
+  const bool sketching = sketch_mode_ || (event->modifiers() & Qt::ShiftModifier);
+  if (!hit) {
+    if (sketching) emit status("sketch: that click missed the shapes; click on a surface");
+    return;
+  }
   const Eigen::Vector3d bary =
       hit->barycentric.cast<double>() / hit->barycentric.cast<double>().sum();
-  if (sketch_mode_ || (event->modifiers() & Qt::ShiftModifier))
+  if (sketching)
     session_.sketch_add(hit->shape, static_cast<int>(hit->face), bary);
   else
     session_.pick(hit->shape, static_cast<int>(hit->face), bary,

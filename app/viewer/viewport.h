@@ -48,6 +48,8 @@ class Viewport : public QOpenGLWidget {
   QString gl_error() const { return gl_error_; }
 
  signals:
+  /// A short message for the status bar (e.g. a sketch click that missed every shape).
+  void status(const QString& text);
   void hovered(const QString& readout);
   void gl_failed(const QString& message);
 

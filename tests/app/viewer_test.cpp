@@ -7,17 +7,23 @@
 #include "sketch.h"
 #include "viewport.h"
 
+#include "gics/core/mesh/mesh_build.h"
 #include "gics/core/signature/descriptor_io.h"
 #include "gics/render/image.h"
+#include "gics/render/renderer.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QDialog>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
 #include <QMimeData>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -345,6 +351,101 @@ class ViewerTest : public QObject {
     window_->viewport().repaint();
     window_->crest_action()->trigger();  // off again
     QVERIFY(!state.params.show_crest_lines);
+  }
+
+  void quick_save_never_writes_into_a_mesh_folder() {
+    // The meshes came from kMeshes: Ctrl+S used to write there silently.
+    const auto pngs_in = [](const QString& dir) {
+      return QDir(dir).entryList({"gics-*.png"}, QDir::Files).size();
+    };
+    const qsizetype before = pngs_in(kMeshes);
+    const QString folder = cache_.filePath("shots");
+    window_->set_quick_save_dir(folder);
+    window_->activateWindow();  // shortcuts go to the active window
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);  // the real shortcut
+    QTRY_COMPARE(pngs_in(folder), 1);
+    QCOMPARE(pngs_in(kMeshes), before);
+    QVERIFY2(statusBar_text().contains(folder), qPrintable(statusBar_text()));
+  }
+
+  void ctrl_z_undoes_source_picks() {
+    session().set_source(0, Source::vertex(10), "spot v:10");
+    session().wait_for_source();
+    session().set_source(0, Source::vertex(20), "spot v:20");
+    session().wait_for_source();
+    session().clear_source();
+    QVERIFY(!session().state().source);
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    session().wait_for_source();
+    QTRY_VERIFY(session().state().source.has_value());
+    QCOMPARE(session().state().source->label, std::string("spot v:20"));
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    session().wait_for_source();
+    QTRY_COMPARE(session().state().source->label, std::string("spot v:10"));
+    QCOMPARE(*session().state().source->vertex, 10);
+  }
+
+  void a_sketch_click_that_misses_says_so() {
+    window_->findChild<QAction*>("sketch_mode")->setChecked(true);
+    QTest::mouseClick(&window_->viewport(), Qt::LeftButton, {}, QPoint(2, 2));  // a corner
+    QVERIFY2(statusBar_text().contains("missed"), qPrintable(statusBar_text()));
+    QVERIFY(!session().state().sketch);
+    window_->findChild<QAction*>("sketch_mode")->setChecked(false);
+  }
+
+  void help_lists_the_shortcuts_and_background_turns_dark() {
+    QAction* help = nullptr;
+    for (QAction* a : window_->menuBar()->actions())
+      if (a->text() == "&Help") help = a;
+    QVERIFY(help && help->menu() && help->menu()->actions().size() >= 2);
+    window_->findChild<QAction*>("background_black")->trigger();
+    QCOMPARE(session().scene().background[0], 0.0f);
+    const render::Image image = window_->viewport().render_image({200, 150, 1, false, true});
+    QCOMPARE(static_cast<int>(image.pixel(1, 1)[0]), 0);  // the background, at a corner
+    window_->findChild<QAction*>("background_white")->trigger();
+  }
+
+  void shapes_of_very_different_sizes_are_all_visible() {
+    // spot and bob (about 1 unit) beside a copy of spot 100 times larger: with one shared camera
+    // the small ones were a few pixels; normalized to unit area all fill their cells, and F
+    // keeps it so.
+    const Mesh& spot = *session().state().shapes[0].mesh;
+    session().add_mesh(make_mesh(100.0 * spot.V(), spot.F()), "spot x100");
+    const std::size_t n = session().state().shapes.size(), copy = n - 1;
+    QVERIFY(session().scale_normalized());
+    const auto fills = [&](std::size_t shape) {
+      Viewport& v = window_->viewport();
+      const double dpr = v.devicePixelRatioF();
+      const render::CellRect c = render::Renderer::cell_rect(
+          session().scene(), v.frame_width(), v.frame_height(), shape, static_cast<float>(dpr));
+      int x0 = 1 << 30, x1 = -(1 << 30), y0 = x0, y1 = x1;
+      const auto& p = session().state().shapes[shape].view->positions();
+      for (Eigen::Index i = 0; i < p.rows(); i += 7)
+        if (const auto q = v.project(shape, p.row(i).transpose())) {
+          x0 = std::min(x0, q->x());
+          x1 = std::max(x1, q->x());
+          y0 = std::min(y0, q->y());
+          y1 = std::max(y1, q->y());
+        }
+      return std::max((x1 - x0) * dpr / c.width, (y1 - y0) * dpr / c.height);
+    };
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    for (int round = 0; round < 2; ++round) {
+      for (std::size_t i = 0; i < n; ++i)
+        QVERIFY2(fills(i) > 0.4, qPrintable(QString("shape %1: %2").arg(i).arg(fills(i))));
+      QTest::keyClick(window_.get(), Qt::Key_F);  // fit all: still every shape
+    }
+    // off: true sizes, so spot shrinks to a hundredth of its copy
+    session().set_scale_mode(Session::ScaleMode::off);
+    QVERIFY(!session().scale_normalized());
+    QVERIFY2(fills(0) < 0.05, qPrintable(QString::number(fills(0))));
+    session().set_scale_mode(Session::ScaleMode::automatic);
+    session().close_shape(copy);
+    QVERIFY(!session().scale_normalized());  // the others alone compare at true size
   }
 
   void cleanupTestCase() { window_.reset(); }

@@ -443,47 +443,6 @@ class ViewerWidgetsTest : public QObject {
     QCOMPARE(spot.up, render::UpAxis::pos_y);
   }
 
-  void shapes_of_very_different_sizes_are_all_visible() {
-    // spot (about 1 unit) beside a copy 100 times larger: with one shared camera the small one
-    // was a few pixels; normalized to unit area both fill their cells, and F keeps it so.
-    MainWindow window(false);
-    window.set_dialogs(false);
-    window.resize(1000, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QTRY_VERIFY(window.viewport().ready());
-    QCOMPARE(window.session().load_files({kMeshes + "/spot.obj"}), 1);
-    const Mesh& spot = *window.session().state().shapes[0].mesh;
-    window.session().add_mesh(make_mesh(100.0 * spot.V(), spot.F()), "spot x100");
-    QVERIFY(window.session().scale_normalized());
-    const auto fills = [&](std::size_t shape) {
-      Viewport& v = window.viewport();
-      const double dpr = v.devicePixelRatioF();
-      const render::CellRect c =
-          render::Renderer::cell_rect(window.session().scene(), v.frame_width(), v.frame_height(),
-                                      shape, static_cast<float>(dpr));
-      int x0 = 1 << 30, x1 = -(1 << 30), y0 = x0, y1 = x1;
-      const auto& p = window.session().state().shapes[shape].view->positions();
-      for (Eigen::Index i = 0; i < p.rows(); i += 7)
-        if (const auto q = v.project(shape, p.row(i).transpose())) {
-          x0 = std::min(x0, q->x());
-          x1 = std::max(x1, q->x());
-          y0 = std::min(y0, q->y());
-          y1 = std::max(y1, q->y());
-        }
-      return std::max((x1 - x0) * dpr / c.width, (y1 - y0) * dpr / c.height);
-    };
-    for (int round = 0; round < 2; ++round) {
-      QVERIFY2(fills(0) > 0.5, qPrintable(QString::number(fills(0))));
-      QVERIFY2(fills(1) > 0.5, qPrintable(QString::number(fills(1))));
-      QTest::keyClick(&window.viewport(), Qt::Key_F);  // fit all: still both
-    }
-    // off: true sizes, so the small one shrinks to a hundredth of the large one
-    window.session().set_scale_mode(Session::ScaleMode::off);
-    QVERIFY(!window.session().scale_normalized());
-    QVERIFY(fills(0) < 0.05);
-  }
-
   void soft_map_row_is_a_distribution_on_the_target() {
     QTemporaryDir cache;
     Session session;

@@ -131,6 +131,37 @@ TEST_F(RendererTest, GridExportHasOneNonEmptyCellPerShape) {
   }
 }
 
+// Mean of the red channel over the pixels the shape covers (the background is white).
+double covered_mean(const render::Image& image) {
+  double sum = 0.0;
+  long n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (image.pixel(x, y)[0] < 250) {
+        sum += image.pixel(x, y)[0];
+        ++n;
+      }
+  return n > 0 ? sum / static_cast<double>(n) : 255.0;
+}
+
+TEST_F(RendererTest, WireframeOfADenseMeshSeenSmallFadesInsteadOfTurningSolid) {
+  // 81,920 faces in 120×120 pixels: triangles under a pixel, every fragment near an edge.
+  const Mesh dense = icosphere(1.0, 6);
+  render::Scene scene = scene_of({&dense});
+  const render::Image plain = renderer().render_image(scene, {120, 120, 1, false, false});
+  scene.wireframe = true;
+  const render::Image wired = renderer().render_image(scene, {120, 120, 1, false, false});
+  EXPECT_GT(covered_mean(wired), 0.6 * covered_mean(plain));
+  // A coarse mesh keeps its full-strength lines: they darken it clearly.
+  const Mesh coarse = icosphere(1.0, 1);
+  render::Scene few = scene_of({&coarse});
+  const render::Image coarse_plain = renderer().render_image(few, {240, 240, 1, false, false});
+  few.wireframe = true;
+  few.wireframe_width_px = 2.0f;
+  const render::Image coarse_wired = renderer().render_image(few, {240, 240, 1, false, false});
+  EXPECT_LT(covered_mean(coarse_wired), covered_mean(coarse_plain) - 5.0);
+}
+
 TEST_F(RendererTest, PickingAProjectedVertexReturnsAnIncidentFace) {
   const Mesh sphere = icosphere(1.0, 3);
   render::Scene scene = scene_of({&sphere});
