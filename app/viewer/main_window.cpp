@@ -103,6 +103,17 @@ MainWindow::MainWindow(bool use_settings, QWidget* parent)
           [this](const QString& m) { statusBar()->showMessage(m, 5000); });
   connect(&session_, &Session::shapes_changed, this, &MainWindow::refresh_shape_list);
   connect(&session_, &Session::shape_progress, this, &MainWindow::refresh_shape_progress);
+  session_.set_repair_question([this](const QString& path, const QString& problems) {
+    if (!dialogs_) return repair_without_asking_;
+    const auto answer = QMessageBox::question(
+        this, "Repair mesh?",
+        QString("%1: %2.\n\nThe geodesic solvers need every vertex on a face, so as it is this "
+                "mesh gets no heatmap. Repair it as 'gics info --repair' does: drop unused "
+                "vertices and weld duplicates (this renumbers its vertices)?")
+            .arg(QFileInfo(path).fileName(), problems),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    return answer == QMessageBox::Yes;
+  });
   connect(&session_, &Session::exact_estimate_ready, this, [this](const QString& question) {
     statusBar()->showMessage(question, 15000);
     if (!dialogs_) return;  // scripted sessions and tests answer through the Session

@@ -68,6 +68,8 @@ class MainWindow : public QMainWindow {
   /// Modal error dialogs on (default) or off (scripted runs, tests): errors still go to the
   /// status bar, stderr and last_error().
   void set_dialogs(bool on) { dialogs_ = on; }
+  /// Without dialogs: the answer to "repair this mesh?" (scripted sessions, tests).
+  void set_repair_without_asking(bool repair) { repair_without_asking_ = repair; }
   QString last_error() const { return last_error_; }
   int error_count() const { return error_count_; }
 
@@ -130,6 +132,7 @@ class MainWindow : public QMainWindow {
   QAction* soft_map_action_ = nullptr;
   bool use_settings_ = true;
   bool dialogs_ = true;
+  bool repair_without_asking_ = false;
   QString last_error_;
   int error_count_ = 0;
   QString last_dir_;

@@ -6,6 +6,7 @@
 
 #include "session_jobs.h"
 
+#include "gics/core/mesh/mesh_build.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/descriptor_io.h"
 #include "gics/render/renderer.h"
@@ -80,7 +81,23 @@ int Session::load_files(const QStringList& paths) {
   for (const QString& path : paths) {
     const std::string p = path.toStdString();
     try {
-      add_shape(load_mesh(p).mesh, p, QFileInfo(path).completeBaseName().toStdString());
+      BuiltMesh built = load_mesh(p);
+      QStringList problems;
+      for (const Problem& problem : built.report.problems)
+        if (!problem.repaired && (problem.kind == ProblemKind::unreferenced_vertices ||
+                                  problem.kind == ProblemKind::duplicate_vertices))
+          problems << QString::fromStdString(problem.description);
+      if (!problems.isEmpty() && ask_repair_ && ask_repair_(path, problems.join("; "))) {
+        BuildOptions repair;
+        repair.repair = true;
+        const int before = built.mesh.n_vertices();
+        built = load_mesh(p, repair);
+        emit message(QString("%1: repaired (%2): %3 vertices, %4 before")
+                         .arg(QFileInfo(path).fileName(), problems.join("; "))
+                         .arg(built.mesh.n_vertices())
+                         .arg(before));
+      }
+      add_shape(std::move(built.mesh), p, QFileInfo(path).completeBaseName().toStdString());
       ++loaded;
     } catch (const std::exception& e) {
       emit error(QString::fromStdString(e.what()));

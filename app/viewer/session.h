@@ -34,6 +34,12 @@ class Session : public QObject {
   /// Loads mesh files (OFF, OBJ, PLY, STL). Each failure is reported through error() and keeps
   /// the shapes already loaded. Returns how many loaded. Queues their descriptors.
   int load_files(const QStringList& paths);
+  /// What load_files() does with a mesh that has unreferenced or duplicate vertices (which the
+  /// solvers refuse, so it would never get a heatmap): the repair of `gics info --repair` (drop
+  /// unused vertices, weld duplicates; renumbers vertices). The question gets the file and a
+  /// description of the problems, and returns whether to repair.
+  using RepairQuestion = std::function<bool(const QString& path, const QString& problems)>;
+  void set_repair_question(RepairQuestion ask) { ask_repair_ = std::move(ask); }
   /// Adds a mesh built in memory (tests, generated shapes) as if loaded from a file.
   void add_mesh(Mesh mesh, const std::string& name);
   void close_shape(std::size_t index);
@@ -140,7 +146,7 @@ class Session : public QObject {
   /// The signatures the plot shows: pinned ones, then the current source's.
   std::vector<PlottedSignature> plotted() const;
   /// Hover readout of vertex v of shape `shape`: id, geodesic and descriptor distances.
-  QString readout(std::size_t shape, int vertex) const;
+  QString readout(std::size_t shape, int vertex, int face = -1) const;
 
  signals:
   void changed();         ///< anything drawn changed: repaint
@@ -190,6 +196,9 @@ class Session : public QObject {
     std::string label;
   };
   std::vector<std::optional<SourceRecord>> source_history_;
+  RepairQuestion ask_repair_;
+  QString curve_matches_;  // the last curve-matching report, shown while the query lasts  // none:
+                           // never repair (the mesh loads as it is)
   void remember_source();
   bool request_source(std::size_t shape, const Source& source, std::string label,
                       std::function<void()> then);

@@ -198,7 +198,8 @@ QString Session::recompute_curve_matches() {
                     .arg(s.crest_best)
                     .arg(best, 0, 'g', 4);
   }
-  return report.isEmpty() ? QString() : "best curve matches — " + report.join("; ");
+  curve_matches_ = report.isEmpty() ? QString() : "best curve matches: " + report.join("; ");
+  return curve_matches_;
 }
 
 }  // namespace gics::viewer

@@ -65,19 +65,58 @@ void Session::recompute_heatmaps() {
 
 std::vector<PlottedSignature> Session::plotted() const {
   std::vector<PlottedSignature> out = state_.pinned;
-  if (state_.source) out.push_back({state_.source->label, state_.source->signature, kCurrentColor});
+  if (state_.source) {
+    // Each pin says how far it is from the current signature: D_GICS is what the heatmap shows.
+    for (PlottedSignature& p : out) {
+      try {
+        const double d = signature_distance(p.signature, state_.source->signature);
+        p.label += QString("  (D_GICS to %1: %2)")
+                       .arg(QString::fromStdString(state_.source->label))
+                       .arg(d, 0, 'g', 4)
+                       .toStdString();
+      } catch (const std::exception&) {  // signatures of different options: no distance
+      }
+    }
+    out.push_back({state_.source->label, state_.source->signature, kCurrentColor});
+  }
   return out;
 }
 
-QString Session::readout(std::size_t shape, int vertex) const {
+QString Session::readout(std::size_t shape, int vertex, int face) const {
   if (shape >= state_.shapes.size()) return {};
   const ViewerShape& s = state_.shapes[shape];
+  if (vertex < 0 || vertex >= s.mesh->n_vertices()) return {};
+  const Eigen::Vector3d x = s.mesh->V().row(vertex).transpose();
   QString text = QString("%1  vertex %2").arg(QString::fromStdString(s.name())).arg(vertex);
+  if (face >= 0) text += QString("  face %1").arg(face);
+  text += QString("  at (%1, %2, %3)")
+              .arg(x.x(), 0, 'g', 4)
+              .arg(x.y(), 0, 'g', 4)
+              .arg(x.z(), 0, 'g', 4);
+  try {
+    if (!s.curvature)
+      s.curvature = std::make_shared<const Curvature>(principal_curvatures(*s.mesh));
+    const Eigen::Vector3d n = s.curvature->normals.row(vertex).transpose();
+    text += QString("  normal (%1, %2, %3)  k1 %4  k2 %5")
+                .arg(n.x(), 0, 'f', 2)
+                .arg(n.y(), 0, 'f', 2)
+                .arg(n.z(), 0, 'f', 2)
+                .arg(s.curvature->k_max[vertex], 0, 'g', 3)
+                .arg(s.curvature->k_min[vertex], 0, 'g', 3);
+  } catch (const std::exception&) {  // no curvature on this mesh: the rest still reads
+  }
   if (state_.source && state_.source->shape_id == s.id() && vertex < state_.source->field.size())
     text += QString("  geodesic distance %1").arg(state_.source->field[vertex], 0, 'g', 5);
-  if (vertex < s.heatmap.size())
+  const bool row_mode = state_.soft_map && state_.soft_map->map && state_.soft_map->vertex >= 0;
+  if (row_mode && s.id() == state_.soft_map->target_id) {
+    // The target shows the clicked vertex's distribution, not D_GICS: say what is on screen.
+    const auto& P = state_.soft_map->map->probabilities;
+    if (vertex < P.cols())
+      text +=
+          QString("  soft map probability %1").arg(P(state_.soft_map->vertex, vertex), 0, 'g', 4);
+  } else if (vertex < s.heatmap.size()) {
     text += QString("  D_GICS %1").arg(s.heatmap[vertex], 0, 'g', 5);
-  else if (state_.source && !s.descriptors)
+  } else if (state_.source && !s.descriptors)
     text += QString("  D_GICS: descriptors %1").arg(to_string(s.descriptor_status));
   return text;
 }
@@ -221,6 +260,10 @@ void Session::refresh_overlays() {
           line = "soft map v:" + std::to_string(state_.soft_map->vertex);
         o.text.push_back(std::move(line));
       }
+  // The curve matches stay on screen while the query does (the status bar's hover readout used
+  // to replace them for good).
+  if (state_.curve_query && !curve_matches_.isEmpty())
+    o.text.push_back(curve_matches_.toStdString());
   o.plot = p.show_plot_overlay;
   o.plot_title = "signature";
   o.plot_x_label = app::radius_axis_label(p.normalized);

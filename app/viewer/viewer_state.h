@@ -6,6 +6,7 @@
 
 #include "gics/app/source_view.h"
 #include "gics/core/applications/crest_lines.h"
+#include "gics/core/applications/curvature.h"
 #include "gics/core/applications/soft_map.h"
 #include "gics/core/geodesic/geodesic.h"
 #include "gics/core/geodesic/source.h"
@@ -95,6 +96,8 @@ struct ViewerShape {
   /// Crest lines and the signature of each (the line as the source); null until the whole
   /// background job is done: nothing partial.
   std::shared_ptr<const CrestLines> crest_lines;
+  /// Principal curvatures and normals for the hover readout, computed on first use.
+  mutable std::shared_ptr<const Curvature> curvature;
   std::vector<Signature> crest_signatures;
   Eigen::VectorXd crest_distances;  ///< D_GICS from the curve query to each line; empty: none
   int crest_best = -1;              ///< the nearest line (not the query itself), or -1

@@ -32,7 +32,8 @@ Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), s
 
 void Viewport::hover() {
   if (auto hit = pick_at(hover_pos_))
-    emit hovered(session_.readout(hit->shape, static_cast<int>(hit->nearest_vertex)));
+    emit hovered(session_.readout(hit->shape, static_cast<int>(hit->nearest_vertex),
+                                  static_cast<int>(hit->face)));
   else
     emit hovered(QString());
 }

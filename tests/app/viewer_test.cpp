@@ -348,6 +348,13 @@ class ViewerTest : public QObject {
                static_cast<Eigen::Index>(s.crest_lines ? s.crest_lines->lines.size() : 0));
     QVERIFY(state.shapes[1].crest_best >= 0);  // bob's best match
     QVERIFY(statusBar_text().contains("best curve matches"));
+    // ... and in the viewport's text lines, which a hover does not replace
+    QTest::mouseMove(&window_->viewport(), vertex_position(0, visible_vertex(0)));
+    QTest::qWait(100);
+    bool shown = false;
+    for (const std::string& line : state.scene.overlays.text)
+      shown = shown || line.find("best curve matches") != std::string::npos;
+    QVERIFY(shown);
     window_->viewport().repaint();
     window_->crest_action()->trigger();  // off again
     QVERIFY(!state.params.show_crest_lines);

@@ -16,6 +16,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QFile>
 #include <QListWidget>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -120,6 +121,14 @@ class ViewerWidgetsTest : public QObject {
     // pinning keeps the signature in the plot
     session.pin_source();
     QCOMPARE(session.plotted().size(), std::size_t{2});
+    // the pin says its D_GICS to the current signature: 0, the same source
+    QVERIFY2(QString::fromStdString(session.plotted()[0].label).contains("(D_GICS to "),
+             session.plotted()[0].label.c_str());
+    QVERIFY(QString::fromStdString(session.plotted()[0].label).endsWith(": 0)"));
+    // the hover readout: vertex, face, position, normal, curvatures, distances
+    const QString readout = session.readout(0, v, 3);
+    for (const char* part : {"vertex", "face 3", "at (", "normal (", "k1 ", "k2 ", "D_GICS 0"})
+      QVERIFY2(readout.contains(part), qPrintable(readout));
     // closing a shape keeps the others and their heatmaps
     session.close_shape(1);
     QCOMPARE(s.shapes.size(), std::size_t{1});
@@ -424,6 +433,35 @@ class ViewerWidgetsTest : public QObject {
     QVERIFY(window.parameters().params().show_crest_lines);
     window.crest_action()->setChecked(false);
     QVERIFY(!window.session().state().params.show_crest_lines);
+  }
+
+  void a_mesh_with_unused_vertices_is_offered_the_repair() {
+    // An octahedron and one vertex no face uses, like the Stanford bunny's 1,113: the solvers
+    // refuse it ("vertex 6 is used by no face"), so it would never get a heatmap.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("loose.off");
+    {
+      QFile f(path);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(
+          "OFF\n7 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n5 5 5\n"
+          "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n");
+    }
+    for (const bool repair : {true, false}) {
+      MainWindow window(false);
+      window.set_dialogs(false);
+      window.set_repair_without_asking(repair);
+      window.session().set_cache_dir(dir.filePath("cache").toStdString());
+      QSignalSpy messages(&window.session(), &Session::message);
+      QCOMPARE(window.open_files({path}), 1);
+      const ViewerShape& s = window.session().state().shapes[0];
+      QCOMPARE(s.mesh->n_vertices(), repair ? 6 : 7);
+      bool said = false;
+      for (const auto& m : messages) said = said || m[0].toString().contains("repaired");
+      QCOMPARE(said, repair);
+      QTRY_VERIFY_WITH_TIMEOUT(!window.session().descriptors_busy(), 30000);
+      QCOMPARE(s.descriptor_status, repair ? DescriptorStatus::ready : DescriptorStatus::failed);
+    }
   }
 
   void up_axis_menu_turns_every_shape() {
