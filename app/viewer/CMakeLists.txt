@@ -6,10 +6,12 @@ add_library(gics_viewer_lib STATIC
   export_dialog.cpp
   main_window.cpp
   parameters_dock.cpp
+  params_io.cpp
   plot_widget.cpp
   session.cpp
   session_crest_lines.cpp
   session_descriptors.cpp
+  session_file.cpp
   session_scene.cpp
   session_soft_map.cpp
   session_source.cpp

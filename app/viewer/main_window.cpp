@@ -4,6 +4,7 @@
 #include "export_dialog.h"
 #include "gics/app/plot_export.h"
 #include "parameters_dock.h"
+#include "params_io.h"
 #include "plot_widget.h"
 #include "shape_row.h"
 #include "viewport.h"
@@ -27,6 +28,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -35,6 +37,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -231,6 +234,20 @@ void MainWindow::build_docks() {
 void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu("&File");
   open_action_ = file->addAction("&Open…", QKeySequence::Open, this, &MainWindow::on_open);
+  recent_menu_ = file->addMenu("Open &recent");
+  recent_menu_->setObjectName("recent_menu");
+  connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::fill_recent_menu);
+  file->addAction("Open &session…", this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, "Open session", last_dir(),
+                                                   "GICS Studio sessions (*.json)");
+    if (!p.isEmpty()) open_session(p);
+  });
+  file->addAction("Save session &as…", this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, "Save session",
+                                                   QDir(last_dir()).filePath("session.gics.json"),
+                                                   "GICS Studio sessions (*.json)");
+    if (!p.isEmpty()) save_session(p);
+  });
   file->addSeparator();
   export_action_ = file->addAction("&Export image…", this, &MainWindow::on_export_image);
   quick_save_action_ =
@@ -506,7 +523,54 @@ QString MainWindow::last_dir() const {
 
 int MainWindow::open_files(const QStringList& paths) {
   if (!paths.isEmpty()) last_dir_ = QFileInfo(paths.back()).absolutePath();
-  return session_.load_files(paths);
+  const std::size_t before = session_.state().shapes.size();
+  const int loaded = session_.load_files(paths);
+  // The recent list: the files that opened, newest first.
+  const auto& shapes = session_.state().shapes;
+  for (std::size_t i = before; i < shapes.size(); ++i) {
+    const QString path = QFileInfo(QString::fromStdString(shapes[i].path)).absoluteFilePath();
+    recent_files_.removeAll(path);
+    recent_files_.prepend(path);
+  }
+  while (recent_files_.size() > kRecentFiles) recent_files_.removeLast();
+  return loaded;
+}
+
+void MainWindow::fill_recent_menu() {
+  recent_menu_->clear();
+  if (recent_files_.isEmpty()) recent_menu_->addAction("(none yet)")->setEnabled(false);
+  for (const QString& path : recent_files_)
+    recent_menu_->addAction(QFileInfo(path).fileName() + "  —  " + QFileInfo(path).absolutePath(),
+                            this, [this, path] { open_files({path}); });
+}
+
+bool MainWindow::save_session(const QString& path) {
+  try {
+    const QByteArray json = session_.save_session();
+    write_file_atomically(path.toStdString(),
+                          [&](std::ostream& out) { out.write(json.constData(), json.size()); });
+  } catch (const std::exception& e) {
+    show_error(QString("saving the session failed: %1").arg(e.what()));
+    return false;
+  }
+  statusBar()->showMessage("saved the session to " + path, 5000);
+  return true;
+}
+
+bool MainWindow::open_session(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) {
+    show_error(QString("%1: cannot be read").arg(path));
+    return false;
+  }
+  const QStringList problems = session_.restore_session(f.readAll());
+  parameters_->set_params(session_.state().params);
+  viewport_->update();
+  if (!problems.isEmpty())
+    show_error(QString("%1: %2").arg(path, problems.join("; ")));
+  else
+    statusBar()->showMessage("opened the session " + path, 5000);
+  return problems.isEmpty();
 }
 
 void MainWindow::on_open() {
@@ -644,43 +708,17 @@ void MainWindow::load_settings() {
   QSettings s;
   last_dir_ = s.value("last_dir").toString();
   screenshot_dir_ = s.value("screenshot_dir").toString();
+  recent_files_ = s.value("recent_files").toStringList();
   if (s.contains("geometry")) restoreGeometry(s.value("geometry").toByteArray());
   if (s.contains("window_state")) restoreState(s.value("window_state").toByteArray());
   shared_camera_action_->setChecked(s.value("shared_camera", true).toBool());
   trackball_action_->setChecked(s.value("trackball", false).toBool());
   session_.set_layout(s.value("columns", 0).toInt(), shared_camera_action_->isChecked());
-  ViewerParams p;
   s.beginGroup("params");
-  p.samples = s.value("samples", p.samples).toInt();
-  p.sampling_exponent = s.value("sampling_exponent", p.sampling_exponent).toDouble();
-  p.ls = s.value("ls", p.ls).toDouble();
-  try {
-    p.method = parse_method(s.value("method", "heat").toString().toStdString());
-    p.colormap = render::parse_colormap(s.value("colormap", "viridis").toString().toStdString());
-    p.curve_colormap =
-        render::parse_colormap(s.value("curve_colormap", "magma").toString().toStdString());
-  } catch (const std::exception&) {  // a hand-edited settings file: keep the defaults
-  }
-  p.normalized = s.value("normalized", p.normalized).toBool();
-  p.snap_to_vertex = s.value("snap_to_vertex", p.snap_to_vertex).toBool();
-  p.best_matches = s.value("best_matches", p.best_matches).toInt();
-  p.auto_range = s.value("auto_range", p.auto_range).toBool();
-  p.range_min = s.value("range_min", p.range_min).toFloat();
-  p.range_max = s.value("range_max", p.range_max).toFloat();
-  p.isocontour_count = s.value("isocontours", p.isocontour_count).toInt();
-  p.isoline_width_px = s.value("isoline_width", p.isoline_width_px).toFloat();
-  p.curve_width_px = s.value("curve_width", p.curve_width_px).toFloat();
-  p.show_heatmap = s.value("show_heatmap", p.show_heatmap).toBool();
-  p.show_isolines = s.value("show_isolines", p.show_isolines).toBool();
-  p.show_curves = s.value("show_curves", p.show_curves).toBool();
-  p.show_markers = s.value("show_markers", p.show_markers).toBool();
-  p.show_overlays = s.value("show_overlays", p.show_overlays).toBool();
-  p.show_plot_overlay = s.value("show_plot_overlay", p.show_plot_overlay).toBool();
-  p.wireframe = s.value("wireframe", p.wireframe).toBool();
-  p.crest_threshold = s.value("crest_threshold", p.crest_threshold).toDouble();
-  p.crest_min_length = s.value("crest_min_length", p.crest_min_length).toDouble();
-  p.crest_types = s.value("crest_types", p.crest_types).toInt();
+  QVariantMap stored;
+  for (const QString& key : s.childKeys()) stored.insert(key, s.value(key));
   s.endGroup();
+  const ViewerParams p = params_from_map(stored);
   session_.set_params(p);
   parameters_->set_params(p);
 }
@@ -689,39 +727,15 @@ void MainWindow::save_settings() const {
   QSettings s;
   s.setValue("last_dir", last_dir_);
   s.setValue("screenshot_dir", screenshot_dir_);
+  s.setValue("recent_files", recent_files_);
   s.setValue("geometry", saveGeometry());
   s.setValue("window_state", saveState());
   s.setValue("shared_camera", session_.scene().shared_camera);
   s.setValue("trackball", trackball_action_->isChecked());
   s.setValue("columns", session_.scene().columns);
-  const ViewerParams& p = session_.state().params;
   s.beginGroup("params");
-  s.setValue("samples", p.samples);
-  s.setValue("sampling_exponent", p.sampling_exponent);
-  s.setValue("ls", p.ls);
-  s.setValue("method", QString::fromStdString(std::string(to_string(p.method))));
-  s.setValue("colormap", QString::fromStdString(std::string(render::colormap_name(p.colormap))));
-  s.setValue("curve_colormap",
-             QString::fromStdString(std::string(render::colormap_name(p.curve_colormap))));
-  s.setValue("normalized", p.normalized);
-  s.setValue("snap_to_vertex", p.snap_to_vertex);
-  s.setValue("best_matches", p.best_matches);
-  s.setValue("auto_range", p.auto_range);
-  s.setValue("range_min", p.range_min);
-  s.setValue("range_max", p.range_max);
-  s.setValue("isocontours", p.isocontour_count);
-  s.setValue("isoline_width", p.isoline_width_px);
-  s.setValue("curve_width", p.curve_width_px);
-  s.setValue("show_heatmap", p.show_heatmap);
-  s.setValue("show_isolines", p.show_isolines);
-  s.setValue("show_curves", p.show_curves);
-  s.setValue("show_markers", p.show_markers);
-  s.setValue("show_overlays", p.show_overlays);
-  s.setValue("show_plot_overlay", p.show_plot_overlay);
-  s.setValue("wireframe", p.wireframe);
-  s.setValue("crest_threshold", p.crest_threshold);
-  s.setValue("crest_min_length", p.crest_min_length);
-  s.setValue("crest_types", p.crest_types);
+  const QVariantMap params = params_to_map(session_.state().params);
+  for (auto it = params.begin(); it != params.end(); ++it) s.setValue(it.key(), it.value());
   s.endGroup();
 }
 

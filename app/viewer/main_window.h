@@ -16,6 +16,7 @@
 
 class QAction;
 class QLabel;
+class QMenu;
 class QMimeData;
 class QListWidget;
 class QProgressBar;
@@ -79,6 +80,13 @@ class MainWindow : public QMainWindow {
   /// Where Ctrl+S writes (asked on first use; in settings). Empty until chosen.
   const QString& quick_save_dir() const { return screenshot_dir_; }
   void set_quick_save_dir(const QString& dir) { screenshot_dir_ = dir; }
+  /// The session (shapes, parameters, cameras, source, pins) as JSON, written atomically; and
+  /// back. Problems go to the error dialog; the rest is restored.
+  bool save_session(const QString& path);
+  bool open_session(const QString& path);
+  /// Files opened, newest first (File → Open recent; kept in the settings).
+  const QStringList& recent_files() const { return recent_files_; }
+  static constexpr int kRecentFiles = 8;
   /// The whole window (docks, plot, status bar) as a PNG, written atomically.
   bool save_window_screenshot(const QString& path);
   QAction* cancel_action() const { return cancel_action_; }
@@ -104,6 +112,7 @@ class MainWindow : public QMainWindow {
   void on_open();
   void on_export_image();
   void on_quick_save();
+  void fill_recent_menu();
   bool choose_quick_save_dir();
   static QString default_screenshot_dir();
   void on_export_plot(const QString& extension);
@@ -137,6 +146,8 @@ class MainWindow : public QMainWindow {
   int error_count_ = 0;
   QString last_dir_;
   QString screenshot_dir_;  // Ctrl+S's folder
+  QStringList recent_files_;
+  QMenu* recent_menu_ = nullptr;
   std::optional<Script> script_;
   bool script_picked_ = false;
   bool script_soft_map_started_ = false;

@@ -84,6 +84,11 @@ class Session : public QObject {
   /// The axis of every mesh drawn upward, or none for each mesh's render::guess_up_axis()
   /// (also what new meshes get); refits the cameras.
   void set_up_axis(std::optional<render::UpAxis> up);
+  /// The session as a small JSON document (session_file.cpp): shapes by path, visibility,
+  /// parameters, up axis, scale mode, layout, cameras, the source and the pins.
+  QByteArray save_session() const;
+  /// Replaces the session with a saved one; returns what could not be restored (empty: all).
+  QStringList restore_session(const QByteArray& json);
   /// Normalize scale: each shape drawn at unit area (render::ShapeView::display_scale =
   /// 1/√area) so that one shared camera shows them all. automatic: on while the shapes' sizes
   /// (√area) differ by more than kScaleRatio, off otherwise (sizes then compare).

@@ -140,6 +140,20 @@ void Camera::set_view(StandardView view) {
   orientation_ = spherical_orientation(glm::radians(azimuth), glm::radians(elevation));
 }
 
+void Camera::set_pose(const Pose& p) {
+  const float n = glm::length(p.orientation);
+  const bool finite = std::isfinite(n) && std::isfinite(p.target.x) && std::isfinite(p.target.y) &&
+                      std::isfinite(p.target.z);
+  if (!(n > 0.0f) || !finite || !(p.distance > 0.0f) || !std::isfinite(p.distance) ||
+      !(p.radius > 0.0f) || !std::isfinite(p.radius))
+    return;
+  orientation_ = glm::normalize(p.orientation);
+  target_ = p.target;
+  distance_ = p.distance;
+  radius_ = p.radius;
+  orthographic_ = p.orthographic;
+}
+
 glm::vec3 Camera::eye() const {
   return target_ + orientation_ * glm::vec3(0.0f, 0.0f, distance_);
 }

@@ -455,6 +455,51 @@ class ViewerTest : public QObject {
     QVERIFY(!session().scale_normalized());  // the others alone compare at true size
   }
 
+  void a_saved_session_comes_back() {
+    session().set_source(0, Source::vertex(33), "spot v:33");
+    session().wait_for_source();
+    session().pin_source();
+    session().set_visible(1, false);
+    session().set_up_axis(render::UpAxis::pos_z);
+    session().scene().camera.turntable(0.3f, 0.1f);
+    const render::Camera::Pose before = session().scene().camera.pose();
+    const std::size_t n = session().state().shapes.size();
+    const QString path = cache_.filePath("session.gics.json");
+    QVERIFY(window_->save_session(path));
+    // everything changed ...
+    session().set_source(0, Source::vertex(5), "spot v:5");
+    session().wait_for_source();
+    session().clear_pins();
+    session().set_visible(1, true);
+    session().set_up_axis(std::nullopt);
+    session().scene().camera.turntable(1.0f, 0.0f);
+    // ... and back
+    QVERIFY(window_->open_session(path));
+    session().wait_for_source();
+    const auto& st = session().state();
+    QCOMPARE(st.shapes.size(), n);
+    QVERIFY(!st.shapes[1].view->visible);
+    QCOMPARE(st.shapes[0].view->up, render::UpAxis::pos_z);
+    QCOMPARE(st.pinned.size(), std::size_t{1});
+    QTRY_VERIFY(st.source.has_value());
+    QCOMPARE(st.source->label, std::string("spot v:33"));
+    const render::Camera::Pose after = session().scene().camera.pose();
+    QVERIFY(std::abs(glm::dot(before.orientation, after.orientation)) > 0.9999f);
+    QCOMPARE(after.distance, before.distance);
+    // a damaged file is refused with a message and changes nothing
+    QFile bad(cache_.filePath("bad.json"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("{\"gics_session\": ");
+    bad.close();
+    const int errors = window_->error_count();
+    QVERIFY(!window_->open_session(bad.fileName()));
+    QCOMPARE(window_->error_count(), errors + 1);
+    QCOMPARE(st.shapes.size(), n);
+    session().set_up_axis(std::nullopt);
+    session().set_visible(1, true);
+    session().clear_pins();
+  }
+
   void cleanupTestCase() { window_.reset(); }
 };
 

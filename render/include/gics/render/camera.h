@@ -51,6 +51,18 @@ class Camera {
   void set_orthographic(bool on) { orthographic_ = on; }
   bool orthographic() const { return orthographic_; }
 
+  /// Everything that places the camera, for saving and restoring a session.
+  struct Pose {
+    glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 target{0.0f};
+    float distance = 3.0f;
+    float radius = 1.0f;
+    bool orthographic = false;
+  };
+  Pose pose() const { return {orientation_, target_, distance_, radius_, orthographic_}; }
+  /// Restores a pose (a non-unit orientation is normalized; bad numbers keep the current one).
+  void set_pose(const Pose& pose);
+
   glm::mat4 view_matrix() const;
   /// Projection for a cell of aspect width/height; near/far planes follow the framed radius.
   glm::mat4 projection_matrix(float aspect) const;
