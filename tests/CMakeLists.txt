@@ -148,6 +148,11 @@ if(GICS_BUILD_VIEWER)
   if(XVFB_RUN)
     gics_add_viewer_test(viewer_test SOURCES app/viewer_test.cpp
                          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+    # A real session timed (minutes): label slow, out of the default run.
+    gics_add_viewer_test(viewer_session_test SOURCES app/viewer_session_test.cpp
+                         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+    target_compile_definitions(viewer_session_test PRIVATE GICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    set_tests_properties(viewer_session_test PROPERTIES LABELS slow TIMEOUT 2400)
     # The scripted use of the README: pick, screenshot, quit (exit 1 on any error).
     add_test(NAME viewer_screenshot
              COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> --pick spot:v:1000 --plot-overlay

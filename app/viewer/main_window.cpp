@@ -513,8 +513,8 @@ void MainWindow::refresh_plot() {
   for (const PlottedSignature& s : session_.plotted())
     series.push_back(app::signature_series(s.signature, s.label, s.color));
   const bool normalized = session_.state().params.normalized;
-  plot_->set_series(std::move(series), normalized ? "radius / d_max" : "radius",
-                    normalized ? "length / d_max" : "isocontour length");
+  plot_->set_series(std::move(series), QString::fromStdString(app::radius_axis_label(normalized)),
+                    QString::fromStdString(app::length_axis_label(normalized)));
 }
 
 QString MainWindow::last_dir() const {

@@ -53,7 +53,8 @@ ViewerParams params_from_map(const QVariantMap& m) {
   try {
     p.method = parse_method(get("method", QString("heat")).toStdString());
     p.colormap = render::parse_colormap(get("colormap", QString("viridis")).toStdString());
-    p.curve_colormap = render::parse_colormap(get("curve_colormap", QString("magma")).toStdString());
+    p.curve_colormap =
+        render::parse_colormap(get("curve_colormap", QString("magma")).toStdString());
   } catch (const std::exception&) {  // a hand-edited file: keep the defaults
   }
   p.normalized = get("normalized", p.normalized);
