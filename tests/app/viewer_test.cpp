@@ -4,6 +4,7 @@
 // cancelling descriptors.
 #include "main_window.h"
 #include "plot_widget.h"
+#include "shape_row.h"
 #include "sketch.h"
 #include "viewport.h"
 
@@ -19,6 +20,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -453,6 +455,29 @@ class ViewerTest : public QObject {
     session().set_scale_mode(Session::ScaleMode::automatic);
     session().close_shape(copy);
     QVERIFY(!session().scale_normalized());  // the others alone compare at true size
+  }
+
+  void a_shape_hidden_from_its_row_gives_its_cell_away_and_recent_files_list_it() {
+    ShapeRow* row = window_->shape_row(1);
+    QVERIFY(row);
+    auto* visible = row->findChild<QCheckBox*>("visible");
+    QVERIFY(visible && visible->isChecked());
+    const Viewport& v = window_->viewport();
+    const auto cell = [&](std::size_t i) {
+      return render::Renderer::cell_rect(session().scene(), v.frame_width(), v.frame_height(), i,
+                                         static_cast<float>(v.devicePixelRatioF()));
+    };
+    const int wide_before = cell(0).width;
+    QTest::mouseClick(visible, Qt::LeftButton, {}, QPoint(4, visible->height() / 2));
+    QVERIFY(!session().state().shapes[1].view->visible);
+    QVERIFY(cell(1).empty());               // no cell of its own
+    QVERIFY(cell(0).width >= wide_before);  // the others take the room
+    window_->shape_row(1)->findChild<QCheckBox*>("visible")->click();
+    QVERIFY(session().state().shapes[1].view->visible);
+    // the files opened are in File → Open recent, newest first
+    const QStringList& recent = window_->recent_files();
+    QVERIFY(recent.size() >= 2);
+    QVERIFY(recent.contains(QFileInfo(kMeshes + "/spot.obj").absoluteFilePath()));
   }
 
   void a_saved_session_comes_back() {
