@@ -88,7 +88,8 @@ void Session::start_exact_estimate() {
   };
   std::vector<Probe> probes;
   for (const ViewerShape& s : state_.shapes)
-    if (s.descriptor_status == DescriptorStatus::awaiting && s.solver)
+    if (s.descriptor_status == DescriptorStatus::awaiting && s.solver &&
+        s.descriptor_seconds_left < 0.0)  // not measured yet
       probes.push_back({s.id(), s.mesh, s.solver});
   if (probes.empty()) return;
   estimate_job_ = std::make_unique<EstimateJob>();
@@ -111,6 +112,7 @@ void Session::start_exact_estimate() {
                   "cores. Heat geodesics take seconds. Compute the exact ones now?")
               .arg(parts.join(", "))
               .arg(max_descriptor_jobs_));
+    start_exact_estimate();  // shapes opened while this one measured
   });
   const int threads = max_descriptor_jobs_;
   estimate_job_->watcher.setFuture(QtConcurrent::run(&descriptor_pool_, [probes, threads] {
