@@ -159,6 +159,13 @@ TEST(CliIsocontours, WritesObjAndPlyCurves) {
                 .exit_code,
             1);
   EXPECT_FALSE(std::filesystem::exists(bad));
+  // a NaN radius: one line, exit 1, no file (it was an empty file and exit 0)
+  const auto nan_obj = test::temp_dir() / "nan.obj";
+  const auto r =
+      run_command(gics("isocontours " + mesh.string() + " -s v:0 -r nan -o " + nan_obj.string()));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("finite"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(nan_obj));
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "gics/core/applications/soft_map.h"
 
+#include "support/parallel_batches.h"
+
 #include "gics/core/baselines/point_descriptor.h"
 #include "gics/core/geodesic/cholesky.h"
 #include "gics/core/geodesic/heat_solver.h"
@@ -92,7 +94,9 @@ namespace {
 template <class Body>
 void parallel_rows(Eigen::Index rows, int threads, const Body& body) {
   std::optional<tbb::global_control> limit;
-  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
+  if (threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism,
+                  static_cast<std::size_t>(detail::worker_count(threads)));
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, rows, 16), [&](const auto& range) {
     for (Eigen::Index i = range.begin(); i < range.end(); ++i) body(i);
   });

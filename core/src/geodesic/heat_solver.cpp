@@ -20,6 +20,8 @@
 // permutation is applied between the steps of a solve.
 #include "gics/core/geodesic/heat_solver.h"
 
+#include "support/parallel_batches.h"
+
 #include "gics/core/geodesic/cholesky.h"
 #include "gics/core/geodesic/intrinsic_delaunay.h"
 #include "gics/core/geodesic/laplacian.h"
@@ -366,7 +368,7 @@ void HeatSolver::solve_many(std::span<const Source> sources, const FieldSink& si
   for (const Source& source : sources) validate(source, mesh());
   if (sources.empty()) return;
   const size_t count = sources.size();
-  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  const int threads = detail::worker_count(options.threads);
   // Batches no wider than the option, and enough of them to keep every thread busy. The batch
   // width does not change any result.
   const size_t per_thread =

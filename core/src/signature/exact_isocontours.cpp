@@ -214,6 +214,9 @@ class Placer {
 
 ExactIsocontours exact_isocontours(const Mesh& mesh, const ExactField& field, double radius,
                                    int subdivisions) {
+  if (!std::isfinite(radius))
+    throw InvalidArgument("isocontour radius must be a finite number, got " +
+                          std::to_string(radius));
   if (subdivisions < 1)
     throw InvalidArgument("exact_isocontours: subdivisions must be ≥ 1, got " +
                           std::to_string(subdivisions));

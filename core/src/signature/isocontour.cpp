@@ -202,6 +202,10 @@ double IsoCurve::length() const {
 }
 
 Isocontours isocontours(const Mesh& mesh, const Eigen::VectorXd& field, double radius) {
+  // A NaN radius crosses no face and gave an empty result as if it were valid.
+  if (!std::isfinite(radius))
+    throw InvalidArgument("isocontour radius must be a finite number, got " +
+                          std::to_string(radius));
   FaceLevels levels(mesh, field);
   std::vector<Segment> segments;
   Isocontours result;

@@ -11,6 +11,11 @@
 
 namespace gics::detail {
 
+int worker_count(int threads) {
+  const int cores = std::max(1, tbb::info::default_concurrency());
+  return threads > 0 ? std::min(threads, 4 * cores) : cores;
+}
+
 void parallel_batches(std::size_t count, std::size_t batch, int threads, const Progress& progress,
                       const std::function<void(std::size_t first, std::size_t last)>& work) {
   batch = std::max<std::size_t>(1, batch);
@@ -18,7 +23,7 @@ void parallel_batches(std::size_t count, std::size_t batch, int threads, const P
   std::mutex progress_mutex;
   std::atomic<bool> cancelled{false};
   std::size_t done = 0;
-  tbb::task_arena arena(threads > 0 ? threads : tbb::info::default_concurrency());
+  tbb::task_arena arena(worker_count(threads));
   arena.execute([&] {
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n_batches, 1),

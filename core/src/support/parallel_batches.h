@@ -10,11 +10,15 @@
 
 namespace gics::detail {
 
+/// The workers to use for `threads` (0 = one per core): at most four per core, since more only
+/// thrashes and a huge task arena crashes TBB (`-j 70000` segfaulted).
+int worker_count(int threads);
+
 /// Calls work(first, last) for the batches [0, batch), [batch, 2 batch), ... of [0, count) on
 /// `threads` workers (0 = one per core); each batch runs on one thread. After each batch the
 /// fraction done goes to `progress` (calls serialized); once it returns false no further batch
-/// starts and Cancelled is thrown when the running ones are done. Exceptions from `work`
-/// propagate.
+/// starts and Cancelled is thrown when the running ones are done; `threads` goes through
+/// worker_count(). Exceptions from `work` propagate.
 void parallel_batches(std::size_t count, std::size_t batch, int threads, const Progress& progress,
                       const std::function<void(std::size_t first, std::size_t last)>& work);
 

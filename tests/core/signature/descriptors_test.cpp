@@ -41,6 +41,13 @@ TEST_F(DescriptorsTest, IdenticalForOneAndTwoThreads) {
   EXPECT_EQ(one.dmax, two.dmax);
 }
 
+TEST_F(DescriptorsTest, AbsurdThreadCountsAreClampedNotACrash) {
+  // -j 70000 segfaulted inside TBB's task arena; the workers are capped at four per core.
+  const Descriptors one = compute_descriptors(solver_, {}, {.threads = 1, .batch = 7});
+  const Descriptors many = compute_descriptors(solver_, {}, {.threads = 70000, .batch = 7});
+  EXPECT_EQ(one.lengths, many.lengths);
+}
+
 TEST_F(DescriptorsTest, ProgressReachesOneAndCancelThrows) {
   double last = 0.0;
   compute_descriptors(solver_, {}, {.progress = [&](double f) {

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -50,6 +51,14 @@ TEST(Isocontours, CircleOnAPlaneIsOneClosedLoopOfLength2PiR) {
     EXPECT_NEAR(c.curves[0].length(), c.length, 1e-12);
     for (const auto& p : c.curves[0].points) EXPECT_NEAR(p.norm(), r, 0.02 * r);
   }
+}
+
+TEST(Isocontours, ANonFiniteRadiusIsRefused) {
+  // `gics isocontours -r nan` wrote an empty file and exited 0.
+  const Mesh plane = procedural::plane_patch(1.0, 1.0, 4, 4);
+  const Eigen::VectorXd field = plane.V().col(0);
+  for (const double r : {std::nan(""), std::numeric_limits<double>::infinity()})
+    EXPECT_THROW(isocontours(plane, field, r), InvalidArgument) << r;
 }
 
 TEST(Isocontours, LengthErrorFallsUnderRefinement) {

@@ -35,7 +35,7 @@ struct Isocontours {
 };
 
 /// The level set {field = radius} as chained polylines. `field` has #V values.
-/// Throws InvalidArgument when field has the wrong size.
+/// Throws InvalidArgument when field has the wrong size or the radius is not finite.
 Isocontours isocontours(const Mesh& mesh, const Eigen::VectorXd& field, double radius);
 
 /// Total length and (optionally) number of components of the level sets at many radii, in
