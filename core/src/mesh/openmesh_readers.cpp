@@ -9,6 +9,7 @@
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -97,6 +98,26 @@ void check_ply_truncation(const std::string& path, const std::string& text, cons
                       std::to_string(available));
 }
 
+// OpenMesh reads "vertex 0 NaN 0" as a valid triple (a failed stream read leaves 0), so an
+// ASCII STL's coordinates are checked here first: three finite numbers after each "vertex".
+void check_ascii_stl_vertices(const std::string& path, const std::string& text) {
+  TextLines lines(text);
+  while (lines.next()) {
+    const auto& t = lines.tokens();
+    if (t.front() != "vertex") continue;
+    if (t.size() != 4)
+      throw FormatError(at(path, lines.line()) +
+                        "malformed: a vertex needs three coordinates, got " +
+                        std::to_string(t.size() - 1));
+    for (std::size_t k = 1; k < 4; ++k) {
+      double value = 0.0;
+      if (!parse_double(t[k], value) || !std::isfinite(value))
+        throw FormatError(at(path, lines.line()) + "vertex coordinate '" + std::string(t[k]) +
+                          "' is not a finite number");
+    }
+  }
+}
+
 }  // namespace
 
 PolygonSoup read_with_openmesh(const std::string& path) {
@@ -133,6 +154,7 @@ PolygonSoup read_stl(const std::string& path, const std::string& text) {
     const size_t tail = text.size() > 512 ? text.size() - 512 : 0;
     if (text.find("endsolid", tail) == std::string::npos)
       throw FormatError(path + ": truncated: ASCII STL without a closing 'endsolid'");
+    check_ascii_stl_vertices(path, text);
     return read_with_openmesh(path);
   }
   if (text.size() < 84)

@@ -213,6 +213,23 @@ TEST(MeshIo, RefusesTruncatedPly) {
                               {"no end_header"});
 }
 
+TEST(MeshIo, RefusesAsciiStlCoordinatesThatAreNotFiniteNumbers) {
+  // "vertex 0 NaN 0" and "vertex 0 1 nan" were accepted ("problems none"): OpenMesh reads a
+  // failed number as 0.
+  for (const char* bad : {"0 NaN 0", "0 1 nan", "0 inf 1", "0 1 x"}) {
+    std::string stl = "solid t\n";
+    const char* corners[4] = {"0 0 0", "1 0 0", "0 1 0", bad};
+    const int f[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    for (const auto& t : f) {
+      stl += "facet normal 0 0 0\nouter loop\n";
+      for (const int i : t) stl += std::string("vertex ") + corners[i] + "\n";
+      stl += "endloop\nendfacet\n";
+    }
+    stl += "endsolid t\n";
+    expect_refused<FormatError>("n.stl", stl, {"n.stl:", "is not a finite number"});
+  }
+}
+
 TEST(MeshIo, RefusesTruncatedStl) {
   const std::string binary = binary_stl_tetrahedron();
   expect_refused<FormatError>("t.stl", binary.substr(0, binary.size() - 20),
