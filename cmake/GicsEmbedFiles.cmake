@@ -10,7 +10,7 @@ function(gics_embed_files)
     OUTPUT ${ARG_OUTPUT}
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ARG_OUTPUT} -DNAME=${ARG_NAME} "-DFILES=${ARG_FILES}"
             -P ${_gics_embed_script}
-    DEPENDS ${ARG_FILES} ${_gics_embed_script}
+    DEPENDS ${ARG_FILES} ${_gics_embed_script} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/write_if_changed.cmake
     COMMENT "Embedding ${ARG_NAME}"
     VERBATIM)
 endfunction()
@@ -25,7 +25,7 @@ function(gics_embed_binary)
     OUTPUT ${ARG_OUTPUT}
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ARG_OUTPUT} -DNAME=${ARG_NAME} -DINPUT=${ARG_FILE}
             -P ${_gics_embed_binary_script}
-    DEPENDS ${ARG_FILE} ${_gics_embed_binary_script}
+    DEPENDS ${ARG_FILE} ${_gics_embed_binary_script} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/write_if_changed.cmake
     COMMENT "Embedding ${ARG_NAME}"
     VERBATIM)
 endfunction()

@@ -56,11 +56,8 @@ void run(const FigureCommand& c) {
   if (!(c.dpi >= 50.0 && c.dpi <= 2400.0)) throw InvalidArgument("--dpi must be 50 to 2400");
   if (!(c.font_pt >= 4.0 && c.font_pt <= 24.0)) throw InvalidArgument("--font-pt must be 4 to 24");
   if (c.supersample < 1 || c.supersample > 4) throw InvalidArgument("--supersample must be 1 to 4");
+  check_render_outputs(c.out, c.plot_svg);
   const std::filesystem::path out(c.out);
-  if (out.extension() != ".png" && out.extension() != ".PNG")
-    throw InvalidArgument(c.out + ": the output must be a .png file");
-  if (!c.plot_svg.empty() && std::filesystem::path(c.plot_svg).extension() != ".svg")
-    throw InvalidArgument(c.plot_svg + ": --plot-svg must name a .svg file");
   const render::ContextBackend backend = render::parse_context_backend(c.gl);
   const int width = static_cast<int>(std::lround(c.width_mm / 25.4 * c.dpi));
   // Text of font_pt points at the given resolution.
@@ -110,11 +107,6 @@ void add_figure_command(CLI::App& app) {
       "isocontours on the first, best matches marked, the signature plot in a panel at the right\n"
       "and one colorbar below. Sized for print: --width-mm at --dpi, text at --font-pt; the\n"
       "height follows the shapes.");
-  cmd->add_option("meshes", c->scene.meshes, "Mesh files; the source lies on the first")
-      ->required();
-  cmd->add_option("--show", c->scene.show,
-                  "Layers (as for 'gics render'): field, signature-distance, isolines, curves, "
-                  "wireframe");
   add_render_scene_options(cmd, c->scene);
   cmd->get_option("--source")->required();
   cmd->add_option("--width-mm", c->width_mm, "Figure width in millimetres (170: a page)")

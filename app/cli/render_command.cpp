@@ -40,11 +40,8 @@ void run(const RenderCommand& c) {
       throw InvalidArgument("--scale '" + c.scale + "': expected auto or 0.1 to 20");
   }
   const render::ContextBackend backend = render::parse_context_backend(c.gl);
+  check_render_outputs(c.out, c.plot_svg);
   const std::filesystem::path out(c.out);
-  if (out.extension() != ".png" && out.extension() != ".PNG")
-    throw InvalidArgument(c.out + ": the output must be a .png file");
-  if (!c.plot_svg.empty() && std::filesystem::path(c.plot_svg).extension() != ".svg")
-    throw InvalidArgument(c.plot_svg + ": --plot-svg must name a .svg file");
 
   RenderScene rendered = build_render_scene(c.scene);
   render::Scene& scene = rendered.scene;
@@ -77,11 +74,6 @@ void add_render_command(CLI::App& app) {
       "descriptor-distance heatmap (D_GICS) on every mesh for several, best matches marked; the\n"
       "camera turned so the source faces the viewer. The signature plot, colorbar and shape\n"
       "names are drawn in panels beside the shapes, never over them. See also 'gics figure'.");
-  cmd->add_option("meshes", c->scene.meshes, "Mesh files; the source lies on the first")
-      ->required();
-  cmd->add_option("--show", c->scene.show,
-                  "Layers, comma-separated or repeated: field, signature-distance, isolines, "
-                  "curves, wireframe");
   add_render_scene_options(cmd, c->scene);
   cmd->add_option("--size", c->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--supersample", c->supersample, "Render at this multiple and average down (1-8)")

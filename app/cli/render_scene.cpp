@@ -101,7 +101,19 @@ std::vector<float> parse_floats(const std::string& text, std::size_t count,
   return values;
 }
 
+void check_render_outputs(const std::string& png, const std::string& plot_svg) {
+  const std::filesystem::path out(png);
+  if (out.extension() != ".png" && out.extension() != ".PNG")
+    throw InvalidArgument(png + ": the output must be a .png file");
+  if (!plot_svg.empty() && std::filesystem::path(plot_svg).extension() != ".svg")
+    throw InvalidArgument(plot_svg + ": --plot-svg must name a .svg file");
+}
+
 void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& c) {
+  cmd->add_option("meshes", c.meshes, "Mesh files; the source lies on the first")->required();
+  cmd->add_option("--show", c.show,
+                  "Layers, comma-separated or repeated: field, signature-distance, isolines, "
+                  "curves, wireframe");
   add_source_option(cmd, c.sources)->required(false);
   cmd->add_option(
       "--scalar", c.scalars,

@@ -35,8 +35,12 @@ struct RenderSceneOptions {
   bool no_cache = false;
 };
 
-/// Adds the options of RenderSceneOptions shared by both commands (all but meshes and show).
+/// Adds the options of RenderSceneOptions, the mesh files and --show included.
 void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& o);
+
+/// Throws InvalidArgument unless `png` ends in .png and `plot_svg` (when given) in .svg: checked
+/// before any work.
+void check_render_outputs(const std::string& png, const std::string& plot_svg);
 
 struct RenderScene {
   render::Scene scene;

@@ -3,13 +3,13 @@
 // With no meshes it opens the bundled examples (spot and bob).
 #include "main_window.h"
 #include "parameters_dock.h"
+#include "viewport.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSurfaceFormat>
 
 #include <cstdio>
 
@@ -33,12 +33,7 @@ QStringList example_meshes() {
 
 int main(int argc, char** argv) {
   // gics::render needs an OpenGL 3.3 core context; ask before the application exists.
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setAlphaBufferSize(8);
-  QSurfaceFormat::setDefaultFormat(format);
+  gics::viewer::Viewport::request_gl_format();
 
   // Without a display Qt would abort; say what to do instead (`gics render` needs none).
   const bool wants_help = argc > 1 && (QString(argv[1]) == "--help" || QString(argv[1]) == "-h");

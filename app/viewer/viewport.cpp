@@ -8,6 +8,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QSurfaceFormat>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -58,6 +59,15 @@ void Viewport::initializeGL() {
     gl_error_ = QString("OpenGL 3.3 renderer unavailable: %1").arg(e.what());
     emit gl_failed(gl_error_);
   }
+}
+
+void Viewport::request_gl_format() {
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setAlphaBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(format);
 }
 
 int Viewport::frame_width() const {
@@ -142,9 +152,10 @@ glm::vec2 Viewport::cell_coords(QPoint p) const {
 std::size_t Viewport::cell_at(QPoint p) const {
   const render::Scene& scene = session_.scene();
   const double s = devicePixelRatioF(), x = p.x() * s, y = p.y() * s;
-  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
-    const auto r =
-        render::Renderer::cell_rect(scene, frame_width(), frame_height(), i, static_cast<float>(s));
+  const render::FrameLayout layout =
+      render::layout_frame(scene, frame_width(), frame_height(), static_cast<float>(s));
+  for (std::size_t i = 0; i < layout.cells.size(); ++i) {
+    const render::CellRect& r = layout.cells[i];
     if (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height) return i;
   }
   return 0;

@@ -22,6 +22,9 @@ class Viewport : public QOpenGLWidget {
   Q_OBJECT
 
  public:
+  /// Asks Qt for the context gics::render needs (OpenGL 3.3 core, depth and alpha): call before
+  /// the QApplication exists (gics-viewer's main and the tests that show a window).
+  static void request_gl_format();
   explicit Viewport(Session& session, QWidget* parent = nullptr);
   ~Viewport() override;
 

@@ -119,17 +119,21 @@ TEST(MeshIo, ReadsBinaryPly) {
   expect_tetrahedron(load_mesh(write_temp_file("t.ply", binary_ply_tetrahedron())));
 }
 
-TEST(MeshIo, ReadsAsciiStlAndMergesItsCorners) {
+// An ASCII STL tetrahedron whose fourth corner is written as `apex` (three coordinates).
+std::string ascii_stl_tetrahedron(const char* apex = "0 0 1") {
   std::string stl = "solid t\n";
-  const char* corners[4] = {"0 0 0", "1 0 0", "0 1 0", "0 0 1"};
+  const char* corners[4] = {"0 0 0", "1 0 0", "0 1 0", apex};
   const int f[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
   for (const auto& t : f) {
     stl += "facet normal 0 0 0\nouter loop\n";
     for (const int i : t) stl += std::string("vertex ") + corners[i] + "\n";
     stl += "endloop\nendfacet\n";
   }
-  stl += "endsolid t\n";
-  expect_tetrahedron(load_mesh(write_temp_file("t.stl", stl)));
+  return stl + "endsolid t\n";
+}
+
+TEST(MeshIo, ReadsAsciiStlAndMergesItsCorners) {
+  expect_tetrahedron(load_mesh(write_temp_file("t.stl", ascii_stl_tetrahedron())));
 }
 
 TEST(MeshIo, ReadsBinaryStl) {
@@ -216,18 +220,9 @@ TEST(MeshIo, RefusesTruncatedPly) {
 TEST(MeshIo, RefusesAsciiStlCoordinatesThatAreNotFiniteNumbers) {
   // "vertex 0 NaN 0" and "vertex 0 1 nan" were accepted ("problems none"): OpenMesh reads a
   // failed number as 0.
-  for (const char* bad : {"0 NaN 0", "0 1 nan", "0 inf 1", "0 1 x"}) {
-    std::string stl = "solid t\n";
-    const char* corners[4] = {"0 0 0", "1 0 0", "0 1 0", bad};
-    const int f[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
-    for (const auto& t : f) {
-      stl += "facet normal 0 0 0\nouter loop\n";
-      for (const int i : t) stl += std::string("vertex ") + corners[i] + "\n";
-      stl += "endloop\nendfacet\n";
-    }
-    stl += "endsolid t\n";
-    expect_refused<FormatError>("n.stl", stl, {"n.stl:", "is not a finite number"});
-  }
+  for (const char* bad : {"0 NaN 0", "0 1 nan", "0 inf 1", "0 1 x"})
+    expect_refused<FormatError>("n.stl", ascii_stl_tetrahedron(bad),
+                                {"n.stl:", "is not a finite number"});
 }
 
 TEST(MeshIo, RefusesTruncatedStl) {
