@@ -5,8 +5,9 @@ add_library(gics_core STATIC
   src/support/parallel_batches.cpp src/support/text_lines.cpp
   # mesh/: the mesh, building and checking it, readers, writer, topology, procedural, decimation
   src/mesh/decimation.cpp src/mesh/mesh.cpp src/mesh/mesh_build.cpp src/mesh/mesh_io.cpp
-  src/mesh/obj_reader.cpp src/mesh/off_reader.cpp src/mesh/openmesh_readers.cpp
-  src/mesh/procedural.cpp src/mesh/soup_checks.cpp src/mesh/soup_importer.cpp src/mesh/topology.cpp
+  src/mesh/byte_cursor.cpp src/mesh/obj_reader.cpp src/mesh/off_binary_reader.cpp
+  src/mesh/off_reader.cpp src/mesh/ply_reader.cpp src/mesh/procedural.cpp src/mesh/soup_checks.cpp
+  src/mesh/soup_importer.cpp src/mesh/stl_reader.cpp src/mesh/topology.cpp
   # geodesic/: sources, the solver interface and its four solvers with their linear algebra
   src/geodesic/cholesky.cpp src/geodesic/dijkstra_solver.cpp src/geodesic/exact_field.cpp
   src/geodesic/exact_solver.cpp src/geodesic/exact_windows.cpp src/geodesic/fmm_solver.cpp

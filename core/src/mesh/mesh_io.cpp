@@ -12,7 +12,7 @@
 
 namespace gics {
 
-PolygonSoup read_polygon_soup(const std::filesystem::path& path) {
+PolygonSoup read_polygon_soup(const std::filesystem::path& path, const ReadLimits& limits) {
   const std::string name = path.string();
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -20,14 +20,15 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& path) {
   if (ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
     throw IoError(name + ": unknown mesh format '" + ext + "' (supported: .off .obj .ply .stl)");
   const std::string text = detail::read_file(name);
-  if (ext == ".off") return detail::read_off(name, text);
-  if (ext == ".obj") return detail::read_obj(name, text);
-  if (ext == ".ply") return detail::read_ply(name, text);
-  return detail::read_stl(name, text);
+  if (ext == ".off") return detail::read_off(name, text, limits);
+  if (ext == ".obj") return detail::read_obj(name, text, limits);
+  if (ext == ".ply") return detail::read_ply(name, text, limits);
+  return detail::read_stl(name, text, limits);
 }
 
-BuiltMesh load_mesh(const std::filesystem::path& path, const BuildOptions& options) {
-  return build_mesh(read_polygon_soup(path), options, path.string());
+BuiltMesh load_mesh(const std::filesystem::path& path, const BuildOptions& options,
+                    const ReadLimits& limits) {
+  return build_mesh(read_polygon_soup(path, limits), options, path.string());
 }
 
 void write_off(const std::filesystem::path& path, const Mesh& mesh) {

@@ -4,7 +4,7 @@
 #include "support/text_lines.h"
 
 namespace gics::detail {
-PolygonSoup read_obj(const std::string& path, const std::string& text) {
+PolygonSoup read_obj(const std::string& path, const std::string& text, const ReadLimits& limits) {
   TextLines lines(text);
   PolygonSoup soup;
   std::vector<long long> face_lines;
@@ -19,6 +19,9 @@ PolygonSoup read_obj(const std::string& path, const std::string& text) {
         if (!parse_double(t[k + 1], p[k]))
           throw FormatError(at(path, lines.line()) + "'" + std::string(t[k + 1].substr(0, 40)) +
                             "' is not a number");
+      if (static_cast<long long>(soup.points.size()) >= limits.max_faces)
+        throw FormatError(at(path, lines.line()) + "more than " + std::to_string(limits.max_faces) +
+                          " vertices, the limit (see --max-faces)");
       soup.points.push_back(p);
     } else if (t[0] == "f") {
       std::vector<long long> polygon;
@@ -38,6 +41,9 @@ PolygonSoup read_obj(const std::string& path, const std::string& text) {
       if (polygon.size() < 3)
         throw FormatError(at(path, lines.line()) + "face has " + std::to_string(polygon.size()) +
                           " corners; a face needs at least 3");
+      if (static_cast<long long>(soup.polygons.size()) >= limits.max_faces)
+        throw FormatError(at(path, lines.line()) + "more than " + std::to_string(limits.max_faces) +
+                          " faces, the limit (see --max-faces)");
       soup.polygons.push_back(std::move(polygon));
       face_lines.push_back(lines.line());
     }

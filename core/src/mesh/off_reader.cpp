@@ -3,8 +3,23 @@
 #include "readers.h"
 #include "support/text_lines.h"
 
+#include <algorithm>
+
 namespace gics::detail {
-PolygonSoup read_off(const std::string& path, const std::string& text) {
+namespace {
+
+/// Float32 per binary vertex record of an OFF keyword: 3, +2 for ST, +4 for C, +3 for N.
+int binary_vertex_floats(std::string_view keyword) {
+  int floats = 3;
+  if (keyword.find("ST") != std::string_view::npos) floats += 2;
+  if (keyword.find('C') != std::string_view::npos) floats += 4;
+  if (keyword.find('N') != std::string_view::npos) floats += 3;
+  return floats;
+}
+
+}  // namespace
+
+PolygonSoup read_off(const std::string& path, const std::string& text, const ReadLimits& limits) {
   TextLines lines(text);
   if (!lines.next()) throw FormatError(path + ": empty file (expected an OFF header)");
   const std::string_view keyword = lines.tokens()[0];
@@ -15,7 +30,13 @@ PolygonSoup read_off(const std::string& path, const std::string& text) {
     throw FormatError(at(path, lines.line()) + "'" + std::string(keyword) +
                       "' (not 3-dimensional) is not supported");
   std::vector<std::string_view> counts(lines.tokens().begin() + 1, lines.tokens().end());
-  if (!counts.empty() && counts[0] == "BINARY") return read_with_openmesh(path);
+  if (!counts.empty() && counts[0] == "BINARY") {
+    // The binary data starts after the keyword line.
+    const size_t binary = text.find('\n', static_cast<size_t>(counts[0].data() - text.data()));
+    const size_t offset = binary == std::string::npos ? text.size() : binary + 1;
+    return read_off_binary(path, std::string_view(text).substr(offset), offset,
+                           binary_vertex_floats(keyword), limits);
+  }
   if (counts.empty()) {
     if (!lines.next())
       throw FormatError(at(path, lines.line()) + "truncated: no vertex and face counts");
@@ -27,10 +48,17 @@ PolygonSoup read_off(const std::string& path, const std::string& text) {
       nv < 0 || nf < 0 || nv > (1LL << 31) || nf > (1LL << 31))
     throw FormatError(at(path, lines.line()) +
                       "malformed OFF header: expected '#vertices #faces #edges'");
+  if (nv > limits.max_faces || nf > limits.max_faces)
+    throw FormatError(at(path, lines.line()) + "the header declares " + std::to_string(nv) +
+                      " vertices and " + std::to_string(nf) + " faces, more than the limit of " +
+                      std::to_string(limits.max_faces) + " (see --max-faces)");
 
   PolygonSoup soup;
-  soup.points.reserve(static_cast<size_t>(std::min(nv, 1LL << 24)));
-  soup.polygons.reserve(static_cast<size_t>(std::min(nf, 1LL << 24)));
+  // Reserve no more than the text can hold: a vertex line takes at least 6 bytes ("0 0 0\n"),
+  // a face line 4 ("1 0\n"); a larger count is reported as truncated once the text ends.
+  const auto bytes = static_cast<long long>(text.size());
+  soup.points.reserve(static_cast<size_t>(std::min(nv, bytes / 6 + 1)));
+  soup.polygons.reserve(static_cast<size_t>(std::min(nf, bytes / 4 + 1)));
   const auto truncated = [&]() {
     return FormatError(path + ": truncated: the header declares " + std::to_string(nv) +
                        " vertices and " + std::to_string(nf) + " faces, but the file ends after " +

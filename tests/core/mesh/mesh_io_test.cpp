@@ -209,7 +209,7 @@ TEST(MeshIo, RefusesTruncatedPly) {
                               "float y\nproperty float z\n"
                               "element face 4\nproperty list uchar int "
                               "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n",
-                              {"truncated", "5 data lines"});
+                              {"truncated", "declares 4 vertices and 4 faces"});
   const std::string binary = binary_ply_tetrahedron();
   expect_refused<FormatError>("tb.ply", binary.substr(0, binary.size() - 7),
                               {"truncated", "bytes"});

@@ -8,15 +8,26 @@
 
 namespace gics {
 
+/// Ceilings a reader applies before it allocates. Every count a file declares is also checked
+/// against the bytes that follow it; these refuse files that are self-consistent but absurd.
+struct ReadLimits {
+  /// The default: well above the largest real scans (the Digital Michelangelo's David, 56 M
+  /// triangles at full resolution), far below what would exhaust a workstation's memory.
+  static constexpr long long kDefaultMaxFaces = 100'000'000;
+  long long max_faces = kDefaultMaxFaces;  ///< faces (also vertices) a file may declare
+};
+
 /// Parses a mesh file into a polygon soup without validating its topology.
-/// OFF and OBJ are read by a strict parser that reports file:line on malformed or truncated
-/// input (OpenMesh's readers accept both silently); PLY, STL and binary OFF go through
-/// OpenMesh's readers, with header counts and file sizes checked for truncation.
+/// OFF (ASCII and binary), OBJ and PLY (ASCII and binary) are read by strict parsers that check
+/// every declared count against the file's bytes before allocating and report file:line (or
+/// the byte offset) on malformed or truncated input; STL goes through OpenMesh's reader after
+/// its size and keywords are checked, with OpenMesh's own log folded into our message.
 /// Throws IoError (missing, unreadable, unknown extension) or FormatError.
-PolygonSoup read_polygon_soup(const std::filesystem::path& path);
+PolygonSoup read_polygon_soup(const std::filesystem::path& path, const ReadLimits& limits = {});
 
 /// read_polygon_soup() followed by build_mesh(); messages are prefixed with the path.
-BuiltMesh load_mesh(const std::filesystem::path& path, const BuildOptions& options = {});
+BuiltMesh load_mesh(const std::filesystem::path& path, const BuildOptions& options = {},
+                    const ReadLimits& limits = {});
 
 /// Writes `mesh` as ASCII OFF with round-trip precision (vertex and face order kept). Atomic;
 /// throws IoError.

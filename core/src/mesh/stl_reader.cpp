@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+// STL goes through OpenMesh's reader; since it accepts truncated files silently and reads a
+// malformed number as 0, the size a binary layout implies and an ASCII file's keywords and
+// coordinates are checked here first. OpenMesh's own log never reaches stderr: it is captured
+// while reading and folded into the one message we throw.
+#include "gics/core/support/error.h"
+#include "readers.h"
+#include "soup_importer.h"
+#include "support/text_lines.h"
+
+#include <OpenMesh/Core/IO/IOManager.hh>
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+
+namespace gics::detail {
+namespace {
+
+/// OpenMesh's omerr/omout/omlog, routed once per process from stderr/stdout into a buffer that
+/// each read through OpenMesh takes under a lock. (Connecting and disconnecting per read would
+/// leak a target each time: OpenMesh's multiplexer never deletes them.)
+class OpenMeshLog {
+ public:
+  static OpenMeshLog& instance() {
+    static OpenMeshLog log;
+    return log;
+  }
+  std::mutex& mutex() { return mutex_; }
+  /// The first line logged since the last call, without its newline; the buffer is cleared.
+  std::string take_first_line() {
+    std::string text = buffer_.str();
+    buffer_.str({});
+    const size_t end = text.find('\n');
+    if (end != std::string::npos) text.resize(end);
+    return text.substr(0, 200);
+  }
+
+ private:
+  OpenMeshLog() {
+    for (OpenMesh::mostream* stream : {&omerr(), &omout(), &omlog()}) {
+      stream->disconnect(std::cerr);
+      stream->disconnect(std::cout);
+      stream->disconnect(std::clog);
+      stream->connect(buffer_);
+    }
+  }
+  std::mutex mutex_;
+  std::ostringstream buffer_;
+};
+
+// OpenMesh reads "vertex 0 NaN 0" as a valid triple (a failed stream read leaves 0), so an
+// ASCII STL's coordinates are checked here first: three finite numbers after each "vertex".
+// Returns the number of facets.
+long long check_ascii_stl(const std::string& path, const std::string& text,
+                          const ReadLimits& limits) {
+  TextLines lines(text);
+  long long facets = 0;
+  while (lines.next()) {
+    const auto& t = lines.tokens();
+    if (t.front() == "facet" && ++facets > limits.max_faces)
+      throw FormatError(at(path, lines.line()) + "more than " + std::to_string(limits.max_faces) +
+                        " facets, the limit (see --max-faces)");
+    if (t.front() != "vertex") continue;
+    if (t.size() != 4)
+      throw FormatError(at(path, lines.line()) +
+                        "malformed: a vertex needs three coordinates, got " +
+                        std::to_string(t.size() - 1));
+    for (std::size_t k = 1; k < 4; ++k) {
+      double value = 0.0;
+      if (!parse_double(t[k], value) || !std::isfinite(value))
+        throw FormatError(at(path, lines.line()) + "vertex coordinate '" +
+                          std::string(t[k].substr(0, 40)) + "' is not a finite number");
+    }
+  }
+  return facets;
+}
+
+}  // namespace
+
+PolygonSoup read_with_openmesh(const std::string& path) {
+  OpenMeshLog& log = OpenMeshLog::instance();
+  const std::lock_guard<std::mutex> lock(log.mutex());
+  log.take_first_line();  // whatever OpenMesh logged outside a read
+  PolygonSoup soup;
+  SoupImporter importer(soup);
+  OpenMesh::IO::Options options;
+  const bool read = OpenMesh::IO::IOManager().read(path, importer, options);
+  const std::string said = log.take_first_line();
+  if (!read)
+    throw FormatError(path + ": malformed" + (said.empty() ? "" : " (OpenMesh: " + said + ")"));
+  if (importer.used_unsupported_calls())
+    throw FormatError(path + ": the file describes halfedges, not faces; convert it to OFF or PLY");
+  return soup;
+}
+
+PolygonSoup read_stl(const std::string& path, const std::string& text, const ReadLimits& limits) {
+  // Binary STL: 80-byte header, uint32 triangle count, 50 bytes per triangle.
+  std::uint32_t count = 0;
+  if (text.size() >= 84) std::memcpy(&count, text.data() + 80, sizeof(count));
+  const unsigned long long binary_size = 84ULL + 50ULL * count;
+  const bool looks_ascii = text.rfind("solid", 0) == 0;
+  if (looks_ascii && !(text.size() >= 84 && text.size() == binary_size)) {
+    const size_t tail = text.size() > 512 ? text.size() - 512 : 0;
+    if (text.find("endsolid", tail) == std::string::npos)
+      throw FormatError(path + ": truncated: ASCII STL without a closing 'endsolid'");
+    check_ascii_stl(path, text, limits);
+    return read_with_openmesh(path);
+  }
+  if (text.size() < 84)
+    throw FormatError(path + ": truncated: " + std::to_string(text.size()) +
+                      " bytes is shorter than a binary STL header (84 bytes)");
+  if (text.size() < binary_size)
+    throw FormatError(path + ": truncated: the binary STL header declares " +
+                      std::to_string(count) + " triangles (" + std::to_string(binary_size) +
+                      " bytes), but the file has " + std::to_string(text.size()) + " bytes");
+  if (count > limits.max_faces)
+    throw FormatError(path + ": the binary STL header declares " + std::to_string(count) +
+                      " triangles, more than the limit of " + std::to_string(limits.max_faces) +
+                      " (see --max-faces)");
+  return read_with_openmesh(path);
+}
+
+}  // namespace gics::detail
