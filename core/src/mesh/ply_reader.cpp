@@ -289,7 +289,9 @@ PolygonSoup read_ply(const std::string& path, const std::string& text, const Rea
     needed = checked_add(needed, checked_multiply(e.count, record));
   }
   const auto available = static_cast<long long>(text.size() - header.data_offset);
-  if (needed > available)
+  // In ASCII the last number needs no separator after it.
+  const long long slack = header.format == PlyFormat::ascii ? 1 : 0;
+  if (needed > available + slack)
     throw FormatError(
         path + ": truncated: the header declares " + std::to_string(vertices->count) +
         " vertices and " + std::to_string(faces->count) + " faces, which need at least " +

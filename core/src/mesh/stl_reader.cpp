@@ -53,30 +53,69 @@ class OpenMeshLog {
   std::ostringstream buffer_;
 };
 
-// OpenMesh reads "vertex 0 NaN 0" as a valid triple (a failed stream read leaves 0), so an
-// ASCII STL's coordinates are checked here first: three finite numbers after each "vertex".
+// OpenMesh's ASCII STL reader reads numbers, not keywords: a misspelt "vertx", a loop of four
+// vertices or a facet without its loop were accepted with vertices dropped or invented, and
+// "vertex 0 NaN 0" read as 0. So the grammar is checked here first, line by line:
+//   solid [name] { facet normal x y z / outer loop / 3 × vertex x y z / endloop / endfacet }
+//   endsolid [name]    (and further solids after it)
+// with three finite coordinates per vertex (normals are not used, any three numbers pass).
 // Returns the number of facets.
 long long check_ascii_stl(const std::string& path, const std::string& text,
                           const ReadLimits& limits) {
+  enum class Expect { solid, facet_or_end, outer_loop, vertex, endloop, endfacet };
+  static const char* const kExpected[] = {
+      "'solid'", "'facet' or 'endsolid'", "'outer loop'", "'vertex'", "'endloop'", "'endfacet'"};
   TextLines lines(text);
+  Expect expect = Expect::solid;
+  int vertices = 0;
   long long facets = 0;
-  while (lines.next()) {
-    const auto& t = lines.tokens();
-    if (t.front() == "facet" && ++facets > limits.max_faces)
-      throw FormatError(at(path, lines.line()) + "more than " + std::to_string(limits.max_faces) +
-                        " facets, the limit (see --max-faces)");
-    if (t.front() != "vertex") continue;
+  const auto coordinates = [&](const std::vector<std::string_view>& t) {
     if (t.size() != 4)
       throw FormatError(at(path, lines.line()) +
                         "malformed: a vertex needs three coordinates, got " +
                         std::to_string(t.size() - 1));
-    for (std::size_t k = 1; k < 4; ++k) {
+    for (size_t k = 1; k < 4; ++k) {
       double value = 0.0;
       if (!parse_double(t[k], value) || !std::isfinite(value))
         throw FormatError(at(path, lines.line()) + "vertex coordinate '" +
                           std::string(t[k].substr(0, 40)) + "' is not a finite number");
     }
+  };
+  while (lines.next()) {
+    const auto& t = lines.tokens();
+    const std::string_view k = t[0];
+    if (expect == Expect::solid && k == "solid") {
+      expect = Expect::facet_or_end;
+    } else if (expect == Expect::facet_or_end && k == "endsolid") {
+      expect = Expect::solid;
+    } else if (expect == Expect::facet_or_end && k == "facet" && t.size() >= 2 &&
+               t[1] == "normal") {
+      if (t.size() != 5)
+        throw FormatError(at(path, lines.line()) + "malformed: 'facet normal' needs three numbers");
+      if (++facets > limits.max_faces)
+        throw FormatError(at(path, lines.line()) + "more than " + std::to_string(limits.max_faces) +
+                          " facets, the limit (see --max-faces)");
+      expect = Expect::outer_loop;
+    } else if (expect == Expect::outer_loop && k == "outer" && t.size() == 2 && t[1] == "loop") {
+      expect = Expect::vertex;
+      vertices = 0;
+    } else if ((expect == Expect::vertex || expect == Expect::endloop) && k == "vertex") {
+      if (expect == Expect::endloop)
+        throw FormatError(at(path, lines.line()) + "a facet with more than 3 vertices");
+      coordinates(t);
+      if (++vertices == 3) expect = Expect::endloop;
+    } else if (expect == Expect::endloop && k == "endloop" && t.size() == 1) {
+      expect = Expect::endfacet;
+    } else if (expect == Expect::endfacet && k == "endfacet" && t.size() == 1) {
+      expect = Expect::facet_or_end;
+    } else {
+      throw FormatError(at(path, lines.line()) + "malformed ASCII STL: expected " +
+                        kExpected[static_cast<int>(expect)] + ", found '" +
+                        std::string(k.substr(0, 40)) + "'");
+    }
   }
+  if (expect != Expect::solid)
+    throw FormatError(path + ": truncated: the file ends before its 'endsolid'");
   return facets;
 }
 

@@ -222,9 +222,8 @@ TEST(ReadLimits, EveryReaderRefusesMoreFacesThanTheCeiling) {
   expect_refused("l.stl", stl, {"4 triangles", "limit of 3"}, three);
 }
 
-TEST(OpenMeshLog, NeverReachesStderr) {
-  // OpenMesh printed its own diagnostics ("Unexpected end of file while reading.") before our
-  // message; once a reader has gone through OpenMesh, its streams are captured.
+/// An ASCII STL tetrahedron, one facet per 7 lines after the "solid" line.
+std::string ascii_stl() {
   std::string stl = "solid t\n";
   for (const auto& f : kFaces) {
     stl += "facet normal 0 0 0\nouter loop\n";
@@ -233,9 +232,28 @@ TEST(OpenMeshLog, NeverReachesStderr) {
              " " + std::to_string(kCorners[i][2]) + "\n";
     stl += "endloop\nendfacet\n";
   }
-  stl += "endsolid t\n";
+  return stl + "endsolid t\n";
+}
+
+TEST(StlReader, RefusesWhatOpenMeshReadWrongly) {
+  expect_tetrahedron(write_temp_file("t.stl", ascii_stl()));
+  // OpenMesh reads numbers, not keywords: each of these was accepted with vertices dropped.
+  std::string typo = ascii_stl();
+  typo.replace(typo.find("vertex"), 6, "vertx");
+  expect_refused("typo.stl", typo, {":4:", "expected 'vertex', found 'vertx'"});
+  std::string four = ascii_stl();
+  four.insert(four.find("endloop"), "vertex 0.5 0.5 0.5\n");
+  expect_refused("four.stl", four, {":7:", "more than 3 vertices"});
+  std::string loopless = ascii_stl();
+  loopless.erase(loopless.find("outer loop\n"), 11);
+  expect_refused("loopless.stl", loopless, {":3:", "expected 'outer loop', found 'vertex'"});
+}
+
+TEST(OpenMeshLog, NeverReachesStderr) {
+  // OpenMesh printed its own diagnostics ("Unexpected end of file while reading.") before our
+  // message; once a reader has gone through OpenMesh, its streams are captured.
   testing::internal::CaptureStderr();
-  expect_tetrahedron(write_temp_file("t.stl", stl));
+  expect_tetrahedron(write_temp_file("t.stl", ascii_stl()));
   omerr() << "a diagnostic" << std::endl;
   omlog() << "a log line" << std::endl;
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
