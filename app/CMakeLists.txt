@@ -20,12 +20,14 @@ add_executable(gics
   cli/isocontours_command.cpp
   cli/main.cpp
   cli/match_curves_command.cpp
+  cli/output_paths.cpp
   cli/progress_bar.cpp
   cli/render_command.cpp
   cli/render_scene.cpp
   cli/signature_command.cpp
   cli/softmap_command.cpp
   cli/stability_command.cpp
+  cli/work_limits.cpp
 )
 target_link_libraries(gics PRIVATE gics::core gics::app CLI11::CLI11 nlohmann_json::nlohmann_json)
 gics_target_options(gics)

@@ -1,11 +1,34 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 
+#include "gics/core/mesh/mesh_io.h"
 #include "gics/core/support/error.h"
 
 #include <charconv>
 
 namespace gics::cli {
+
+BuiltMesh load_input_mesh(const WorkLimits& limits, const std::string& path,
+                          const BuildOptions& options) {
+  return load_mesh(path, options, limits.read);
+}
+
+double descriptor_bytes(double rows, int samples) {
+  return rows * (8.0 * samples + 16.0);
+}
+
+CLI::Option* add_threads_option(CLI::App* cmd, int& threads) {
+  return cmd
+      ->add_option("-j,--threads", threads,
+                   "Worker threads (0: one per core; more than 4 per core are capped)")
+      ->check(CLI::Validator(
+          [](const std::string& value) {
+            return value.starts_with('-') ? "-j " + value + ": expected 0 (one per core) or more"
+                                          : std::string();
+          },
+          "", "non-negative"))
+      ->capture_default_str();
+}
 
 CLI::Option* add_source_option(CLI::App* cmd, std::vector<std::string>& specs) {
   return cmd
@@ -17,7 +40,8 @@ CLI::Option* add_source_option(CLI::App* cmd, std::vector<std::string>& specs) {
           "                    e.g. f:77:0.2,0.3\n"
           "  poly:FILE         a polyline on the surface: one point a line, either\n"
           "                    'FACE B0 B1' or 'v:VERTEX'; consecutive points share a face;\n"
-          "                    '#' starts a comment")
+          "                    '#' starts a comment; a regular file of at most " +
+              std::to_string(kMaxPolylineFileBytes >> 20) + " MiB")
       ->required()
       ->allow_extra_args(false)  // one value per --source, so the mesh may follow it
       ->take_all();
@@ -31,8 +55,15 @@ Source parse_sources(const std::vector<std::string>& specs, const Mesh& mesh) {
   return source;
 }
 
+void check_source_files(const std::vector<std::string>& specs) {
+  for (const std::string& spec : specs)
+    if (spec.starts_with("poly:") && spec.size() > 5) check_polyline_file(spec.substr(5));
+}
+
 void add_signature_flags(CLI::App* cmd, SignatureFlags& flags) {
-  cmd->add_option("-n,--samples", flags.samples, "Number of radii n")->capture_default_str();
+  cmd->add_option("-n,--samples", flags.samples,
+                  "Number of radii n, 1 to " + std::to_string(SignatureOptions::kMaxSamples))
+      ->capture_default_str();
   cmd->add_option("--sampling", flags.sampling,
                   "Radius sampling function f: x, x2, x4 or pow:P (f(x) = x^P); r_i = f(i l_s/n)\n"
                   "d_max / f(l_s)")

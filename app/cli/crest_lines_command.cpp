@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
+#include "cli_common.h"
 #include "commands.h"
 #include "curve_files.h"
+#include "output_paths.h"
 
 #include "gics/core/applications/crest_lines.h"
 #include "gics/core/mesh/mesh_io.h"
@@ -21,7 +23,7 @@ struct CrestLinesCommand {
   std::string out;
 };
 
-void run(const CrestLinesCommand& c) {
+void run(const CrestLinesCommand& c, const WorkLimits& limits) {
   CrestLineOptions options;
   options.threshold = c.threshold;
   options.min_length = c.min_length;
@@ -30,7 +32,9 @@ void run(const CrestLinesCommand& c) {
     options.ridges = c.type == "ridge", options.valleys = c.type == "valley";
   else if (c.type != "both")
     throw InvalidArgument("--type '" + c.type + "': expected ridge, valley or both");
-  const Mesh mesh = load_mesh(c.mesh).mesh;
+  check_curvature_options(options.curvature);
+  check_output_folder(c.out);
+  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
   const CrestLines lines = crest_lines(mesh, options);
   write_crest_folder(c.out, lines);
   std::cout << lines.count(CrestType::ridge) << " ridges, " << lines.count(CrestType::valley)
@@ -39,7 +43,7 @@ void run(const CrestLinesCommand& c) {
 
 }  // namespace
 
-void add_crest_lines_command(CLI::App& app) {
+void add_crest_lines_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<CrestLinesCommand>();
   CLI::App* cmd = app.add_subcommand(
       "crest-lines",
@@ -54,10 +58,12 @@ void add_crest_lines_command(CLI::App& app) {
   cmd->add_option("--min-length", c->min_length,
                   "Minimum length in mesh units (default: 5 mean edge lengths)");
   cmd->add_option("--type", c->type, "ridge, valley or both")->capture_default_str();
-  cmd->add_option("--smoothing", c->smoothing, "Rounds of one-ring curvature-tensor smoothing")
+  cmd->add_option("--smoothing", c->smoothing,
+                  "Rounds of one-ring curvature-tensor smoothing, 0 to " +
+                      std::to_string(CurvatureOptions::kMaxSmoothing))
       ->capture_default_str();
-  cmd->add_option("-o,--out", c->out, "Output folder DIR")->required();
-  cmd->callback([c]() { run(*c); });
+  cmd->add_option("-o,--out", c->out, "Output folder DIR (created)")->required();
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
+#include "cli_common.h"
 #include "commands.h"
+#include "output_paths.h"
 
 #include "gics/core/mesh/decimation.h"
 #include "gics/core/mesh/mesh_io.h"
@@ -18,11 +20,13 @@ struct DecimateCommand {
   bool allow_flips = false;
 };
 
-void run(const DecimateCommand& c) {
+void run(const DecimateCommand& c, const WorkLimits& limits) {
   const std::filesystem::path out = c.out;
   if (out.extension() != ".off")
     throw InvalidArgument("--out: " + c.out + " must end in .off (the mesh is written as OFF)");
-  const Mesh mesh = load_mesh(c.mesh).mesh;
+  check_output_file(out);
+  check_output_file(vertex_map_path(out));
+  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
   const Decimation d = decimate(mesh, c.vertices, {.prevent_normal_flips = !c.allow_flips});
   write_off(out, d.mesh);
   write_vertex_map(vertex_map_path(out), d.vertex_map);
@@ -35,7 +39,7 @@ void run(const DecimateCommand& c) {
 
 }  // namespace
 
-void add_decimate_command(CLI::App& app) {
+void add_decimate_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<DecimateCommand>();
   CLI::App* cmd = app.add_subcommand(
       "decimate",
@@ -48,7 +52,7 @@ void add_decimate_command(CLI::App& app) {
   cmd->add_option("-o,--out", c->out, "Output FILE.off")->required();
   cmd->add_flag("--allow-flips", c->allow_flips,
                 "Also allow collapses that flip a face normal (off: ModNormalFlipping)");
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

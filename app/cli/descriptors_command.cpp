@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
+#include "output_paths.h"
 #include "progress_bar.h"
 
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/descriptor_io.h"
+#include "gics/core/support/error.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -20,14 +23,22 @@ struct DescriptorsCommand {
   std::string out;
 };
 
-void run(const DescriptorsCommand& c) {
+void run(const DescriptorsCommand& c, const WorkLimits& limits) {
   DescriptorOptions options;
   options.signature = to_signature_options(c.flags);
   options.threads = c.threads;
   const Method method = parse_method(c.flags.method);
-  const Mesh mesh = load_mesh(c.mesh).mesh;
+  if (std::filesystem::path(c.out).extension() != ".npy")
+    throw InvalidArgument(c.out + ": descriptor files end in .npy");
+  check_output_file(c.out);
+  check_output_file(sidecar_path(c.out));
+  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
   const std::vector<int> vertices =
       c.vertices.empty() ? std::vector<int>{} : parse_vertex_list(c.vertices, mesh.n_vertices());
+  const auto rows = static_cast<double>(vertices.empty() ? mesh.n_vertices() : vertices.size());
+  check_memory(limits, descriptor_bytes(rows, options.signature.samples),
+               "descriptors of " + std::to_string(static_cast<long long>(rows)) + " vertices x " +
+                   std::to_string(options.signature.samples) + " samples");
   const auto solver = make_solver(mesh, method);
   install_interrupt_handler();
   Descriptors d;
@@ -41,7 +52,7 @@ void run(const DescriptorsCommand& c) {
 
 }  // namespace
 
-void add_descriptors_command(CLI::App& app) {
+void add_descriptors_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<DescriptorsCommand>();
   CLI::App* cmd = app.add_subcommand(
       "descriptors",
@@ -55,10 +66,9 @@ void add_descriptors_command(CLI::App& app) {
                   "Vertex ids and ranges, e.g. 0,5,10-99 (default: all)");
   c->flags.method = "heat";  // one field per vertex: exact would take ~100x longer
   add_signature_flags(cmd, c->flags);
-  cmd->add_option("-j,--threads", c->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  add_threads_option(cmd, c->threads);
   cmd->add_option("-o,--out", c->out, "Output FILE.npy (and FILE.json)")->required();
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
+#include "output_paths.h"
 #include "progress_bar.h"
 
 #include "gics/core/mesh/mesh_io.h"
@@ -26,14 +27,15 @@ struct DistanceMapCommand {
   bool no_cache = false;
 };
 
-void run(const DistanceMapCommand& c) {
+std::filesystem::path output_of(const DistanceMapCommand& c, const std::string& target) {
+  return std::filesystem::path(c.out_dir) /
+         (std::filesystem::path(target).stem().string() + ".npy");
+}
+
+void run(const DistanceMapCommand& c, const WorkLimits& limits) {
   DescriptorOptions options;
   options.signature = to_signature_options(c.flags);
   const Method method = parse_method(c.flags.method);
-  const Mesh mesh = load_mesh(c.mesh).mesh;
-  const Source source = parse_sources(c.sources, mesh);
-  const Signature s = signature(*make_solver(mesh, method), source, options.signature);
-
   // Output names are the targets' file stems; refuse two targets that would overwrite each other.
   std::set<std::string> stems;
   for (const auto& t : c.targets)
@@ -41,12 +43,20 @@ void run(const DistanceMapCommand& c) {
       throw InvalidArgument("two targets are named '" + std::filesystem::path(t).stem().string() +
                             "': their outputs would collide in " + c.out_dir);
   if (!std::filesystem::is_directory(c.out_dir)) throw IoError(c.out_dir + ": no such folder");
+  for (const auto& t : c.targets) check_output_file(output_of(c, t));
+  check_source_files(c.sources);
+  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
+  const Source source = parse_sources(c.sources, mesh);
+  const Signature s = signature(*make_solver(mesh, method), source, options.signature);
 
   install_interrupt_handler();
   const std::filesystem::path cache =
       c.cache_dir.empty() ? default_cache_dir() : std::filesystem::path(c.cache_dir);
   for (const auto& target_path : c.targets) {
-    const Mesh target = load_mesh(target_path).mesh;
+    const Mesh target = load_input_mesh(limits, target_path).mesh;
+    check_memory(limits, descriptor_bytes(target.n_vertices(), options.signature.samples),
+                 "descriptors of " + target_path + " (" + std::to_string(target.n_vertices()) +
+                     " vertices x " + std::to_string(options.signature.samples) + " samples)");
     const auto solver = make_solver(target, method);
     Descriptors d;
     {
@@ -55,15 +65,13 @@ void run(const DistanceMapCommand& c) {
       d = c.no_cache ? compute_descriptors(*solver, {}, options)
                      : cached_descriptors(*solver, options, cache);
     }
-    const auto out = std::filesystem::path(c.out_dir) /
-                     (std::filesystem::path(target_path).stem().string() + ".npy");
-    write_vector(out, distance_map(s, d));
+    write_vector(output_of(c, target_path), distance_map(s, d));
   }
 }
 
 }  // namespace
 
-void add_distance_map_command(CLI::App& app) {
+void add_distance_map_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<DistanceMapCommand>();
   CLI::App* cmd = app.add_subcommand(
       "distance-map",
@@ -80,7 +88,7 @@ void add_distance_map_command(CLI::App& app) {
       "--cache-dir", c->cache_dir,
       "Descriptor cache (default $GICS_CACHE_DIR, $XDG_CACHE_HOME/gics or ~/.cache/gics)");
   cmd->add_flag("--no-cache", c->no_cache, "Neither read nor write the descriptor cache");
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

@@ -2,7 +2,9 @@
 // `gics eval`: the paper's §5 protocols (CMC, ROC, Princeton; METHOD.md "Evaluation protocols")
 // of one or more descriptors, from a reference shape to each of a set of shapes, with curves per
 // shape and pooled over all shapes, a JSON summary, and optional plots (scripts/plot-eval).
+#include "cli_common.h"
 #include "commands.h"
+#include "output_paths.h"
 #include "progress_bar.h"
 
 #include "gics/core/baselines/feature_cache.h"
@@ -33,6 +35,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+/// The most ROC negatives per query: a thousand times the default; the ROC of 7k queries at
+/// this bound already holds 700 M distances.
+constexpr int kMaxNegatives = 100'000;
+/// Memory per ROC negative: kept in each descriptor's curves until the outputs are written
+/// (24 bytes: threshold, TPR, FPR), plus what building a curve takes at its peak (80 bytes: the
+/// distances, their sort and the curve's vectors before they are copied).
+constexpr double kBytesPerNegative = 24.0, kBytesPerPooledNegative = 80.0;
 
 struct EvalCommand {
   std::string reference;
@@ -244,14 +254,16 @@ void plot(const fs::path& out) {
     throw Error("plotting failed (the results are in " + out.string() + "): " + command);
 }
 
-void run(const EvalCommand& c) {
+void run(const EvalCommand& c, const WorkLimits& limits) {
   const auto start = Clock::now();
   if (c.gt != "identity" && c.gt != "vts")
     throw InvalidArgument("--gt: expected identity or vts, got '" + c.gt + "'");
   if (c.symmetric && c.gt != "vts")
     throw InvalidArgument("--symmetric needs --gt vts (the symmetric maps are <shape>.sym.vts)");
   if (c.queries < 0) throw InvalidArgument("--queries must be >= 0 (0: all)");
-  if (c.negatives < 1) throw InvalidArgument("--negatives must be >= 1");
+  if (c.negatives < 1 || c.negatives > kMaxNegatives)
+    throw InvalidArgument("--negatives must be 1 to " + std::to_string(kMaxNegatives) + ", got " +
+                          std::to_string(c.negatives));
   const Method method = parse_method(c.method);
   std::vector<std::unique_ptr<Descriptor>> descriptors;
   std::set<std::string> names;
@@ -266,18 +278,24 @@ void run(const EvalCommand& c) {
       throw InvalidArgument("two shapes are named '" + fs::path(s).stem().string() +
                             "': their outputs would collide");
 
+  const fs::path out = c.out;
+  check_output_folder(out);  // created only when the results are written
+
   // Meshes, solvers and ground truth first, so bad input fails before any long work.
-  const Mesh reference = load_mesh(c.reference).mesh;
+  const Mesh reference = load_input_mesh(limits, c.reference).mesh;
   std::vector<Mesh> targets;
   std::vector<Correspondence> gts;
+  double negatives = 0;
   for (const std::string& s : c.shapes) {
-    targets.push_back(load_mesh(s).mesh);
+    targets.push_back(load_input_mesh(limits, s).mesh);
     gts.push_back(ground_truth(c, reference, targets.back(), s));
+    negatives += static_cast<double>(gts.back().size()) * c.negatives * (c.symmetric ? 2 : 1);
   }
-  const fs::path out = c.out;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (!fs::is_directory(out)) throw IoError(c.out + ": cannot create the output folder");
+  check_memory(limits,
+               negatives * (kBytesPerNegative * static_cast<double>(descriptors.size()) +
+                            kBytesPerPooledNegative),
+               "ROC curves of " + std::to_string(static_cast<long long>(negatives)) +
+                   " negatives (--negatives " + std::to_string(c.negatives) + " per query)");
 
   install_interrupt_handler();
   const fs::path cache = c.no_cache            ? fs::path()
@@ -333,6 +351,8 @@ void run(const EvalCommand& c) {
   }
 
   // Everything is computed: only now write curves and summary (a cancelled run leaves none).
+  create_output_folder(out);
+  std::error_code ec;
   nlohmann::json summary_descriptors = nlohmann::json::array();
   for (const DescriptorRun& run : runs) {
     const std::string& name = run.name;
@@ -404,7 +424,7 @@ void run(const EvalCommand& c) {
 
 }  // namespace
 
-void add_eval_command(CLI::App& app) {
+void add_eval_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<EvalCommand>();
   CLI::App* cmd = app.add_subcommand(
       "eval",
@@ -434,12 +454,13 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--queries", c->queries,
                   "Query points per shape, evenly strided over the ground truth (0: all)")
       ->capture_default_str();
-  cmd->add_option("--negatives", c->negatives, "ROC negatives sampled per query")
+  cmd->add_option("--negatives", c->negatives,
+                  "ROC negatives sampled per query, 1 to " + std::to_string(kMaxNegatives))
       ->capture_default_str();
   cmd->add_option("--seed", c->seed, "Seed of the negative sampling")->capture_default_str();
-  cmd->add_option("-j,--threads", c->threads, "Worker threads (0: one per core)")
+  add_threads_option(cmd, c->threads);
+  cmd->add_option("-o,--out", c->out, "Output folder (created when the results are written)")
       ->capture_default_str();
-  cmd->add_option("-o,--out", c->out, "Output folder (created)")->capture_default_str();
   cmd->add_option(
       "--cache-dir", c->cache_dir,
       "Descriptor cache (default $GICS_CACHE_DIR, $XDG_CACHE_HOME/gics or ~/.cache/gics)");
@@ -447,7 +468,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--plot", c->plot,
                 "Draw OUT/plots/{cmc,roc,princeton}.{png,svg} with scripts/plot-eval (needs "
                 "python3-matplotlib)");
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

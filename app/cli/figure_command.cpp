@@ -50,7 +50,7 @@ float projected_aspect(const render::Scene& scene) {
   return y > 0.0f ? std::clamp(x / y, 0.5f, 2.0f) : 1.0f;
 }
 
-void run(const FigureCommand& c) {
+void run(const FigureCommand& c, const WorkLimits& limits) {
   if (!(c.width_mm >= 10.0 && c.width_mm <= 2000.0))
     throw InvalidArgument("--width-mm must be 10 to 2000");
   if (!(c.dpi >= 50.0 && c.dpi <= 2400.0)) throw InvalidArgument("--dpi must be 50 to 2400");
@@ -60,12 +60,18 @@ void run(const FigureCommand& c) {
   const std::filesystem::path out(c.out);
   const render::ContextBackend backend = render::parse_context_backend(c.gl);
   const int width = static_cast<int>(std::lround(c.width_mm / 25.4 * c.dpi));
+  if (width > kMaxImageSide)
+    throw InvalidArgument("--width-mm at --dpi gives " + std::to_string(width) +
+                          " pixels, more than " + std::to_string(kMaxImageSide) +
+                          ": lower one of them");
+  // The least height the layout below may choose: what is refused here is refused at once.
+  check_image_memory(limits, width, std::max(16, width / 12), c.supersample);
   // Text of font_pt points at the given resolution.
   const float scale = static_cast<float>(c.font_pt / 72.0 * c.dpi) / render::kFontPixels;
 
   RenderSceneOptions options = c.scene;
   if (options.columns == 0) options.columns = static_cast<int>(options.meshes.size());
-  RenderScene rendered = build_render_scene(options);
+  RenderScene rendered = build_render_scene(options, limits);
   render::Scene& scene = rendered.scene;
   frame_cameras(rendered, 1.0f, "", "", false);
   // The height at which each cell has the shapes' projected aspect (the cell's aspect falls as
@@ -79,7 +85,8 @@ void run(const FigureCommand& c) {
         static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1));
     (aspect > target ? lo : hi) = mid;
   }
-  const int height = hi;
+  const int height = std::min(hi, kMaxImageSide);
+  check_image_memory(limits, width, height, c.supersample);
   const render::CellRect cell = render::Renderer::cell_rect(scene, width, height, 0, scale);
   frame_cameras(rendered,
                 static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1)), "",
@@ -98,7 +105,7 @@ void run(const FigureCommand& c) {
 
 }  // namespace
 
-void add_figure_command(CLI::App& app) {
+void add_figure_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<FigureCommand>();
   CLI::App* cmd = app.add_subcommand(
       "figure",
@@ -119,7 +126,7 @@ void add_figure_command(CLI::App& app) {
   cmd->add_option("--plot-svg", c->plot_svg, "Also write the signature plot as SVG (vectors)");
   cmd->add_option("--gl", c->gl, "OpenGL context: auto, egl or glfw")->capture_default_str();
   cmd->add_option("-o,--out", c->out, "Output PNG (written atomically)")->required();
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
+#include "output_paths.h"
 
 #include "gics/core/geodesic/geodesic.h"
 #include "gics/core/geodesic/source.h"
@@ -22,9 +23,11 @@ struct GeodesicOptions {
   std::string out;
 };
 
-void run(const GeodesicOptions& options) {
+void run(const GeodesicOptions& options, const WorkLimits& limits) {
   const Method method = parse_method(options.method);  // before loading: bad names fail fast
-  const BuiltMesh built = load_mesh(options.mesh);
+  if (!options.out.empty()) check_output_file(options.out);
+  check_source_files(options.sources);
+  const BuiltMesh built = load_input_mesh(limits, options.mesh);
   const Mesh& mesh = built.mesh;
   const Source source = parse_sources(options.sources, mesh);
   const DistanceField field = make_solver(mesh, method)->solve(source);
@@ -42,7 +45,7 @@ void run(const GeodesicOptions& options) {
 
 }  // namespace
 
-void add_geodesic_command(CLI::App& app) {
+void add_geodesic_command(CLI::App& app, const WorkLimits& limits) {
   auto options = std::make_shared<GeodesicOptions>();
   CLI::App* cmd = app.add_subcommand(
       "geodesic",
@@ -54,7 +57,7 @@ void add_geodesic_command(CLI::App& app) {
   cmd->add_option("-o,--out", options->out,
                   "Write the distances to FILE.npy (NumPy float64, shape (#V,)) or FILE.csv (one\n"
                   "value a line) instead of printing them one a line; written atomically");
-  cmd->callback([options]() { run(*options); });
+  cmd->callback([options, &limits]() { run(*options, limits); });
 }
 
 }  // namespace gics::cli

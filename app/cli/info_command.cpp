@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "cli_common.h"
 #include "commands.h"
 
 #include "gics/core/mesh/mesh_io.h"
@@ -85,7 +86,7 @@ void print_text(const std::string& path, const BuiltMesh& built, const Topology&
 
 }  // namespace
 
-void add_info_command(CLI::App& app) {
+void add_info_command(CLI::App& app, const WorkLimits& limits) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand(
       "info",
@@ -98,10 +99,10 @@ void add_info_command(CLI::App& app) {
   cmd->add_flag("--repair", options->repair,
                 "Weld duplicate vertices and drop unreferenced ones before reporting "
                 "(renumbers vertices)");
-  cmd->callback([options]() {
+  cmd->callback([options, &limits]() {
     BuildOptions build;
     build.repair = options->repair;
-    const BuiltMesh built = load_mesh(options->path, build);
+    const BuiltMesh built = load_input_mesh(limits, options->path, build);
     const Topology t = topology(built.mesh);
     if (options->json)
       std::cout << to_json(options->path, built, t).dump(2) << '\n';

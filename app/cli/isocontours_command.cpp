@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
+#include "output_paths.h"
 
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/exact_isocontours.h"
@@ -61,12 +62,14 @@ void write_ply(std::ostream& out, const Isocontours& c, const std::string& what)
   }
 }
 
-void run(const IsocontoursCommand& c) {
+void run(const IsocontoursCommand& c, const WorkLimits& limits) {
   const std::string ext = std::filesystem::path(c.out).extension().string();
   if (ext != ".obj" && ext != ".ply")
     throw InvalidArgument(c.out + ": isocontours are written as .obj or .ply");
   const Method method = parse_method(c.method);
-  const Mesh mesh = load_mesh(c.mesh).mesh;
+  check_output_file(c.out);
+  check_source_files(c.sources);
+  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
   const Source source = parse_sources(c.sources, mesh);
   // With exact geodesics the curves lie on the exact level set unless --linear asks for the
   // piecewise-linear one of the vertex values (the set the signature's lengths measure).
@@ -96,7 +99,7 @@ void run(const IsocontoursCommand& c) {
 
 }  // namespace
 
-void add_isocontours_command(CLI::App& app) {
+void add_isocontours_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<IsocontoursCommand>();
   CLI::App* cmd = app.add_subcommand(
       "isocontours",
@@ -116,7 +119,7 @@ void add_isocontours_command(CLI::App& app) {
                 "Write the piecewise-linear level set of the vertex distances (what the "
                 "signature measures) instead of the exact one");
   cmd->add_option("-o,--out", c->out, "Output FILE.obj or FILE.ply")->required();
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

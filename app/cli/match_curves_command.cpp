@@ -2,6 +2,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "curve_files.h"
+#include "output_paths.h"
 #include "progress_bar.h"
 
 #include "gics/core/mesh/mesh_io.h"
@@ -31,11 +32,12 @@ std::vector<Signature> signatures_of(const Mesh& mesh, const CurveSet& set, Meth
   return curve_signatures(*solver, set.curves, options, bar.callback());
 }
 
-void run(const MatchCurvesCommand& c) {
+void run(const MatchCurvesCommand& c, const WorkLimits& limits) {
   const SignatureOptions options = to_signature_options(c.flags);
   const Method method = parse_method(c.flags.method);
-  const Mesh a = load_mesh(c.mesh_a).mesh;
-  const Mesh b = load_mesh(c.mesh_b).mesh;
+  if (!c.out.empty()) check_output_file(c.out);
+  const Mesh a = load_input_mesh(limits, c.mesh_a).mesh;
+  const Mesh b = load_input_mesh(limits, c.mesh_b).mesh;
   const CurveSet ca = read_curves(c.curves_a, a), cb = read_curves(c.curves_b, b);
   install_interrupt_handler();
   const auto sa = signatures_of(a, ca, method, options, "curves A");
@@ -67,7 +69,7 @@ void run(const MatchCurvesCommand& c) {
 
 }  // namespace
 
-void add_match_curves_command(CLI::App& app) {
+void add_match_curves_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<MatchCurvesCommand>();
   CLI::App* cmd = app.add_subcommand(
       "match-curves",
@@ -81,7 +83,7 @@ void add_match_curves_command(CLI::App& app) {
   add_signature_flags(cmd, c->flags);
   cmd->add_flag("--json", c->json, "JSON: per curve of A, B's curves with their distances");
   cmd->add_option("-o,--out", c->out, "Write to FILE instead of stdout (atomically)");
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

@@ -30,9 +30,10 @@ struct RenderCommand {
   std::string out;
 };
 
-void run(const RenderCommand& c) {
+void run(const RenderCommand& c, const WorkLimits& limits) {
   const auto [width, height] = parse_size(c.size);
   if (c.supersample < 1 || c.supersample > 8) throw InvalidArgument("--supersample must be 1 to 8");
+  check_image_memory(limits, width, height, c.supersample);
   float scale = render::figure_scale(width, height);
   if (c.scale != "auto") {
     scale = parse_floats(c.scale, 1, "--scale")[0];
@@ -43,7 +44,7 @@ void run(const RenderCommand& c) {
   check_render_outputs(c.out, c.plot_svg);
   const std::filesystem::path out(c.out);
 
-  RenderScene rendered = build_render_scene(c.scene);
+  RenderScene rendered = build_render_scene(c.scene, limits);
   render::Scene& scene = rendered.scene;
   scene.overlays.enabled = !c.no_overlays;
   const render::CellRect cell = render::Renderer::cell_rect(scene, width, height, 0, scale);
@@ -64,7 +65,7 @@ void run(const RenderCommand& c) {
 
 }  // namespace
 
-void add_render_command(CLI::App& app) {
+void add_render_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<RenderCommand>();
   CLI::App* cmd = app.add_subcommand(
       "render",
@@ -75,7 +76,10 @@ void add_render_command(CLI::App& app) {
       "camera turned so the source faces the viewer. The signature plot, colorbar and shape\n"
       "names are drawn in panels beside the shapes, never over them. See also 'gics figure'.");
   add_render_scene_options(cmd, c->scene);
-  cmd->add_option("--size", c->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option(
+         "--size", c->size,
+         "Image size WIDTHxHEIGHT, at most " + std::to_string(kMaxImageSide) + " pixels a side")
+      ->capture_default_str();
   cmd->add_option("--supersample", c->supersample, "Render at this multiple and average down (1-8)")
       ->capture_default_str();
   cmd->add_option("--scale", c->scale,
@@ -94,7 +98,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--plot-svg", c->plot_svg, "Also write the signature plot as SVG (vectors)");
   cmd->add_option("--gl", c->gl, "OpenGL context: auto, egl or glfw")->capture_default_str();
   cmd->add_option("-o,--out", c->out, "Output PNG (written atomically)")->required();
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render_scene.h"
 
+#include "output_paths.h"
 #include "progress_bar.h"
 
 #include "gics/app/source_view.h"
@@ -78,7 +79,19 @@ std::pair<int, int> parse_size(const std::string& text) {
   std::istringstream in(text);
   if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> rest) || w <= 0 || h <= 0)
     throw InvalidArgument("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1920x1080");
+  if (w > kMaxImageSide || h > kMaxImageSide)
+    throw InvalidArgument("--size '" + text + "': at most " + std::to_string(kMaxImageSide) +
+                          " pixels a side");
   return {w, h};
+}
+
+void check_image_memory(const WorkLimits& limits, int width, int height, int supersample) {
+  const double pixels = static_cast<double>(width) * height;
+  const double s2 = static_cast<double>(supersample) * supersample;
+  // RGBA8: the supersampled frame on the GPU and its copy read back, then the image itself.
+  check_memory(limits, 4.0 * pixels * (2.0 * s2 + 1.0),
+               "an image of " + std::to_string(width) + "x" + std::to_string(height) +
+                   " with supersampling " + std::to_string(supersample));
 }
 
 std::vector<float> parse_floats(const std::string& text, std::size_t count,
@@ -107,6 +120,8 @@ void check_render_outputs(const std::string& png, const std::string& plot_svg) {
     throw InvalidArgument(png + ": the output must be a .png file");
   if (!plot_svg.empty() && std::filesystem::path(plot_svg).extension() != ".svg")
     throw InvalidArgument(plot_svg + ": --plot-svg must name a .svg file");
+  check_output_file(out);
+  if (!plot_svg.empty()) check_output_file(plot_svg);
 }
 
 void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& c) {
@@ -149,7 +164,7 @@ void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& c) {
                 "Compute descriptors without reading or writing the cache");
 }
 
-RenderScene build_render_scene(const RenderSceneOptions& c) {
+RenderScene build_render_scene(const RenderSceneOptions& c, const WorkLimits& limits) {
   const render::Colormap colormap = render::parse_colormap(c.colormap);
   if (!c.scalars.empty() && c.scalars.size() != c.meshes.size())
     throw InvalidArgument("--scalar: give one file per mesh (" + std::to_string(c.meshes.size()) +
@@ -163,10 +178,16 @@ RenderScene build_render_scene(const RenderSceneOptions& c) {
   const SignatureOptions options = to_signature_options(c.flags);
   const Method method = parse_method(c.flags.method);
 
+  check_source_files(c.sources);
   std::vector<Mesh> meshes;
-  for (const auto& path : c.meshes) meshes.push_back(load_mesh(path).mesh);
+  for (const auto& path : c.meshes) meshes.push_back(load_input_mesh(limits, path).mesh);
   const bool has_source = !c.sources.empty();
   const std::set<std::string> layers = layers_of(c, has_source, meshes.size());
+  if (layers.contains("signature-distance"))
+    for (std::size_t i = 0; i < meshes.size(); ++i)
+      check_memory(limits, descriptor_bytes(meshes[i].n_vertices(), options.samples),
+                   "descriptors of " + c.meshes[i] + " (" + std::to_string(meshes[i].n_vertices()) +
+                       " vertices x " + std::to_string(options.samples) + " samples)");
 
   RenderScene out;
   render::Scene& scene = out.scene;

@@ -38,8 +38,8 @@ struct RenderSceneOptions {
 /// Adds the options of RenderSceneOptions, the mesh files and --show included.
 void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& o);
 
-/// Throws InvalidArgument unless `png` ends in .png and `plot_svg` (when given) in .svg: checked
-/// before any work.
+/// Throws InvalidArgument unless `png` ends in .png and `plot_svg` (when given) in .svg, IoError
+/// unless both can be written (check_output_file()): checked before any work.
 void check_render_outputs(const std::string& png, const std::string& plot_svg);
 
 struct RenderScene {
@@ -49,9 +49,10 @@ struct RenderScene {
   Eigen::Vector3f facing = Eigen::Vector3f::Zero();
 };
 
-/// Loads the meshes, solves the source and descriptors as the layers ask and builds the scene
-/// (cameras not fitted: see frame_cameras). Throws InvalidArgument on bad options.
-RenderScene build_render_scene(const RenderSceneOptions& o);
+/// Loads the meshes (within `limits`), solves the source and descriptors as the layers ask and
+/// builds the scene (cameras not fitted: see frame_cameras). Throws InvalidArgument on bad
+/// options or descriptors that would not fit in memory.
+RenderScene build_render_scene(const RenderSceneOptions& o, const WorkLimits& limits);
 
 /// Fits the cameras for cells of `cell_aspect`: `view` (a standard view) or `camera`
 /// ("az,el,dist") when given, else facing the source on the first shape when there is one,
@@ -63,8 +64,16 @@ void frame_cameras(RenderScene& scene, float cell_aspect, const std::string& vie
 void write_plot_svg(const RenderScene& scene, const std::filesystem::path& path, double width_mm,
                     double height_mm);
 
-/// "WIDTHxHEIGHT"; throws InvalidArgument.
+/// The largest image side, in pixels, before supersampling: the size of the largest render
+/// buffer common GPUs offer, and 55 inches at 300 dpi.
+inline constexpr int kMaxImageSide = 16384;
+
+/// "WIDTHxHEIGHT", each 1 to kMaxImageSide; throws InvalidArgument.
 std::pair<int, int> parse_size(const std::string& text);
+
+/// Throws InvalidArgument when an image of width x height pixels rendered at `supersample`
+/// would not fit in the memory `limits` allow (4 bytes a pixel, the supersampled frame twice).
+void check_image_memory(const WorkLimits& limits, int width, int height, int supersample);
 /// `count` comma-separated numbers; throws InvalidArgument naming `flag`.
 std::vector<float> parse_floats(const std::string& text, std::size_t count,
                                 const std::string& flag);

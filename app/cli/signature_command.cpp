@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
+#include "output_paths.h"
 
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/support/array_io.h"
@@ -53,10 +54,12 @@ std::string to_json_text(const Signature& s, const SignatureOptions& o, Method m
   return j.dump(1) + "\n";
 }
 
-void run(const SignatureCommand& c) {
+void run(const SignatureCommand& c, const WorkLimits& limits) {
   const SignatureOptions options = to_signature_options(c.flags);
   const Method method = parse_method(c.flags.method);
-  const Mesh mesh = load_mesh(c.mesh).mesh;
+  if (!c.out.empty()) check_output_file(c.out);
+  check_source_files(c.sources);
+  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
   const Source source = parse_sources(c.sources, mesh);
   const Signature s = signature(*make_solver(mesh, method), source, options);
   const std::string text = c.json ? to_json_text(s, options, method) : to_csv(s);
@@ -68,7 +71,7 @@ void run(const SignatureCommand& c) {
 
 }  // namespace
 
-void add_signature_command(CLI::App& app) {
+void add_signature_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<SignatureCommand>();
   CLI::App* cmd = app.add_subcommand(
       "signature",
@@ -79,7 +82,7 @@ void add_signature_command(CLI::App& app) {
   add_signature_flags(cmd, c->flags);
   cmd->add_option("-o,--out", c->out, "Write to FILE instead of stdout (atomically)");
   cmd->add_flag("--json", c->json, "JSON with dmax, radii, lengths, components and the options");
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
+#include "output_paths.h"
 #include "progress_bar.h"
 
 #include "gics/core/applications/soft_map.h"
@@ -37,17 +38,26 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-void run(SoftmapCommand& c) {
+/// The peak of a soft map: about eight dense #Va x #Vb double matrices (compatibility, Gibbs
+/// kernel, its convolutions and the probabilities) at once.
+constexpr double kSoftMapBytesPerPair = 64.0;
+
+void run(SoftmapCommand& c, const WorkLimits& limits) {
   const auto ext = std::filesystem::path(c.out).extension();
   if (ext != ".npy") throw InvalidArgument(c.out + ": the soft map is written as .npy");
+  if (c.options.max_vertices < 1) throw InvalidArgument("--max-vertices must be >= 1");
+  check_output_file(c.out);
   CompatibilityOptions co{.kind = parse_compatibility(c.compat),
                           .signature = to_signature_options(c.flags),
                           .method = parse_method(c.flags.method),
                           .threads = c.threads};
   for (const auto& l : c.landmarks) c.options.landmarks.push_back(parse_landmark(l));
-  const Mesh a = load_mesh(c.source).mesh;
-  const Mesh b = load_mesh(c.target).mesh;
+  const Mesh a = load_input_mesh(limits, c.source).mesh;
+  const Mesh b = load_input_mesh(limits, c.target).mesh;
   check_soft_map_size(a, b, c.options.max_vertices);
+  check_memory(limits, kSoftMapBytesPerPair * static_cast<double>(a.n_vertices()) * b.n_vertices(),
+               "a soft map of " + std::to_string(a.n_vertices()) + " x " +
+                   std::to_string(b.n_vertices()) + " vertices");
   install_interrupt_handler();
   const auto start = std::chrono::steady_clock::now();
   Eigen::MatrixXd C;
@@ -76,7 +86,7 @@ void run(SoftmapCommand& c) {
 
 }  // namespace
 
-void add_softmap_command(CLI::App& app) {
+void add_softmap_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<SoftmapCommand>();
   CLI::App* cmd = app.add_subcommand(
       "softmap",
@@ -106,12 +116,12 @@ void add_softmap_command(CLI::App& app) {
                   "Weight of the landmark term, relative to the mean compatibility")
       ->capture_default_str();
   cmd->add_option("--max-vertices", c->options.max_vertices,
-                  "Refuse larger shapes (the map is dense): decimate them first")
+                  "Refuse larger shapes (the map is dense, about 64 bytes per pair of vertices at "
+                  "its peak, also checked against --max-memory): decimate them first")
       ->capture_default_str();
-  cmd->add_option("-j,--threads", c->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  add_threads_option(cmd, c->threads);
   cmd->add_option("-o,--out", c->out, "Output FILE.npy")->required();
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
+#include "cli_common.h"
 #include "commands.h"
+#include "output_paths.h"
 #include "progress_bar.h"
 
 #include "gics/core/evaluation/ground_truth.h"
@@ -39,7 +41,7 @@ std::string folder_name(std::string name) {
   return name;
 }
 
-void run(const StabilityCommand& c) {
+void run(const StabilityCommand& c, const WorkLimits& limits) {
   const Method method = parse_method(c.method);
   std::vector<std::unique_ptr<Descriptor>> descriptors;
   for (const std::string& name : c.descriptors) descriptors.push_back(make_descriptor(name));
@@ -48,12 +50,14 @@ void run(const StabilityCommand& c) {
     if (!stems.insert(fs::path(s).stem().string()).second)
       throw InvalidArgument("two low-res meshes are named '" + fs::path(s).stem().string() +
                             "': their outputs would collide");
-  const Mesh high = load_mesh(c.high).mesh;
+  const fs::path out = c.out;
+  check_output_folder(out);  // created when the first result is written
+  const Mesh high = load_input_mesh(limits, c.high).mesh;
   std::vector<Mesh> lows;
   std::vector<std::vector<int>> maps;
   std::vector<std::string> map_sources;
   for (const std::string& s : c.lows) {
-    lows.push_back(load_mesh(s).mesh);
+    lows.push_back(load_input_mesh(limits, s).mesh);
     const fs::path vmap = vertex_map_path(s);
     if (!c.nearest && fs::exists(vmap)) {
       maps.push_back(read_vts(vmap, high.n_vertices()));
@@ -73,11 +77,6 @@ void run(const StabilityCommand& c) {
       map_sources.push_back("nearest");
     }
   }
-  const fs::path out = c.out;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (!fs::is_directory(out)) throw IoError(c.out + ": cannot create the output folder");
-
   install_interrupt_handler();
   const auto high_solver = make_solver(high, method);
   nlohmann::json results = nlohmann::json::array();
@@ -93,6 +92,7 @@ void run(const StabilityCommand& c) {
                       {.threads = c.threads, .progress = bar.callback()});
       }
       const fs::path npy = fs::path(low_name + "_" + folder_name(descriptor->name()) + ".npy");
+      create_output_folder(out);
       write_vector(out / npy, r.normalized);
       const auto median = [](Eigen::VectorXd v) {
         std::sort(v.data(), v.data() + v.size());
@@ -117,6 +117,7 @@ void run(const StabilityCommand& c) {
                                   {"high_vertices", high.n_vertices()},
                                   {"method", std::string(to_string(method))},
                                   {"results", results}};
+  create_output_folder(out);  // also when there was nothing to compare
   write_file_atomically(out / "stability.json",
                         [&](std::ostream& o) { o << summary.dump(1) << '\n'; });
   std::cout << summary.dump(1) << '\n';
@@ -124,7 +125,7 @@ void run(const StabilityCommand& c) {
 
 }  // namespace
 
-void add_stability_command(CLI::App& app) {
+void add_stability_command(CLI::App& app, const WorkLimits& limits) {
   auto c = std::make_shared<StabilityCommand>();
   CLI::App* cmd = app.add_subcommand(
       "stability",
@@ -143,10 +144,10 @@ void add_stability_command(CLI::App& app) {
   cmd->add_option("-m,--method", c->method, "Geodesic method: heat, exact, fmm, dijkstra")
       ->capture_default_str();
   cmd->add_flag("--nearest", c->nearest, "Pair by nearest position even where a .vmap exists");
-  cmd->add_option("-j,--threads", c->threads, "Worker threads (0: one per core)")
+  add_threads_option(cmd, c->threads);
+  cmd->add_option("-o,--out", c->out, "Output folder (created when the first result is written)")
       ->capture_default_str();
-  cmd->add_option("-o,--out", c->out, "Output folder (created)")->capture_default_str();
-  cmd->callback([c]() { run(*c); });
+  cmd->callback([c, &limits]() { run(*c, limits); });
 }
 
 }  // namespace gics::cli

@@ -40,6 +40,10 @@ void Viewport::hover() {
 }
 
 Viewport::~Viewport() {
+  // ~QOpenGLWidget destroys the context after this body: without the disconnect its
+  // aboutToBeDestroyed would call release_gl on an object that is no longer a Viewport.
+  if (QOpenGLContext* gl = context())
+    disconnect(gl, &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::release_gl);
   release_gl();
 }
 

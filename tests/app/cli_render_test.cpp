@@ -153,7 +153,7 @@ TEST(CliRender, BadInputIsOneLineAndLeavesNoFile) {
       {"-s v:99999", "out of range"},
       {"--colormap rainbow", "unknown colormap"},
       {"--camera 1,2", "--camera"},
-      {"--size 100000x10", "exceeds"},
+      {"--size 100000x10", "at most 16384 pixels a side"},
       {"--up w", "up axis 'w'"},
       {"--isolines 0 -s v:0", "--isolines '0'"},
       {"--isolines many -s v:0", "--isolines 'many'"},

@@ -120,10 +120,15 @@ void smooth(const Mesh& mesh, const Eigen::MatrixX3d& N, std::vector<Matrix3d>& 
 
 }  // namespace
 
-Curvature principal_curvatures(const Mesh& mesh, const CurvatureOptions& options) {
-  if (options.smoothing < 0)
-    throw InvalidArgument("curvature smoothing must be >= 0, got " +
+void check_curvature_options(const CurvatureOptions& options) {
+  if (options.smoothing < 0 || options.smoothing > CurvatureOptions::kMaxSmoothing)
+    throw InvalidArgument("curvature smoothing must be 0 to " +
+                          std::to_string(CurvatureOptions::kMaxSmoothing) + " rounds, got " +
                           std::to_string(options.smoothing));
+}
+
+Curvature principal_curvatures(const Mesh& mesh, const CurvatureOptions& options) {
+  check_curvature_options(options);
   Curvature c;
   c.normals = vertex_normals(mesh);
   std::vector<Matrix3d> T = vertex_tensors(mesh, c.normals);

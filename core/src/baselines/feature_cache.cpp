@@ -67,6 +67,7 @@ FeatureMatrix cached_features(const Descriptor& descriptor, const GeodesicSolver
                         ? std::filesystem::path()
                         : feature_cache_path(cache_dir, mesh, descriptor, solver.method());
   if (!path.empty()) {
+    remove_stale_temporaries(cache_dir);
     FeatureMatrix rows = load_entry(path, key, mesh.n_vertices());
     if (rows.rows() > 0) {
       if (cached) *cached = true;
@@ -83,11 +84,14 @@ FeatureMatrix cached_features(const Descriptor& descriptor, const GeodesicSolver
     std::filesystem::create_directories(cache_dir, ec);
     const nlohmann::json meta = {
         {"key", key}, {"rows_checksum", fnv1a(rows.data(), sizeof(float) * rows.size())}};
-    write_file_atomically(path, [&](std::ostream& out) { write_npy_matrix(out, rows); });
-    write_file_atomically(sidecar_path(path),
-                          [&](std::ostream& out) { out << meta.dump(1) << '\n'; });
+    for (const auto& entry : {path, sidecar_path(path)})
+      if (std::filesystem::is_directory(entry, ec)) std::filesystem::remove(entry, ec);
+    write_files_atomically(
+        {{path, [&](std::ostream& out) { write_npy_matrix(out, rows); }},
+         {sidecar_path(path), [&](std::ostream& out) { out << meta.dump(1) << '\n'; }}});
   } catch (const Error&) {
-    // Caching is an optimization: an unwritable cache folder does not fail the computation.
+    // Caching is an optimization: an unwritable cache folder (or an entry that is a folder
+    // with files in it, which is left alone) does not fail the computation.
   }
   return rows;
 }

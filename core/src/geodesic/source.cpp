@@ -153,9 +153,7 @@ std::string joined(const std::vector<std::string_view>& tokens) {
 }
 
 SurfacePolyline read_polyline(const std::string& path, const Mesh& mesh) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw IoError(path + ": is a directory, not a polyline file");
+  check_polyline_file(path);
   const std::string text = detail::read_file(path);
   detail::TextLines lines(text);
   SurfacePolyline line;
@@ -190,6 +188,23 @@ SurfacePolyline read_polyline(const std::string& path, const Mesh& mesh) {
 }
 
 }  // namespace
+
+void check_polyline_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
+    throw IoError(path.string() + ": cannot open the polyline file: " +
+                  (ec ? ec.message() : std::string("no such file")));
+  if (std::filesystem::is_directory(status))
+    throw IoError(path.string() + ": is a directory, not a polyline file");
+  if (!std::filesystem::is_regular_file(status))
+    throw IoError(path.string() + ": not a regular file (a device or pipe); polylines are read " +
+                  "from files");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxPolylineFileBytes)
+    throw IoError(path.string() + ": " + std::to_string(bytes >> 20) + " MiB, above the limit of " +
+                  std::to_string(kMaxPolylineFileBytes >> 20) + " MiB for a polyline file");
+}
 
 void validate(const Source& source, const Mesh& mesh) {
   if (source.elements.empty())

@@ -53,8 +53,9 @@ void save_descriptors(const std::filesystem::path& npy, const Descriptors& d) {
       {"unit_radii",
        std::vector<double>(d.unit_radii.data(), d.unit_radii.data() + d.unit_radii.size())},
       {"lengths_checksum", fnv1a(lengths.data(), sizeof(float) * lengths.size())}};
-  write_file_atomically(npy, [&](std::ostream& out) { write_npy_matrix(out, lengths); });
-  write_file_atomically(sidecar_path(npy), [&](std::ostream& out) { out << meta.dump(1) << '\n'; });
+  write_files_atomically(
+      {{npy, [&](std::ostream& out) { write_npy_matrix(out, lengths); }},
+       {sidecar_path(npy), [&](std::ostream& out) { out << meta.dump(1) << '\n'; }}});
 }
 
 Descriptors load_descriptors(const std::filesystem::path& npy) {
@@ -130,21 +131,26 @@ Descriptors cached_descriptors(const GeodesicSolver& solver, const DescriptorOpt
                                const std::filesystem::path& cache_dir) {
   const auto path =
       descriptor_cache_path(cache_dir, solver.mesh(), options.signature, solver.method());
+  remove_stale_temporaries(cache_dir);
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) {
     try {
       Descriptors d = load_descriptors(path);
       if (descriptors_match(d, solver.mesh(), options.signature, solver.method())) return d;
-    } catch (const Error&) {
-      // A stale or damaged cache entry is recomputed and replaced.
+    } catch (const std::exception&) {
+      // An entry that fails validation in any way (malformed, truncated, a header whose shape
+      // cannot be allocated, a folder in its place) is a miss: recomputed and replaced.
     }
   }
   Descriptors d = compute_descriptors(solver, {}, options);
   try {
     std::filesystem::create_directories(cache_dir, ec);
+    for (const auto& entry : {path, sidecar_path(path)})
+      if (std::filesystem::is_directory(entry, ec)) std::filesystem::remove(entry, ec);
     save_descriptors(path, d);
   } catch (const Error&) {
-    // Caching is an optimization: an unwritable cache folder does not fail the computation.
+    // Caching is an optimization: an unwritable cache folder (or an entry that is a folder
+    // with files in it, which is left alone) does not fail the computation.
   }
   return d;
 }

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <charconv>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 namespace gics {
 
@@ -89,7 +91,9 @@ Eigen::VectorXd distance_map(const Signature& source, const Descriptors& target)
 }
 
 std::vector<int> parse_vertex_list(std::string_view list, int n_vertices) {
-  std::vector<int> ids;
+  // Items are kept as ranges and merged, so repeated ranges cost nothing: the result has at
+  // most n_vertices ids, however long the list.
+  std::vector<std::pair<int, int>> ranges;
   const auto parse = [&](std::string_view item, std::string_view whole) {
     int value = 0;
     const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
@@ -108,17 +112,23 @@ std::vector<int> parse_vertex_list(std::string_view list, int n_vertices) {
     const std::string_view item = list.substr(start, end - start);
     const size_t dash = item.find('-');
     if (dash == std::string_view::npos) {
-      ids.push_back(parse(item, item));
+      const int v = parse(item, item);
+      ranges.emplace_back(v, v);
     } else {
       const int a = parse(item.substr(0, dash), item), b = parse(item.substr(dash + 1), item);
       if (b < a)
         throw InvalidArgument("vertex list: range '" + std::string(item) + "' is descending");
-      for (int v = a; v <= b; ++v) ids.push_back(v);
+      ranges.emplace_back(a, b);
     }
     start = end + 1;
   }
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::sort(ranges.begin(), ranges.end());
+  std::vector<int> ids;
+  int next = 0;  // the smallest id not yet taken
+  for (const auto& [a, b] : ranges) {
+    for (int v = std::max(a, next); v <= b; ++v) ids.push_back(v);
+    next = std::max(next, b + 1);
+  }
   return ids;
 }
 

@@ -34,6 +34,9 @@ double Sampling::operator()(double x) const {
 Eigen::VectorXd signature_radii(double dmax, const SignatureOptions& options) {
   const int n = options.samples;
   if (n < 1) throw InvalidArgument("signature needs at least 1 sample, got " + std::to_string(n));
+  if (n > SignatureOptions::kMaxSamples)
+    throw InvalidArgument("signature samples n = " + std::to_string(n) + " above the limit of " +
+                          std::to_string(SignatureOptions::kMaxSamples));
   if (!(options.ls > 0)) throw InvalidArgument("l_s must be positive");
   const double f_end = options.sampling(options.ls);
   if (!(f_end > 0) || !std::isfinite(f_end))

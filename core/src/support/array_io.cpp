@@ -3,6 +3,7 @@
 
 #include "gics/core/support/atomic_file.h"
 #include "gics/core/support/error.h"
+#include "support/checked_count.h"
 
 #include <algorithm>
 #include <bit>
@@ -113,6 +114,10 @@ struct NpyFile {
 };
 
 NpyFile read_npy_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw IoError(path.string() + ": not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string() + ": cannot open: " + std::strerror(errno));
   NpyFile f;
@@ -143,10 +148,18 @@ NpyFile read_npy_file(const std::filesystem::path& path) {
   return f;
 }
 
-void check_data_size(const NpyFile& f, const std::string& name, size_t needed) {
-  if (f.bytes.size() - f.data != needed)
+/// Checks that the data after the header holds exactly rows × cols items of `item` bytes, the
+/// product overflow-checked, before anything is allocated for them.
+void check_data_size(const NpyFile& f, const std::string& name, long long rows, long long cols,
+                     long long item) {
+  const auto have = static_cast<long long>(f.bytes.size() - f.data);
+  const long long needed = detail::checked_multiply(detail::checked_multiply(rows, cols), item);
+  if (needed == detail::kCountOverflow)
+    throw FormatError(name + ": shape " + f.shape + " overflows: more data than any file holds (" +
+                      "the file has " + std::to_string(have) + " data bytes)");
+  if (have != needed)
     throw FormatError(name + ": truncated: shape " + f.shape + " needs " + std::to_string(needed) +
-                      " data bytes, the file has " + std::to_string(f.bytes.size() - f.data));
+                      " data bytes, the file has " + std::to_string(have));
 }
 
 }  // namespace
@@ -159,10 +172,9 @@ MatrixXfRowMajor read_npy_f4_matrix(const std::filesystem::path& path) {
   long long rows = -1, cols = -1;
   if (std::sscanf(f.shape.c_str(), "(%lld, %lld)", &rows, &cols) != 2 || rows < 0 || cols < 0)
     throw FormatError(name + ": expected a 2-D array, shape is " + f.shape);
-  const auto needed = static_cast<size_t>(rows) * static_cast<size_t>(cols) * sizeof(float);
-  check_data_size(f, name, needed);
+  check_data_size(f, name, rows, cols, sizeof(float));
   MatrixXfRowMajor values(rows, cols);
-  std::memcpy(values.data(), f.bytes.data() + f.data, needed);
+  std::memcpy(values.data(), f.bytes.data() + f.data, f.bytes.size() - f.data);
   return values;
 }
 
@@ -175,8 +187,7 @@ Eigen::VectorXd read_npy_vector(const std::filesystem::path& path) {
   const int read = std::sscanf(f.shape.c_str(), "(%lld, %lld)", &n, &cols);
   if (n < 0 || (read == 2 && cols != 1) || read < 1)
     throw FormatError(name + ": expected a 1-D array (or one column), shape is " + f.shape);
-  const size_t item = f8 ? sizeof(double) : sizeof(float);
-  check_data_size(f, name, static_cast<size_t>(n) * item);
+  check_data_size(f, name, n, 1, f8 ? sizeof(double) : sizeof(float));
   Eigen::VectorXd values(n);
   const char* data = f.bytes.data() + f.data;
   for (long long i = 0; i < n; ++i) {

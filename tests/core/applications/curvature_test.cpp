@@ -19,6 +19,15 @@ Mesh flipped(const Mesh& m) {
   return make_mesh(m.V(), F);
 }
 
+TEST(Curvature, SmoothingRoundsAreBounded) {
+  const Mesh sphere = procedural::icosphere(1.0, 1);
+  EXPECT_NO_THROW(check_curvature_options({.smoothing = CurvatureOptions::kMaxSmoothing}));
+  // A million rounds ran for hours: refused before the first.
+  EXPECT_THROW(principal_curvatures(sphere, {.smoothing = CurvatureOptions::kMaxSmoothing + 1}),
+               InvalidArgument);
+  EXPECT_THROW(principal_curvatures(sphere, {.smoothing = -1}), InvalidArgument);
+}
+
 TEST(Curvature, SphereIsUmbilicWithCurvatureOneOverR) {
   const double R = 2.0;
   const Mesh m = procedural::icosphere(R, 4);

@@ -53,5 +53,28 @@ TEST(FeatureCache, KeysAndDamagedEntries) {
   EXPECT_FALSE(cached);
 }
 
+TEST(FeatureCache, AnEntryThatIsAFolderOrOverflowsIsRecomputed) {
+  const Mesh torus = procedural::torus(2.0, 0.8, 24, 10);
+  const HeatSolver solver(torus);
+  const auto cache = test::temp_dir() / "cache";
+  const auto x2 = make_descriptor("gics:x2");
+  const FeatureMatrix rows = cached_features(*x2, solver, cache);
+  const auto path = feature_cache_path(cache, torus, *x2, Method::heat);
+  std::string header =
+      "{'descr': '<f4', 'fortran_order': False, 'shape': (4611686018427387904, 4), }";
+  header.append(64 - (10 + header.size() + 1) % 64, ' ');
+  header += '\n';
+  std::ofstream(path, std::ios::binary)
+      << std::string("\x93NUMPY\x01\x00", 8) << static_cast<char>(header.size()) << '\0' << header;
+  bool cached = true;
+  EXPECT_EQ(cached_features(*x2, solver, cache, 0, {}, &cached), rows);
+  EXPECT_FALSE(cached);
+  std::filesystem::remove(path);
+  std::filesystem::create_directory(path);
+  EXPECT_EQ(cached_features(*x2, solver, cache, 0, {}, &cached), rows);
+  EXPECT_FALSE(cached);
+  EXPECT_TRUE(std::filesystem::is_regular_file(path)) << "the empty folder was not replaced";
+}
+
 }  // namespace
 }  // namespace gics

@@ -9,10 +9,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <string>
 #include <vector>
+
+#include <sys/stat.h>
 
 namespace gics {
 namespace {
@@ -173,6 +177,21 @@ TEST(Source, PolylineFile) {
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
   }
+}
+
+TEST(Source, PolylineFilesThatAreNotFilesOrTooLargeAreRefusedUnread) {
+  // A sparse file past the limit: refused by its size, before a byte of it is read.
+  const auto big = test::temp_dir() / "big.poly";
+  std::ofstream(big) << "v:0\nv:1\n";
+  std::filesystem::resize_file(big, kMaxPolylineFileBytes + 1);
+  const std::string message = parse_error("poly:" + big.string());
+  EXPECT_NE(message.find("64 MiB"), std::string::npos) << message;
+  const auto fifo = test::temp_dir() / "pipe.poly";  // read, it would block forever
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ASSERT_THROW(check_polyline_file(fifo), IoError);
+  EXPECT_NE(parse_error("poly:" + fifo.string()).find("not a regular file"), std::string::npos);
+  EXPECT_THROW(check_polyline_file(test::temp_dir()), IoError);
+  EXPECT_THROW(check_polyline_file(test::temp_dir() / "missing.poly"), IoError);
 }
 
 TEST(Source, VertexPointAndPosition) {

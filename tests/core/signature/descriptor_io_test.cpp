@@ -8,8 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace gics {
 namespace {
@@ -103,6 +108,71 @@ TEST_F(DescriptorIo, CacheIsReusedAndKeyedByMeshAndOptions) {
   calls = 0;
   EXPECT_EQ(cached_descriptors(solver_, o, cache).lengths, first.lengths);
   EXPECT_GT(calls, 0);
+}
+
+/// An .npy 1.0 header for `descr` data of `shape`, without data.
+std::string npy_header(const std::string& descr, const std::string& shape) {
+  std::string h = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
+  h.append(64 - (10 + h.size() + 1) % 64, ' ');
+  h.push_back('\n');
+  std::string bytes = "\x93NUMPY";
+  bytes += '\x01';
+  bytes += '\x00';
+  bytes += static_cast<char>(h.size() & 0xffu);
+  bytes += static_cast<char>(h.size() >> 8);
+  return bytes + h;
+}
+
+TEST_F(DescriptorIo, ACacheEntryThatFailsValidationInAnyWayIsRecomputed) {
+  const auto cache = test::temp_dir() / "cache";
+  const DescriptorOptions o{.signature = {.samples = 10}};
+  const Descriptors fresh = cached_descriptors(solver_, o, cache);
+  const auto path = descriptor_cache_path(cache, mesh_, o.signature, Method::dijkstra);
+  const std::string good = slurp(path);
+  namespace fs = std::filesystem;
+  const std::vector<std::pair<std::string, std::function<void()>>> damages = {
+      {"a shape whose bytes overflow",
+       [&] {
+         std::ofstream(path, std::ios::binary) << npy_header("<f4", "(4611686018427387904, 4)");
+       }},
+      {"another dtype",
+       [&] { std::ofstream(path, std::ios::binary) << npy_header("<f8", "(1, 10)"); }},
+      {"truncated",
+       [&] { std::ofstream(path, std::ios::binary) << good.substr(0, good.size() / 2); }},
+      {"an empty folder",
+       [&] {
+         fs::remove(path);
+         fs::create_directory(path);
+       }},
+      {"a sidecar that is a folder",
+       [&] {
+         fs::remove(sidecar_path(path));
+         fs::create_directory(sidecar_path(path));
+       }},
+  };
+  for (const auto& [what, damage] : damages) {
+    damage();
+    Descriptors d;
+    ASSERT_NO_THROW(d = cached_descriptors(solver_, o, cache)) << what;
+    EXPECT_EQ(d.lengths, fresh.lengths) << what;
+    EXPECT_EQ(load_descriptors(path).lengths, fresh.lengths) << what << ": not replaced";
+  }
+  // A folder with files in it is left alone: recomputed, not cached, never fatal.
+  fs::remove(path);
+  fs::create_directories(path / "inside");
+  EXPECT_EQ(cached_descriptors(solver_, o, cache).lengths, fresh.lengths);
+  EXPECT_TRUE(fs::is_directory(path / "inside"));
+}
+
+TEST_F(DescriptorIo, OpeningTheCacheRemovesTheTemporariesOfKilledWriters) {
+  const auto cache = test::temp_dir() / "cache";
+  std::filesystem::create_directories(cache);
+  const auto stale = cache / ".d.npy.tmp-0badf00d";
+  std::ofstream(stale) << "half a matrix";
+  std::filesystem::last_write_time(
+      stale, std::filesystem::file_time_type::clock::now() - std::chrono::hours(1));
+  cached_descriptors(solver_, {.signature = {.samples = 10}}, cache);
+  EXPECT_FALSE(std::filesystem::exists(stale));
 }
 
 }  // namespace

@@ -88,5 +88,16 @@ TEST(VertexList, ParsesIdsAndRanges) {
   EXPECT_THROW(parse_vertex_list("", 8), InvalidArgument);
 }
 
+TEST(VertexList, OverlappingAndRepeatedRangesMerge) {
+  EXPECT_EQ(parse_vertex_list("5-9,0-6,3,8-8,9", 10),
+            (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
+  std::string list = "0-999";
+  for (int i = 0; i < 20000; ++i) list += ",0-999";  // ranges kept, not expanded each time
+  const std::vector<int> ids = parse_vertex_list(list, 1000);
+  ASSERT_EQ(ids.size(), 1000u);
+  EXPECT_EQ(ids.front(), 0);
+  EXPECT_EQ(ids.back(), 999);
+}
+
 }  // namespace
 }  // namespace gics

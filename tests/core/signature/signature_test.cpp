@@ -49,6 +49,17 @@ TEST(SignatureRadii, RefuseBadOptions) {
   o.sampling = Sampling::custom([](double x) { return std::cos(x); }, "cos");
   EXPECT_THROW(signature_radii(1.0, o), InvalidArgument);
   EXPECT_THROW(Sampling::power(-1), InvalidArgument);
+  // n is bounded, so that a typo is refused before n radii of every vertex are allocated.
+  o = {};
+  o.samples = SignatureOptions::kMaxSamples;
+  EXPECT_EQ(signature_radii(1.0, o).size(), SignatureOptions::kMaxSamples);
+  o.samples = SignatureOptions::kMaxSamples + 1;
+  try {
+    signature_radii(1.0, o);
+    FAIL() << "no InvalidArgument";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("100000"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Signature, OfAGreatCircleFieldMatchesTheSphere) {

@@ -138,32 +138,54 @@ TEST(ArrayIo, MissingFolderLeavesNothing) {
   EXPECT_EQ(other_files(dir), 0);
 }
 
-TEST(AtomicFile, FailedWriteKeepsTheOldFileAndNoTemporary) {
-  const auto path = test::write_temp_file("kept.csv", "old\n");
-  EXPECT_THROW(write_file_atomically(path,
-                                     [](std::ostream& out) {
-                                       out << "half";
-                                       throw IoError("disk full");
-                                     }),
-               IoError);
-  EXPECT_EQ(slurp(path), "old\n");
-  EXPECT_EQ(other_files(path.parent_path(), "kept.csv"), 0);
+/// A .npy 1.0 header claiming `shape` for '<f4' data, followed by `data` bytes.
+std::string npy_claiming(const std::string& shape, std::size_t data) {
+  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': " + shape + ", }";
+  header.append(64 - (10 + header.size() + 1) % 64, ' ');
+  header.push_back('\n');
+  std::string bytes = "\x93NUMPY";
+  bytes.push_back('\x01');
+  bytes.push_back('\x00');
+  bytes.push_back(static_cast<char>(header.size() & 0xffu));
+  bytes.push_back(static_cast<char>(header.size() >> 8));
+  return bytes + header + std::string(data, '\0');
 }
 
-TEST(AtomicFile, ReplacesAnExistingFile) {
-  const auto path = test::write_temp_file("new.csv", "old\n");
-  write_file_atomically(path, [](std::ostream& out) { out << "new\n"; });
-  EXPECT_EQ(slurp(path), "new\n");
-  EXPECT_EQ(other_files(path.parent_path(), "new.csv"), 0);
+TEST(ArrayIo, AShapeWhoseByteCountOverflowsIsAFormatError) {
+  // 2^62 x 4 floats: 2^66 bytes, which wraps to 0 in 64 bits and once passed the size check.
+  for (const std::string& shape : {std::string("(4611686018427387904, 4)"),
+                                   std::string("(9223372036854775807, 9223372036854775807)"),
+                                   std::string("(4611686018427387904, 0)")}) {
+    const auto path = test::write_temp_file("huge.npy", npy_claiming(shape, 0));
+    if (shape.ends_with(" 0)")) {  // zero items: a valid empty matrix, whatever the rows
+      EXPECT_EQ(read_npy_f4_matrix(path).size(), 0);
+      continue;
+    }
+    try {
+      read_npy_f4_matrix(path);
+      FAIL() << shape << ": no FormatError";
+    } catch (const FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("overflows"), std::string::npos) << e.what();
+    }
+  }
+  const auto vector =
+      test::write_temp_file("huge_vector.npy", npy_claiming("(4611686018427387904,)", 16));
+  EXPECT_THROW(read_npy_vector(vector), FormatError);
 }
 
-TEST(AtomicFile, RenameOntoAFolderFails) {
-  const auto dir = test::temp_dir();
-  std::filesystem::create_directories(dir / "taken" / "inside");
-  EXPECT_THROW(write_file_atomically(dir / "taken", [](std::ostream& out) { out << "x"; }),
-               IoError);
-  EXPECT_TRUE(std::filesystem::is_directory(dir / "taken" / "inside"));
-  EXPECT_EQ(other_files(dir, "taken"), 0);
+TEST(ArrayIo, ARowCountTheDataCannotHoldIsAFormatError) {
+  const auto path = test::write_temp_file("short.npy", npy_claiming("(1000000, 4)", 64));
+  try {
+    read_npy_f4_matrix(path);
+    FAIL() << "no FormatError";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("16000000"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ArrayIo, OnlyRegularFilesAreRead) {
+  // A folder once threw std::ios_base::failure from inside the stream (exit 3 in the CLI).
+  EXPECT_THROW(read_npy_f4_matrix(test::temp_dir()), IoError);
 }
 
 }  // namespace

@@ -12,9 +12,12 @@
 namespace gics {
 
 struct CurvatureOptions {
+  /// The most rounds accepted: each costs O(V + F), and past a few hundred the tensor is flat
+  /// over the whole shape anyway (a million rounds ran for hours).
+  static constexpr int kMaxSmoothing = 1000;
   /// Rounds of smoothing of the curvature tensor: each round replaces a vertex's tensor by the
   /// area-weighted mean over its closed one-ring (transported to its tangent plane). Noisy scans
-  /// need one or two; 0 keeps the raw estimate.
+  /// need one or two; 0 keeps the raw estimate. 0 to kMaxSmoothing.
   int smoothing = 0;
 };
 
@@ -30,6 +33,10 @@ struct Curvature {
   Eigen::VectorXd mean() const { return 0.5 * (k_max + k_min); }
   Eigen::VectorXd gaussian() const { return k_max.cwiseProduct(k_min); }
 };
+
+/// Throws InvalidArgument unless 0 <= smoothing <= kMaxSmoothing, naming the bound. Called by
+/// principal_curvatures(); callers may check options with it before loading a mesh.
+void check_curvature_options(const CurvatureOptions& options);
 
 /// Rusinkiewicz's estimate: per face, the second fundamental form that best explains the
 /// change of the vertex normals along the three edges (least squares); per vertex, the

@@ -19,7 +19,9 @@ std::filesystem::path feature_cache_path(const std::filesystem::path& cache_dir,
 
 /// All-vertex rows of `descriptor` on the solver's mesh (#V × dimensions()), read from
 /// `cache_dir` when a matching entry is there, else computed with `solver` and saved there.
-/// An empty `cache_dir` disables the cache; an unwritable one is not an error. `cached`, when
+/// An empty `cache_dir` disables the cache; an unwritable one is not an error. An entry that
+/// fails validation in any way is recomputed and replaced, as in cached_descriptors(), and
+/// the temporaries of killed writers are removed from `cache_dir` first. `cached`, when
 /// given, tells whether the rows came from the cache. Throws as Descriptor::compute().
 FeatureMatrix cached_features(const Descriptor& descriptor, const GeodesicSolver& solver,
                               const std::filesystem::path& cache_dir, int threads = 0,

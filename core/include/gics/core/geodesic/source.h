@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <filesystem>
 #include <string_view>
 #include <utility>
@@ -66,9 +67,18 @@ std::vector<SourceSegment> source_segments(const Mesh& mesh, const Source& sourc
 /// propagation methods start from. Pairs (vertex, distance), one per vertex, minimum taken.
 std::vector<std::pair<int, double>> seed_distances(const Mesh& mesh, const Source& source);
 
+/// The largest polyline file read: 64 MiB, about two million points, far beyond any curve on a
+/// mesh; a larger file is refused before it is read.
+inline constexpr std::uintmax_t kMaxPolylineFileBytes = std::uintmax_t{64} << 20;
+
+/// Throws IoError unless `path` is a regular file (not a folder, device or FIFO such as
+/// /dev/zero) of at most kMaxPolylineFileBytes; reads nothing. parse_source() calls it.
+void check_polyline_file(const std::filesystem::path& path);
+
 /// Parses the CLI syntax of DESIGN.md §4: "v:123", "f:77:0.2,0.3" (b0, b1; b2 = 1 - b0 - b1)
 /// or "poly:FILE" (one "face b0 b1" or "v:i" point a line, '#' comments). Validates against
-/// the mesh. Throws InvalidArgument (bad syntax, bad ids) or IoError (unreadable file).
+/// the mesh. Throws InvalidArgument (bad syntax, bad ids) or IoError (unreadable file, or one
+/// check_polyline_file() refuses).
 Source parse_source(std::string_view spec, const Mesh& mesh);
 
 }  // namespace gics

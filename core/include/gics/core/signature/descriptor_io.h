@@ -15,8 +15,9 @@ namespace gics {
 /// The sidecar of a descriptor file: FILE.npy -> FILE.json.
 std::filesystem::path sidecar_path(const std::filesystem::path& npy);
 
-/// Writes FILE.npy and FILE.json, each atomically. The sidecar records a checksum of the matrix,
-/// so a pair left inconsistent by an interrupted save is refused on load.
+/// Writes FILE.npy and FILE.json together, all or nothing (write_files_atomically()): when one
+/// cannot be written, neither appears and earlier files stay. The sidecar records a checksum of
+/// the matrix, so a pair left inconsistent by a crash between the two renames is refused on load.
 /// Throws InvalidArgument unless the path ends in .npy, IoError when writing fails.
 void save_descriptors(const std::filesystem::path& npy, const Descriptors& descriptors);
 
@@ -38,7 +39,11 @@ std::filesystem::path descriptor_cache_path(const std::filesystem::path& cache_d
 std::filesystem::path default_cache_dir();
 
 /// All-vertex descriptors of the solver's mesh, read from `cache_dir` when a matching file is
-/// there, else computed and saved there (a cache that cannot be written is not an error).
+/// there, else computed and saved there (a cache that cannot be written is not an error). An
+/// entry that fails validation in any way (malformed or truncated, a shape that overflows,
+/// another dtype, a folder in its place) is a miss: recomputed and replaced (a folder only when
+/// empty). Opening the cache first removes the temporaries of killed writers from `cache_dir`
+/// (remove_stale_temporaries()).
 Descriptors cached_descriptors(const GeodesicSolver& solver, const DescriptorOptions& options,
                                const std::filesystem::path& cache_dir);
 

@@ -26,7 +26,10 @@ struct Sampling {
 };
 
 struct SignatureOptions {
-  int samples = 100;        ///< n, the number of radii
+  /// The largest n accepted: a thousand times the paper's 100, far above any use, and small
+  /// enough that n radii of every vertex of a large mesh are not asked for by a typo.
+  static constexpr int kMaxSamples = 100'000;
+  int samples = 100;        ///< n, the number of radii, 1 to kMaxSamples
   double ls = 2.0;          ///< l_s, the sampling domain [0, l_s]
   Sampling sampling = {};   ///< f, x⁴ by default
   bool normalized = false;  ///< radii and lengths divided by d_max: scale invariant (off in
@@ -42,8 +45,8 @@ struct Signature {
   double dmax = 0.0;           ///< largest finite distance of the field
 };
 
-/// The n radii for a given d_max. Throws InvalidArgument on n < 1, l_s <= 0, or an f that is
-/// not increasing or has f(l_s) <= 0.
+/// The n radii for a given d_max. Throws InvalidArgument on n < 1 or above kMaxSamples (checked
+/// before anything is allocated), l_s <= 0, or an f that is not increasing or has f(l_s) <= 0.
 Eigen::VectorXd signature_radii(double dmax, const SignatureOptions& options = {});
 
 /// The signature of a distance field (#V values). Throws InvalidArgument when the field has

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+#include "work_limits.h"
+
+#include "gics/core/support/error.h"
+
+#include <cstdio>
+
+#include <unistd.h>
+
+namespace gics::cli {
+namespace {
+
+std::uint64_t physical_memory() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page <= 0) return std::uint64_t{8} << 30;  // unknown: assume 8 GiB
+  return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page);
+}
+
+}  // namespace
+
+void add_work_limit_options(CLI::App& app, WorkLimits& limits) {
+  app.add_option("--max-faces", limits.read.max_faces,
+                 "Refuse mesh files that declare more faces (or vertices) than this, before "
+                 "reading them")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--max-memory", limits.max_memory,
+                 "Refuse work whose estimated memory exceeds SIZE (e.g. 8G, 512M; default: half "
+                 "the physical memory), checked before the work starts")
+      ->transform(CLI::AsSizeValue(false));
+}
+
+std::uint64_t memory_budget(const WorkLimits& limits) {
+  return limits.max_memory > 0 ? limits.max_memory : physical_memory() / 2;
+}
+
+void check_memory(const WorkLimits& limits, double bytes, const std::string& what) {
+  const std::uint64_t budget = memory_budget(limits);
+  if (bytes <= static_cast<double>(budget)) return;
+  throw InvalidArgument(
+      what + " would need about " + format_bytes(bytes) + " of memory, more than the " +
+      format_bytes(static_cast<double>(budget)) + " allowed (" +
+      (limits.max_memory > 0 ? "--max-memory" : "half the physical memory; see --max-memory") +
+      ")");
+}
+
+std::string format_bytes(double bytes) {
+  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int unit = 0;
+  for (; bytes >= 1024.0 && unit < 6; ++unit) bytes /= 1024.0;
+  char text[64];
+  std::snprintf(text, sizeof text, unit > 0 && bytes < 10.0 ? "%.1f %s" : "%.0f %s", bytes,
+                units[unit]);
+  return text;
+}
+
+}  // namespace gics::cli
