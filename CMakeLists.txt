@@ -7,6 +7,7 @@ option(GICS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GICS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GICS_WERROR "Treat compiler warnings as errors" OFF)
 option(GICS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GICS_BUILD_FUZZ "Build the libFuzzer harnesses of the mesh readers (clang; instruments every target)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -19,6 +20,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GicsCompilerOptions)
 include(GicsDependencies)
+if(GICS_BUILD_FUZZ)
+  # Coverage for libFuzzer and ASan + UBSan on every target, gics_core included (tests/fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Where tests and benchmarks find meshes: shipped resources, and the shared research corpus
 # (absent in a user's fresh clone; tests needing it skip).
@@ -36,4 +43,7 @@ if(GICS_BUILD_TESTS)
 endif()
 if(GICS_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(GICS_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

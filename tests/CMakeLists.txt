@@ -9,6 +9,26 @@ target_compile_definitions(gics_test_support PRIVATE
   GICS_RESOURCES="${GICS_RESOURCES}" GICS_DATA="${GICS_DATA}" GICS_CLI="$<TARGET_FILE:gics>")
 gics_target_options(gics_test_support)
 
+# Under GICS_SANITIZE, tests preload Mesa's software rasterizer: Mesa dlclose()s it when a GL
+# context goes, and LeakSanitizer then reports what the driver still held as leaks of an
+# "<unknown module>" it can neither symbolize nor suppress (google/sanitizers#89). Kept mapped,
+# the driver's allocations stay reachable and nothing is reported. The ASan runtime must come
+# first. Commands under xvfb-run get it through `env` so that Xvfb itself runs without it.
+set(GICS_TEST_PRELOAD "")
+set(GICS_TEST_PRELOAD_COMMAND "")  # a list, for COMMAND
+set(GICS_TEST_PRELOAD_SH "")       # a string, for sh -c
+if(GICS_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE gics_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  find_file(GICS_MESA_SWRAST swrast_dri.so
+            PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
+  if(GICS_MESA_SWRAST)
+    set(GICS_TEST_PRELOAD "LD_PRELOAD=${gics_asan_runtime}:${GICS_MESA_SWRAST}")
+    set(GICS_TEST_PRELOAD_COMMAND env ${GICS_TEST_PRELOAD})
+    set(GICS_TEST_PRELOAD_SH "env ${GICS_TEST_PRELOAD}")
+  endif()
+endif()
+
 # gics_add_test(NAME SOURCES... [LABELS l...]): one GoogleTest program, its tests discovered
 # into ctest. Label slow tests "slow"; `ctest -LE slow` is the default run.
 function(gics_add_test name)
@@ -20,7 +40,8 @@ function(gics_add_test name)
   if(NOT labels)
     set(labels fast)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT "${GICS_TEST_PRELOAD}"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # core/, one folder per part of the library (core/README.md)
@@ -36,6 +57,15 @@ gics_add_test(reader_counts_test SOURCES core/mesh/reader_counts_test.cpp)
 gics_add_test(mesh_test SOURCES core/mesh/mesh_test.cpp)
 gics_add_test(procedural_test SOURCES core/mesh/procedural_test.cpp)
 gics_add_test(topology_test SOURCES core/mesh/topology_test.cpp)
+# The regression corpus of hostile files (issue #20), one test a file: adding or removing a file
+# (which touches its folder) rebuilds the test and so rediscovers its cases.
+gics_add_test(hostile_files_test SOURCES core/mesh/hostile_files_test.cpp)
+target_compile_definitions(hostile_files_test PRIVATE
+  GICS_HOSTILE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/hostile")
+file(GLOB_RECURSE _gics_hostile_files CONFIGURE_DEPENDS LIST_DIRECTORIES true
+     ${CMAKE_CURRENT_SOURCE_DIR}/data/hostile/*)
+set_source_files_properties(core/mesh/hostile_files_test.cpp PROPERTIES
+  OBJECT_DEPENDS "${_gics_hostile_files}")
 # core/geodesic/
 gics_add_test(cholesky_test SOURCES core/geodesic/cholesky_test.cpp)
 gics_add_test(dijkstra_solver_test SOURCES core/geodesic/dijkstra_solver_test.cpp)
@@ -91,7 +121,7 @@ add_executable(render_context_test render/context_test.cpp)
 target_link_libraries(render_context_test PRIVATE gics_render_test_support GTest::gtest_main)
 gics_target_options(render_context_test)
 add_test(NAME render_context_glfw_vs_egl
-         COMMAND sh -c "command -v xvfb-run >/dev/null || exit 77; exec xvfb-run -a \"$0\"" $<TARGET_FILE:render_context_test>)
+         COMMAND sh -c "command -v xvfb-run >/dev/null || exit 77; exec xvfb-run -a ${GICS_TEST_PRELOAD_SH} \"$0\"" $<TARGET_FILE:render_context_test>)
 set_tests_properties(render_context_glfw_vs_egl PROPERTIES LABELS fast SKIP_RETURN_CODE 77)
 
 # app/ (run the gics binary)
@@ -124,6 +154,18 @@ target_link_libraries(source_view_test PRIVATE gics::app)
 gics_add_test(cli_softmap_test SOURCES app/cli_softmap_test.cpp)
 add_dependencies(cli_softmap_test gics)
 
+# Hostile files through the CLI (issue #20): mutated meshes of every format through
+# `gics info --json`; only acceptances and one-line refusals pass (tests/tools/mutate_meshes.py).
+# 300 files in the default run, the issue's 3,000 labelled slow; failing files are kept.
+add_test(NAME mutate_meshes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/mutate_meshes.py --gics $<TARGET_FILE:gics>
+                 --count 300 --quiet --keep-dir ${CMAKE_CURRENT_BINARY_DIR}/mutate_meshes)
+set_tests_properties(mutate_meshes PROPERTIES LABELS fast TIMEOUT 1200)
+add_test(NAME mutate_meshes_full
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/mutate_meshes.py --gics $<TARGET_FILE:gics>
+                 --count 3000 --keep-dir ${CMAKE_CURRENT_BINARY_DIR}/mutate_meshes_full)
+set_tests_properties(mutate_meshes_full PROPERTIES LABELS slow TIMEOUT 10800)
+
 # Structure: core/'s folders include only the folders below them (core/README.md), and the check
 # reports each kind of violation on a tree it writes.
 add_test(NAME core_layers COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
@@ -146,7 +188,7 @@ if(GICS_BUILD_VIEWER)
     target_link_libraries(${name} PRIVATE gics_viewer_lib Qt6::Test)
     target_compile_definitions(${name} PRIVATE GICS_RESOURCES="${GICS_RESOURCES}")
     gics_target_options(${name})
-    add_test(NAME ${name} COMMAND ${ARG_COMMAND} $<TARGET_FILE:${name}>)
+    add_test(NAME ${name} COMMAND ${ARG_COMMAND} ${GICS_TEST_PRELOAD_COMMAND} $<TARGET_FILE:${name}>)
     set_tests_properties(${name} PROPERTIES LABELS fast TIMEOUT 300 ENVIRONMENT
                          "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer_config;${ARG_ENVIRONMENT}")
   endfunction()
@@ -163,24 +205,24 @@ if(GICS_BUILD_VIEWER)
     set_tests_properties(viewer_session_test PROPERTIES LABELS slow TIMEOUT 2400)
     # The scripted use of the README: pick, screenshot, quit (exit 1 on any error).
     add_test(NAME viewer_screenshot
-             COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> --pick spot:v:1000 --plot-overlay
+             COMMAND ${XVFB_RUN} -a ${GICS_TEST_PRELOAD_COMMAND} $<TARGET_FILE:gics-viewer> --pick spot:v:1000 --plot-overlay
                      --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshot.png --size 320x200 --quit)
     # Crest lines and curve matching, scripted: the layer, crest line 0 of spot as the query.
     add_test(NAME viewer_crest_screenshot
-             COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> --crest-lines --match-curve spot:0
+             COMMAND ${XVFB_RUN} -a ${GICS_TEST_PRELOAD_COMMAND} $<TARGET_FILE:gics-viewer> --crest-lines --match-curve spot:0
                      --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_crest.png --size 320x200 --quit)
     set_tests_properties(viewer_crest_screenshot PROPERTIES LABELS fast TIMEOUT 300 ENVIRONMENT
                          "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_cache;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer_config")
     # Soft map mode, scripted: spot onto itself, vertex 1000's distribution on the copy.
     add_test(NAME viewer_softmap_screenshot
-             COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> ${GICS_RESOURCES}/meshes/spot.obj
+             COMMAND ${XVFB_RUN} -a ${GICS_TEST_PRELOAD_COMMAND} $<TARGET_FILE:gics-viewer> ${GICS_RESOURCES}/meshes/spot.obj
                      ${GICS_RESOURCES}/meshes/spot.obj --soft-map 0:1:1000
                      --screenshot ${CMAKE_CURRENT_BINARY_DIR}/viewer_softmap.png --size 320x200 --quit)
     set_tests_properties(viewer_softmap_screenshot PROPERTIES LABELS fast TIMEOUT 300 ENVIRONMENT
                          "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_cache;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer_config")
     # A bad --pick is reported and the exit status says so.
     add_test(NAME viewer_bad_pick
-             COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gics-viewer> --pick spot:v:999999 --quit)
+             COMMAND ${XVFB_RUN} -a ${GICS_TEST_PRELOAD_COMMAND} $<TARGET_FILE:gics-viewer> --pick spot:v:999999 --quit)
     set_tests_properties(viewer_bad_pick PROPERTIES LABELS fast TIMEOUT 300 WILL_FAIL TRUE
                          ENVIRONMENT "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_cache;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer_config")
     set_tests_properties(viewer_screenshot PROPERTIES LABELS fast TIMEOUT 300 ENVIRONMENT

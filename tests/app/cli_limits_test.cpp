@@ -14,6 +14,17 @@
 namespace gics {
 namespace {
 
+/// "ulimit -v KB; " so that a regression fails fast instead of exhausting memory; nothing under
+/// AddressSanitizer, which reserves terabytes of address space for its shadow memory.
+std::string address_space_cap(long long kilobytes) {
+#if defined(__SANITIZE_ADDRESS__)
+  (void)kilobytes;
+  return "";
+#else
+  return "ulimit -v " + std::to_string(kilobytes) + "; ";
+#endif
+}
+
 namespace fs = std::filesystem;
 using test::run_command;
 
@@ -76,7 +87,7 @@ TEST(CliLimits, ARepeatedVertexListIsNotExpandedRepeatedly) {
   const auto file = test::write_temp_file("list.txt", list);
   const auto out = test::temp_dir() / "d.npy";
   const auto r =
-      run_command("ulimit -v 2000000; " +
+      run_command(address_space_cap(2000000) +
                   gics("descriptors " + big.string() + " --vertices \"$(cat " + file.string() +
                        ")\" -n 1000 --max-memory 1M -o " + out.string()));
   expect_refused(r, "descriptors of 100000 vertices x 1000 samples would need about 764 MiB");
@@ -106,7 +117,7 @@ TEST(CliLimits, EvalNegativesAreBoundedAndLeaveNoFolder) {
 
 TEST(CliLimits, PolylineFilesMustBeSmallRegularFiles) {
   // /dev/zero read 4.2 GB before; the address-space cap keeps a regression from doing so.
-  const std::string capped = "ulimit -v 4000000; ";
+  const std::string capped = address_space_cap(4000000);
   expect_refused(run_command(capped + gics("signature " + torus().string() + " -s poly:/dev/zero")),
                  "/dev/zero: not a regular file");
   const auto big = test::temp_dir() / "big.poly";

@@ -46,6 +46,13 @@ namespace {
 
 const QString kMeshes = QStringLiteral(GICS_RESOURCES "/meshes");
 constexpr int kSamples = 48;
+// A cancel takes effect at once: within half a second, or two under AddressSanitizer, which
+// runs this code several times slower.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr qint64 kCancelBoundMs = 2000;
+#else
+constexpr qint64 kCancelBoundMs = 500;
+#endif
 
 }  // namespace
 
@@ -242,7 +249,7 @@ class ViewerTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!session().descriptors_busy(), 5000);
     const qint64 stopped_ms = timer.elapsed();
     qInfo("exact descriptors stopped %lld ms after Cancel", static_cast<long long>(stopped_ms));
-    QVERIFY2(stopped_ms < 500, qPrintable(QString::number(stopped_ms)));
+    QVERIFY2(stopped_ms < kCancelBoundMs, qPrintable(QString::number(stopped_ms)));
     for (const ViewerShape& s : session().state().shapes) {
       QCOMPARE(s.descriptor_status, DescriptorStatus::cancelled);
       QVERIFY(!s.descriptors);

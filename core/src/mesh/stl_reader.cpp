@@ -12,6 +12,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -21,9 +22,9 @@
 namespace gics::detail {
 namespace {
 
-/// OpenMesh's omerr/omout/omlog, routed once per process from stderr/stdout into a buffer that
-/// each read through OpenMesh takes under a lock. (Connecting and disconnecting per read would
-/// leak a target each time: OpenMesh's multiplexer never deletes them.)
+/// OpenMesh's omerr/omout/omlog, pointed once per process at a buffer that each read through
+/// OpenMesh takes under a lock. Their stream buffers are swapped rather than their targets
+/// disconnected: OpenMesh's multiplexer never deletes a disconnected target (a leak).
 class OpenMeshLog {
  public:
   static OpenMeshLog& instance() {
@@ -42,15 +43,16 @@ class OpenMeshLog {
 
  private:
   OpenMeshLog() {
-    for (OpenMesh::mostream* stream : {&omerr(), &omout(), &omlog()}) {
-      stream->disconnect(std::cerr);
-      stream->disconnect(std::cout);
-      stream->disconnect(std::clog);
-      stream->connect(buffer_);
-    }
+    for (int i = 0; i < 3; ++i) saved_[i] = streams()[i]->rdbuf(&buffer_);
   }
+  ~OpenMeshLog() {
+    for (int i = 0; i < 3; ++i) streams()[i]->rdbuf(saved_[i]);
+  }
+  static std::array<std::ostream*, 3> streams() { return {&omerr(), &omout(), &omlog()}; }
+
   std::mutex mutex_;
-  std::ostringstream buffer_;
+  std::stringbuf buffer_;
+  std::array<std::streambuf*, 3> saved_{};
 };
 
 // OpenMesh's ASCII STL reader reads numbers, not keywords: a misspelt "vertx", a loop of four

@@ -174,7 +174,8 @@ MatrixXfRowMajor read_npy_f4_matrix(const std::filesystem::path& path) {
     throw FormatError(name + ": expected a 2-D array, shape is " + f.shape);
   check_data_size(f, name, rows, cols, sizeof(float));
   MatrixXfRowMajor values(rows, cols);
-  std::memcpy(values.data(), f.bytes.data() + f.data, f.bytes.size() - f.data);
+  if (values.size() > 0)  // an empty matrix has no data pointer to copy to
+    std::memcpy(values.data(), f.bytes.data() + f.data, f.bytes.size() - f.data);
   return values;
 }
 
