@@ -88,7 +88,7 @@ PolygonSoup read_off(const std::string& path, const std::string& text, const Rea
       throw FormatError(at(path, lines.line()) + "face " + std::to_string(f) +
                         ": expected the number of corners, found '" +
                         std::string(t[0].substr(0, 40)) + "'");
-    if (static_cast<long long>(t.size()) < n + 1)
+    if (n > static_cast<long long>(t.size()) - 1)  // not n + 1: n may be 2^63 - 1
       throw FormatError(at(path, lines.line()) + "face " + std::to_string(f) + " declares " +
                         std::to_string(n) + " corners but lists " + std::to_string(t.size() - 1));
     std::vector<long long> polygon(static_cast<size_t>(n));

@@ -204,6 +204,9 @@ TEST(AsciiOffReader, RefusesCountsTheBytesCannotHoldWithoutReservingThem) {
   expect_refused("huge.off", "OFF\n4 20000000 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n",
                  {"truncated", "20000000 faces", "after 4 vertices and 1 faces"});
   expect_refused("limit.off", "OFF\n4 2000000000 0\n0 0 0\n", {":2:", "limit of 100000000"});
+  // A corner count of 2^63 - 1 overflowed the check of the corners listed (found by fuzzing).
+  expect_refused("corners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9223372036854775807 0 1 2\n",
+                 {":6:", "declares 9223372036854775807 corners but lists 3"});
 }
 
 TEST(ReadLimits, EveryReaderRefusesMoreFacesThanTheCeiling) {
