@@ -5,6 +5,7 @@
 
 #include "gics/core/mesh/decimation.h"
 #include "gics/core/mesh/mesh_io.h"
+#include "gics/core/support/atomic_file.h"
 #include "gics/core/support/error.h"
 
 #include <iostream>
@@ -28,8 +29,11 @@ void run(const DecimateCommand& c, const WorkLimits& limits) {
   check_output_file(vertex_map_path(out));
   const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
   const Decimation d = decimate(mesh, c.vertices, {.prevent_normal_flips = !c.allow_flips});
-  write_off(out, d.mesh);
-  write_vertex_map(vertex_map_path(out), d.vertex_map);
+  // The mesh and its map together or not at all: a mesh without its map would be read by
+  // `gics stability` against a stale map of an earlier run.
+  write_files_atomically(
+      {{out, [&](std::ostream& s) { write_off(s, d.mesh); }},
+       {vertex_map_path(out), [&](std::ostream& s) { write_vertex_map(s, d.vertex_map); }}});
   if (d.mesh.n_vertices() > c.vertices)
     std::cerr << "gics: warning: no legal collapse left at " << d.mesh.n_vertices()
               << " vertices (asked for " << c.vertices << ")\n";

@@ -138,6 +138,23 @@ TEST(CliOutputs, ADescriptorMatrixNeverAppearsWithoutItsSidecar) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
+TEST(CliOutputs, ADecimatedMeshNeverAppearsWithoutItsVertexMap) {
+  // The map goes to a copy of /dev/full: its write fails after the mesh's temporary is complete,
+  // and the mesh must not be renamed into place (it was, written before the map).
+  const auto dir = test::temp_dir() / "decimate";
+  fs::create_directories(dir);
+  if (::mknod((dir / "low.vmap").c_str(), S_IFCHR | 0666, ::makedev(1, 7)) != 0 ||
+      !std::ofstream(dir / "low.vmap"))
+    GTEST_SKIP() << "cannot make device nodes here (not root, or a container's policy)";
+  const auto r = run_command(
+      gics("decimate " + torus().string() + " -n 100 -o " + (dir / "low.off").string()));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "low.off"));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
 TEST(CliOutputs, AWriteErrorOnStdoutFails) {
   for (const std::string& args :
        {"info " + torus().string() + " --json", "signature " + torus().string() + " -s v:0 -n 4",

@@ -78,9 +78,11 @@ SHARED_MESHES = ("single/aimatshape/fertility.off", "single/aimatshape/rocker-ar
 
 def bundled_meshes():
     """The OFF and OBJ meshes in the repository (resources/) and a few of the shared corpus."""
+    # Tracked meshes outside tests/ (the hostile corpus is seeded on its own, as it is).
     listed = subprocess.run(["git", "ls-files", "*.off", "*.obj"], cwd=ROOT, capture_output=True,
                             text=True, check=False).stdout.split()
-    paths = [ROOT / p for p in listed] or sorted((ROOT / "resources" / "meshes").glob("*.o[fb][fj]"))
+    paths = ([ROOT / p for p in listed if not p.startswith("tests/")]
+             or sorted((ROOT / "resources" / "meshes").glob("*.o[fb][fj]")))
     data = pathlib.Path(os.environ.get("GICS_DATA", ROOT.parent / "shared" / "data"))
     paths += [data / p for p in SHARED_MESHES if (data / p).is_file()]
     return {p.stem: convert_mesh.read_mesh(p) for p in paths if p.suffix in (".off", ".obj")}

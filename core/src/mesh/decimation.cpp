@@ -96,10 +96,12 @@ std::vector<int> nearest_vertex_map(const Mesh& low, const Mesh& high) {
   return map;
 }
 
+void write_vertex_map(std::ostream& out, std::span<const int> map) {
+  for (const int id : map) out << id + 1 << '\n';
+}
+
 void write_vertex_map(const std::filesystem::path& path, std::span<const int> map) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    for (const int id : map) out << id + 1 << '\n';
-  });
+  write_file_atomically(path, [&](std::ostream& out) { write_vertex_map(out, map); });
 }
 
 std::filesystem::path vertex_map_path(const std::filesystem::path& mesh_path) {

@@ -31,20 +31,22 @@ BuiltMesh load_mesh(const std::filesystem::path& path, const BuildOptions& optio
   return build_mesh(read_polygon_soup(path, limits), options, path.string());
 }
 
-void write_off(const std::filesystem::path& path, const Mesh& mesh) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    out << "OFF\n" << mesh.n_vertices() << ' ' << mesh.n_faces() << " 0\n";
-    char buffer[32];
-    for (int i = 0; i < mesh.n_vertices(); ++i) {
-      for (int c = 0; c < 3; ++c) {
-        const auto r = std::to_chars(buffer, buffer + sizeof buffer, mesh.V()(i, c));
-        out.write(buffer, r.ptr - buffer);
-        out << (c < 2 ? ' ' : '\n');
-      }
+void write_off(std::ostream& out, const Mesh& mesh) {
+  out << "OFF\n" << mesh.n_vertices() << ' ' << mesh.n_faces() << " 0\n";
+  char buffer[32];
+  for (int i = 0; i < mesh.n_vertices(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const auto r = std::to_chars(buffer, buffer + sizeof buffer, mesh.V()(i, c));
+      out.write(buffer, r.ptr - buffer);
+      out << (c < 2 ? ' ' : '\n');
     }
-    for (int f = 0; f < mesh.n_faces(); ++f)
-      out << "3 " << mesh.F()(f, 0) << ' ' << mesh.F()(f, 1) << ' ' << mesh.F()(f, 2) << '\n';
-  });
+  }
+  for (int f = 0; f < mesh.n_faces(); ++f)
+    out << "3 " << mesh.F()(f, 0) << ' ' << mesh.F()(f, 1) << ' ' << mesh.F()(f, 2) << '\n';
+}
+
+void write_off(const std::filesystem::path& path, const Mesh& mesh) {
+  write_file_atomically(path, [&](std::ostream& out) { write_off(out, mesh); });
 }
 
 }  // namespace gics

@@ -9,6 +9,7 @@
 #include "gics/core/mesh/mesh.h"
 
 #include <filesystem>
+#include <ostream>
 #include <span>
 #include <vector>
 
@@ -40,6 +41,9 @@ std::vector<int> nearest_vertex_map(const Mesh& low, const Mesh& high);
 /// low-res vertex k-1), so read_vts(path, high.n_vertices()) reads it back. Atomic; throws
 /// IoError.
 void write_vertex_map(const std::filesystem::path& path, std::span<const int> map);
+
+/// The text of write_vertex_map() into a stream (for write_files_atomically()).
+void write_vertex_map(std::ostream& out, std::span<const int> map);
 
 /// The vertex map written by `gics decimate` beside its output: FILE.off -> FILE.vmap.
 std::filesystem::path vertex_map_path(const std::filesystem::path& mesh_path);

@@ -5,6 +5,7 @@
 #include "gics/core/mesh/mesh_build.h"
 
 #include <filesystem>
+#include <ostream>
 
 namespace gics {
 
@@ -32,5 +33,8 @@ BuiltMesh load_mesh(const std::filesystem::path& path, const BuildOptions& optio
 /// Writes `mesh` as ASCII OFF with round-trip precision (vertex and face order kept). Atomic;
 /// throws IoError.
 void write_off(const std::filesystem::path& path, const Mesh& mesh);
+
+/// The OFF text of write_off() into a stream (for write_files_atomically()).
+void write_off(std::ostream& out, const Mesh& mesh);
 
 }  // namespace gics
