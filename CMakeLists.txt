@@ -7,6 +7,9 @@ option(GICS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GICS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GICS_WERROR "Treat compiler warnings as errors" OFF)
 option(GICS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(GICS_BUILD_PYTHON AUTO CACHE STRING
+    "Build the gics Python package: ON, OFF, or AUTO (when pybind11, Python's headers and numpy are found)")
+set_property(CACHE GICS_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 option(GICS_BUILD_FUZZ "Build the libFuzzer harnesses of the mesh readers (clang; instruments every target)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

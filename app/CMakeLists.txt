@@ -6,8 +6,20 @@ target_include_directories(gics_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/in
 target_link_libraries(gics_app PUBLIC gics::core gics::render)
 gics_target_options(gics_app)
 
-add_executable(gics
+# gics_scene: the scene `gics render` and `gics figure` draw, with the option parsing, limits and
+# progress bar it rests on; the Python package's gics.render() draws the same scene.
+add_library(gics_scene STATIC
   cli/cli_common.cpp
+  cli/output_paths.cpp
+  cli/progress_bar.cpp
+  cli/render_scene.cpp
+  cli/work_limits.cpp
+)
+target_include_directories(gics_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(gics_scene PUBLIC gics::core gics::app CLI11::CLI11)
+gics_target_options(gics_scene)
+
+add_executable(gics
   cli/crest_lines_command.cpp
   cli/curve_files.cpp
   cli/decimate_command.cpp
@@ -20,19 +32,18 @@ add_executable(gics
   cli/isocontours_command.cpp
   cli/main.cpp
   cli/match_curves_command.cpp
-  cli/output_paths.cpp
-  cli/progress_bar.cpp
   cli/render_command.cpp
-  cli/render_scene.cpp
   cli/signature_command.cpp
   cli/softmap_command.cpp
   cli/stability_command.cpp
-  cli/work_limits.cpp
 )
-target_link_libraries(gics PRIVATE gics::core gics::app CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(gics PRIVATE gics_scene nlohmann_json::nlohmann_json)
 gics_target_options(gics)
 target_compile_definitions(gics PRIVATE GICS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot-eval")
 
 if(GICS_BUILD_VIEWER)
   add_subdirectory(viewer)
+endif()
+if(GICS_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -20,6 +20,11 @@
 #   libstb-dev         stb               PNG writing and reading
 # The viewer (GICS_BUILD_VIEWER):
 #   qt6-base-dev       Qt 6              main window, docks, dialogs, settings, QTest
+# The Python package (GICS_BUILD_PYTHON):
+#   pybind11-dev       pybind11 2.10     the _gics extension module
+#   python3-dev        Python 3 headers  (Development.Module)
+#   python3-numpy      numpy             arrays in and out, without copies
+#   python3-pytest     pytest            its tests (tests/python/)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
@@ -69,4 +74,35 @@ if(GICS_BUILD_TESTS OR GICS_BUILD_BENCH)
 endif()
 if(GICS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
+endif()
+
+# The Python package: GICS_PYTHON is the decision (AUTO: when everything is found). Debian's
+# pybind11 and numpy are built for Debian's interpreter, so that one is preferred over whatever
+# `python3` comes first on PATH (pyenv, a virtualenv); -DPython3_EXECUTABLE=... overrides it.
+set(GICS_PYTHON OFF)
+if(NOT GICS_BUILD_PYTHON STREQUAL "OFF")
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  if(GICS_BUILD_PYTHON STREQUAL "AUTO")
+    find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+    if(Python3_FOUND)
+      find_package(pybind11 2.6 CONFIG QUIET)
+    endif()
+    if(Python3_FOUND AND pybind11_FOUND)
+      set(GICS_PYTHON ON)
+    else()
+      message(STATUS "gics Python package: off (needs python3-dev, python3-numpy and pybind11-dev; "
+                     "scripts/setup installs them)")
+    endif()
+  else()
+    find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+    find_package(pybind11 2.6 CONFIG REQUIRED)
+    set(GICS_PYTHON ON)
+  endif()
+endif()
+if(GICS_PYTHON)
+  message(STATUS "gics Python package: on, for ${Python3_EXECUTABLE} (${Python3_VERSION})")
+  # The extension links the static libraries into a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()

@@ -231,3 +231,36 @@ if(GICS_BUILD_VIEWER)
     message(STATUS "xvfb-run not found: viewer_test (GL, under xvfb-run) is not registered")
   endif()
 endif()
+
+# The Python package (app/python/): pytest, one ctest test a file of tests/python/, the fast
+# tests by default and those marked slow under the label slow; and the examples, run as a user
+# runs them. Exit code 5 (pytest collected nothing for the marker) counts as skipped.
+if(GICS_PYTHON)
+  set(GICS_PYTHON_TEST_ENV
+      "PYTHONPATH=${GICS_PYTHON_DIR}" "GICS_CLI=$<TARGET_FILE:gics>" "GICS_RESOURCES=${GICS_RESOURCES}"
+      "GICS_DATA=${GICS_DATA}" "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/python_cache" "MPLBACKEND=Agg"
+      "PYTHONDONTWRITEBYTECODE=1" ${GICS_TEST_PRELOAD})
+  file(GLOB GICS_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_test ${GICS_PYTHON_TESTS})
+    get_filename_component(_name ${_test} NAME_WE)
+    foreach(_kind fast slow)
+      set(_marker "not slow")
+      set(_suffix "")
+      if(_kind STREQUAL "slow")
+        set(_marker "slow")
+        set(_suffix "_slow")
+      endif()
+      add_test(NAME python_${_name}${_suffix}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -m ${_marker} ${_test})
+      set_tests_properties(python_${_name}${_suffix} PROPERTIES LABELS ${_kind} SKIP_RETURN_CODE 5
+                           TIMEOUT 600 ENVIRONMENT "${GICS_PYTHON_TEST_ENV}")
+    endforeach()
+  endforeach()
+  foreach(_example two_shapes geodesic_field)
+    add_test(NAME python_example_${_example}
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/${_example}.py
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/python_examples)
+    set_tests_properties(python_example_${_example} PROPERTIES LABELS fast TIMEOUT 300
+                         ENVIRONMENT "${GICS_PYTHON_TEST_ENV}")
+  endforeach()
+endif()

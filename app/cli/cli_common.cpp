@@ -4,8 +4,6 @@
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/support/error.h"
 
-#include <charconv>
-
 namespace gics::cli {
 
 BuiltMesh load_input_mesh(const WorkLimits& limits, const std::string& path,
@@ -95,21 +93,10 @@ SignatureOptions to_signature_options(const SignatureFlags& flags) {
   o.samples = flags.samples;
   o.ls = flags.ls;
   o.normalized = flags.normalized;
-  const std::string& s = flags.sampling;
-  if (s == "x") {
-    o.sampling = Sampling::power(1);
-  } else if (s == "x2") {
-    o.sampling = Sampling::power(2);
-  } else if (s == "x4") {
-    o.sampling = Sampling::power(4);
-  } else if (s.rfind("pow:", 0) == 0) {
-    double p = 0;
-    const auto [ptr, ec] = std::from_chars(s.data() + 4, s.data() + s.size(), p);
-    if (ec != std::errc() || ptr != s.data() + s.size())
-      throw InvalidArgument("--sampling: '" + s + "' is not pow:P with a number P");
-    o.sampling = Sampling::power(p);
-  } else {
-    throw InvalidArgument("--sampling: unknown function '" + s + "' (expected x, x2, x4 or pow:P)");
+  try {
+    o.sampling = parse_sampling(flags.sampling);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(std::string("--") + e.what());  // "--sampling: ..."
   }
   signature_radii(1.0, o);  // validates n and l_s now, before any work
   return o;

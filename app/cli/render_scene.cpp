@@ -71,6 +71,18 @@ int parse_isolines(const std::string& text) {
   throw InvalidArgument("--isolines '" + text + "': expected a count from 1 to 1000, or all");
 }
 
+/// Throws InvalidArgument on an option that needs no mesh to be refused.
+void check_scene_options(const RenderSceneOptions& c) {
+  render::parse_colormap(c.colormap);
+  if (!(c.line_width > 0.0f) || c.line_width > 100.0f)
+    throw InvalidArgument("--line-width must be in (0, 100] pixels");
+  if (c.columns < 0) throw InvalidArgument("--columns must not be negative");
+  parse_isolines(c.isolines);
+  if (c.up != "auto") render::parse_up_axis(c.up);
+  to_signature_options(c.flags);
+  parse_method(c.flags.method);
+}
+
 }  // namespace
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -165,35 +177,62 @@ void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& c) {
 }
 
 RenderScene build_render_scene(const RenderSceneOptions& c, const WorkLimits& limits) {
-  const render::Colormap colormap = render::parse_colormap(c.colormap);
+  check_scene_options(c);  // before the meshes are read
   if (!c.scalars.empty() && c.scalars.size() != c.meshes.size())
     throw InvalidArgument("--scalar: give one file per mesh (" + std::to_string(c.meshes.size()) +
                           ")");
-  if (!(c.line_width > 0.0f) || c.line_width > 100.0f)
-    throw InvalidArgument("--line-width must be in (0, 100] pixels");
-  if (c.columns < 0) throw InvalidArgument("--columns must not be negative");
+  check_source_files(c.sources);
+  SceneInput input;
+  for (const auto& path : c.meshes) {
+    input.meshes.push_back(load_input_mesh(limits, path).mesh);
+    input.names.push_back(path);
+  }
+  for (std::size_t i = 0; i < c.scalars.size(); ++i) {
+    Eigen::VectorXd v = read_npy_vector(c.scalars[i]);
+    if (v.size() != input.meshes[i].n_vertices())
+      throw InvalidArgument(c.scalars[i] + ": " + std::to_string(v.size()) + " values for " +
+                            c.meshes[i] + " with " + std::to_string(input.meshes[i].n_vertices()) +
+                            " vertices");
+    input.scalars.push_back(std::move(v));
+  }
+  if (!c.scalars.empty()) input.scalar_label = std::filesystem::path(c.scalars[0]).stem().string();
+  if (!c.sources.empty()) {
+    input.source = parse_sources(c.sources, input.meshes[0]);
+    input.source_label = c.sources.size() == 1 ? c.sources[0] : "(source set)";
+  }
+  return build_render_scene(c, std::move(input), limits);
+}
+
+RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
+                               const WorkLimits& limits, const Progress& progress) {
+  check_scene_options(c);
+  const render::Colormap colormap = render::parse_colormap(c.colormap);
+  const std::vector<Mesh>& meshes = input.meshes;
+  if (input.names.size() != meshes.size())
+    throw InvalidArgument("give one name per mesh (" + std::to_string(meshes.size()) + ")");
+  if (meshes.empty()) throw InvalidArgument("no mesh to render");
+  if (!input.scalars.empty() && input.scalars.size() != meshes.size())
+    throw InvalidArgument("scalars: give one per mesh (" + std::to_string(meshes.size()) + ")");
   const int isolines = parse_isolines(c.isolines);
   const bool auto_up = c.up == "auto";
   const render::UpAxis up = auto_up ? render::UpAxis::pos_y : render::parse_up_axis(c.up);
   const SignatureOptions options = to_signature_options(c.flags);
   const Method method = parse_method(c.flags.method);
 
-  check_source_files(c.sources);
-  std::vector<Mesh> meshes;
-  for (const auto& path : c.meshes) meshes.push_back(load_input_mesh(limits, path).mesh);
-  const bool has_source = !c.sources.empty();
+  const bool has_source = input.source.has_value();
   const std::set<std::string> layers = layers_of(c, has_source, meshes.size());
   if (layers.contains("signature-distance"))
     for (std::size_t i = 0; i < meshes.size(); ++i)
       check_memory(limits, descriptor_bytes(meshes[i].n_vertices(), options.samples),
-                   "descriptors of " + c.meshes[i] + " (" + std::to_string(meshes[i].n_vertices()) +
-                       " vertices x " + std::to_string(options.samples) + " samples)");
+                   "descriptors of " + input.names[i] + " (" +
+                       std::to_string(meshes[i].n_vertices()) + " vertices x " +
+                       std::to_string(options.samples) + " samples)");
 
   RenderScene out;
   render::Scene& scene = out.scene;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     auto shape = std::make_shared<render::ShapeView>(
-        std::filesystem::path(c.meshes[i]).stem().string(), meshes[i]);
+        std::filesystem::path(input.names[i]).stem().string(), meshes[i]);
     shape->up = auto_up ? render::guess_up_axis(shape->positions()) : up;
     scene.shapes.push_back(std::move(shape));
   }
@@ -207,20 +246,21 @@ RenderScene build_render_scene(const RenderSceneOptions& c, const WorkLimits& li
   scene.shared_camera = !c.own_scale;
 
   std::vector<Eigen::VectorXd> fields;  // what colours each shape, for one shared range
-  if (!c.scalars.empty()) {
+  if (!input.scalars.empty()) {
     for (std::size_t i = 0; i < meshes.size(); ++i) {
-      Eigen::VectorXd v = read_npy_vector(c.scalars[i]);
+      Eigen::VectorXd& v = input.scalars[i];
       if (v.size() != meshes[i].n_vertices())
-        throw InvalidArgument(c.scalars[i] + ": " + std::to_string(v.size()) + " values for " +
-                              c.meshes[i] + " with " + std::to_string(meshes[i].n_vertices()) +
+        throw InvalidArgument("scalars of " + input.names[i] + ": " + std::to_string(v.size()) +
+                              " values for " + std::to_string(meshes[i].n_vertices()) +
                               " vertices");
       scene.shapes[i]->set_scalar(app::to_float(v));
       fields.push_back(std::move(v));
     }
-    scene.overlays.colorbar_label = std::filesystem::path(c.scalars[0]).stem().string();
+    scene.overlays.colorbar_label = input.scalar_label;
   }
   if (has_source) {
-    const Source source = parse_sources(c.sources, meshes[0]);
+    const Source& source = *input.source;
+    validate(source, meshes[0]);
     const auto solver = make_solver(meshes[0], method);
     const app::SourceView view =
         app::compute_source_view(meshes[0], *solver, source, options, isolines);
@@ -249,7 +289,7 @@ RenderScene build_render_scene(const RenderSceneOptions& c, const WorkLimits& li
         scene.scalar.isoline_levels.push_back(static_cast<float>(view.contour_radii[i]));
     }
     if (layers.contains("signature-distance")) {
-      install_interrupt_handler();
+      if (!progress) install_interrupt_handler();
       fields.clear();
       DescriptorOptions d_options;
       d_options.signature = options;
@@ -258,11 +298,20 @@ RenderScene build_render_scene(const RenderSceneOptions& c, const WorkLimits& li
       for (std::size_t i = 0; i < meshes.size(); ++i) {
         const auto target_solver = make_solver(meshes[i], method);
         Descriptors d;
-        {
-          ProgressBar bar(std::filesystem::path(c.meshes[i]).filename().string());
+        const auto describe = [&] {
+          return c.no_cache ? compute_descriptors(*target_solver, {}, d_options)
+                            : cached_descriptors(*target_solver, d_options, cache);
+        };
+        if (progress) {
+          const double n = static_cast<double>(meshes.size());
+          d_options.progress = [&progress, i, n](double f) {
+            return progress((static_cast<double>(i) + f) / n);
+          };
+          d = describe();
+        } else {
+          ProgressBar bar(std::filesystem::path(input.names[i]).filename().string());
           d_options.progress = bar.callback();
-          d = c.no_cache ? compute_descriptors(*target_solver, {}, d_options)
-                         : cached_descriptors(*target_solver, d_options, cache);
+          d = describe();
         }
         Eigen::VectorXd distances = distance_map(view.signature, d);
         scene.shapes[i]->set_scalar(app::to_float(distances));
@@ -274,8 +323,8 @@ RenderScene build_render_scene(const RenderSceneOptions& c, const WorkLimits& li
       scene.overlays.colorbar_label = "D_GICS to the source";
     }
     scene.overlays.plot = true;
-    scene.overlays.plot_title = "GICS signature of " + scene.shapes[0]->name() + " " +
-                                (c.sources.size() == 1 ? c.sources[0] : "(source set)");
+    scene.overlays.plot_title =
+        "GICS signature of " + scene.shapes[0]->name() + " " + input.source_label;
     scene.overlays.plot_x_label = app::radius_axis_label(options.normalized);
     scene.overlays.plot_y_label = app::length_axis_label(options.normalized);
     scene.overlays.plot_series = {app::signature_series(view.signature, "")};

@@ -10,6 +10,7 @@
 #include "gics/render/scene.h"
 
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -49,10 +50,26 @@ struct RenderScene {
   Eigen::Vector3f facing = Eigen::Vector3f::Zero();
 };
 
-/// Loads the meshes (within `limits`), solves the source and descriptors as the layers ask and
-/// builds the scene (cameras not fitted: see frame_cameras). Throws InvalidArgument on bad
-/// options or descriptors that would not fit in memory.
+/// What a scene shows, already in memory: the Python package's gics.render() passes arrays.
+struct SceneInput {
+  std::vector<Mesh> meshes;
+  std::vector<std::string> names;        ///< one per mesh: cell labels and messages
+  std::vector<Eigen::VectorXd> scalars;  ///< one per mesh, or none
+  std::string scalar_label;              ///< the colorbar's label for `scalars`
+  std::optional<Source> source;          ///< on meshes[0]
+  std::string source_label;              ///< how the plot title names the source
+};
+
+/// Loads the meshes (within `limits`), the scalars and the sources of `o`, then the overload
+/// below. Descriptor progress goes to a bar on stderr, and Ctrl-C cancels.
 RenderScene build_render_scene(const RenderSceneOptions& o, const WorkLimits& limits);
+
+/// Solves the source and descriptors as the layers of `o` ask and builds the scene (cameras not
+/// fitted: see frame_cameras); o.meshes, o.scalars and o.sources are not read. `progress`, when
+/// given, receives the fraction of the descriptors done (all meshes) instead of a bar on stderr.
+/// Throws InvalidArgument on bad options or descriptors that would not fit in memory.
+RenderScene build_render_scene(const RenderSceneOptions& o, SceneInput input,
+                               const WorkLimits& limits, const Progress& progress = {});
 
 /// Fits the cameras for cells of `cell_aspect`: `view` (a standard view) or `camera`
 /// ("az,el,dist") when given, else facing the source on the first shape when there is one,

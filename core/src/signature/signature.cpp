@@ -5,6 +5,7 @@
 #include "gics/core/support/error.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <span>
 
@@ -25,6 +26,21 @@ Sampling Sampling::custom(std::function<double(double)> f, std::string name) {
   s.function = std::move(f);
   s.name = std::move(name);
   return s;
+}
+
+Sampling parse_sampling(std::string_view name) {
+  if (name == "x") return Sampling::power(1);
+  if (name == "x2") return Sampling::power(2);
+  if (name == "x4") return Sampling::power(4);
+  const std::string s(name);
+  if (name.starts_with("pow:")) {
+    double p = 0;
+    const auto [ptr, ec] = std::from_chars(s.data() + 4, s.data() + s.size(), p);
+    if (ec != std::errc() || ptr != s.data() + s.size())
+      throw InvalidArgument("sampling: '" + s + "' is not pow:P with a number P");
+    return Sampling::power(p);
+  }
+  throw InvalidArgument("sampling: unknown function '" + s + "' (expected x, x2, x4 or pow:P)");
 }
 
 double Sampling::operator()(double x) const {

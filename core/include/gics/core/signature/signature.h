@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace gics {
 
@@ -24,6 +25,10 @@ struct Sampling {
   static Sampling custom(std::function<double(double)> f, std::string name);
   double operator()(double x) const;
 };
+
+/// A sampling by name: "x", "x2", "x4" or "pow:P" (f(x) = x^P, P > 0). Throws InvalidArgument
+/// ("sampling: unknown function 'x3' ...").
+Sampling parse_sampling(std::string_view name);
 
 struct SignatureOptions {
   /// The largest n accepted: a thousand times the paper's 100, far above any use, and small

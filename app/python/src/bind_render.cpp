@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: MIT
+// gics.render(): the scene of `gics render` (render_scene.h), headless, into an RGBA array.
+#include "bindings.h"
+#include "conversions.h"
+#include "python_call.h"
+
+#include "gics/core/support/error.h"
+#include "gics/render/context.h"
+#include "gics/render/renderer.h"
+#include "render_scene.h"
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace gics::python {
+namespace {
+
+std::vector<std::string> layers_of(py::handle show) {
+  if (show.is_none()) return {};
+  if (py::isinstance<py::str>(show)) return {show.cast<std::string>()};
+  return show.cast<std::vector<std::string>>();
+}
+
+std::string join_floats(const std::vector<double>& values) {
+  std::ostringstream out;
+  out.precision(17);
+  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
+  return out.str();
+}
+
+}  // namespace
+
+void bind_render(py::module_& m) {
+  m.def(
+      "render",
+      [](py::handle meshes_in, py::object source, py::object names, py::object scalars,
+         std::string scalar_label, py::object show, std::pair<int, int> size, int supersample,
+         py::object scale, bool transparent, bool overlays, std::string view, py::object camera,
+         bool orthographic, std::string colormap, py::object range, std::string up,
+         py::object isolines, float line_width, bool flat, int columns, bool own_scale, int best,
+         int samples, double ls, py::handle sampling, bool normalized, std::string method,
+         py::object cache_dir, std::string gl, py::object progress) {
+        cli::RenderSceneOptions o;
+        o.show = layers_of(show);
+        o.colormap = colormap;
+        if (!range.is_none()) o.range = join_floats(range.cast<std::vector<double>>());
+        o.up = up;
+        o.isolines = py::str(isolines).cast<std::string>();
+        o.line_width = line_width;
+        o.flat = flat;
+        o.columns = columns;
+        o.own_scale = own_scale;
+        o.best = best;
+        o.flags.samples = samples;
+        o.flags.ls = ls;
+        o.flags.normalized = normalized;
+        o.flags.method = method;
+        const SignatureOptions checked = signature_options(samples, ls, sampling, normalized);
+        o.flags.sampling = py::isinstance<py::str>(sampling)
+                               ? sampling.cast<std::string>()
+                               : "pow:" + std::to_string(checked.sampling.exponent);
+        if (cache_dir.is_none() ||
+            (py::isinstance<py::bool_>(cache_dir) && !cache_dir.cast<bool>()))
+          o.no_cache = true;
+        else if (!py::isinstance<py::bool_>(cache_dir))
+          o.cache_dir = py::str(cache_dir).cast<std::string>();
+
+        const auto [width, height] = size;
+        if (width < 1 || height < 1 || width > cli::kMaxImageSide || height > cli::kMaxImageSide)
+          throw InvalidArgument("size must be (width, height), each 1 to " +
+                                std::to_string(cli::kMaxImageSide) + " pixels");
+        if (supersample < 1 || supersample > 8) throw InvalidArgument("supersample must be 1 to 8");
+        const cli::WorkLimits limits;
+        cli::check_image_memory(limits, width, height, supersample);
+        float pixel_scale = render::figure_scale(width, height);
+        if (!scale.is_none() &&
+            !(py::isinstance<py::str>(scale) && scale.cast<std::string>() == "auto")) {
+          pixel_scale = scale.cast<float>();
+          if (!(pixel_scale >= 0.1f && pixel_scale <= 20.0f))
+            throw InvalidArgument("scale must be 'auto' or 0.1 to 20");
+        }
+        std::string camera_text;
+        if (!camera.is_none()) camera_text = join_floats(camera.cast<std::vector<double>>());
+        const render::ContextBackend backend = render::parse_context_backend(gl);
+
+        cli::SceneInput input;
+        std::vector<std::shared_ptr<PyMesh>> meshes;
+        if (py::isinstance<PyMesh>(meshes_in))
+          meshes.push_back(meshes_in.cast<std::shared_ptr<PyMesh>>());
+        else
+          for (py::handle item : meshes_in) meshes.push_back(mesh_of(item));
+        std::vector<std::string> given_names =
+            names.is_none() ? std::vector<std::string>{} : names.cast<std::vector<std::string>>();
+        if (!given_names.empty() && given_names.size() != meshes.size())
+          throw InvalidArgument("names: give one per mesh (" + std::to_string(meshes.size()) + ")");
+        for (std::size_t i = 0; i < meshes.size(); ++i) {
+          input.meshes.push_back(*meshes[i]);
+          input.names.push_back(given_names.empty() ? meshes[i]->name : given_names[i]);
+        }
+        if (!scalars.is_none()) {
+          for (py::handle s : scalars) {
+            const auto a =
+                py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(s);
+            if (!a || a.ndim() != 1) throw InvalidArgument("scalars: one 1-D array per mesh");
+            input.scalars.emplace_back(Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0)));
+          }
+          input.scalar_label = scalar_label;
+        }
+        if (!source.is_none()) {
+          input.source = to_source(source);
+          // As the CLI names it: "v:12", "f:3:0.2,0.3", ... ("(source set)" for several).
+          std::string label = py::repr(py::cast(*input.source)).cast<std::string>();
+          if (label.starts_with("gics.Source(") && label.ends_with(")"))
+            label = label.substr(12, label.size() - 13);
+          input.source_label = input.source->elements.size() == 1 ? label : "(source set)";
+        }
+
+        std::vector<std::uint8_t> rgba = run_long(progress, [&](const Progress& p) {
+          cli::RenderScene rendered = cli::build_render_scene(o, std::move(input), limits, p);
+          render::Scene& scene = rendered.scene;
+          scene.overlays.enabled = overlays;
+          const render::CellRect cell =
+              render::Renderer::cell_rect(scene, width, height, 0, pixel_scale);
+          cli::frame_cameras(
+              rendered,
+              static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1)), view,
+              camera_text, orthographic);
+          const auto context = render::create_context(backend);
+          render::Renderer renderer;
+          const render::ExportOptions options{width,       height,   supersample,
+                                              transparent, overlays, pixel_scale};
+          return std::move(renderer.render_image(scene, options).rgba);
+        });
+        auto array = to_numpy(std::move(rgba));
+        return array.reshape(
+            {static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width), py::ssize_t{4}});
+      },
+      py::arg("meshes"), py::arg("source") = py::none(), py::kw_only(),
+      py::arg("names") = py::none(), py::arg("scalars") = py::none(), py::arg("scalar_label") = "",
+      py::arg("show") = py::none(), py::arg("size") = std::pair<int, int>{1280, 720},
+      py::arg("supersample") = 2, py::arg("scale") = "auto", py::arg("transparent") = false,
+      py::arg("overlays") = true, py::arg("view") = "", py::arg("camera") = py::none(),
+      py::arg("orthographic") = false, py::arg("colormap") = "viridis",
+      py::arg("range") = py::none(), py::arg("up") = "auto", py::arg("isolines") = 14,
+      py::arg("line_width") = 2.0f, py::arg("flat") = false, py::arg("columns") = 0,
+      py::arg("own_scale") = false, py::arg("best") = 1, GICS_SIGNATURE_KWARGS,
+      py::arg("method") = "exact", py::arg("cache_dir") = true, py::arg("gl") = "auto",
+      py::arg("progress") = py::none(), R"doc(
+Renders what `gics render` draws into an (height, width, 4) uint8 RGBA array, headless (EGL).
+
+meshes: a Mesh or a list of them, one grid cell each, upright (`up`: auto, +y, -z, ...).
+source: on the first mesh; by default one mesh shows its geodesic field and isocontours, several
+show the D_GICS heatmap to the source's signature on every mesh, best matches marked.
+show: layers ("field", "signature-distance", "isolines", "curves", "wireframe").
+scalars: one per-vertex array per mesh to colour by (colormap, range=(min, max)).
+size=(width, height); scale: "auto" (text and lines proportional to the image) or a factor;
+view: front, back, left, right, top, bottom; camera=(azimuth, elevation, distance).
+method: the geodesics, "exact" as in `gics render`; the heatmap's all-vertex descriptors are then
+exact too, minutes per shape the first time: method="heat" takes seconds. cache_dir: where those
+descriptors are cached, True (the default) for the user cache that `gics` shares, a folder, or
+None to compute them without a cache.)doc");
+}
+
+}  // namespace gics::python

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+#include "conversions.h"
+
+#include "gics/core/support/error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gics::python {
+
+std::shared_ptr<PyMesh> make_py_mesh(Mesh&& mesh, std::string name, MeshReport report) {
+  return std::make_shared<PyMesh>(std::move(mesh), std::move(name), std::move(report));
+}
+
+std::shared_ptr<BoundSolver> make_bound_solver(std::shared_ptr<PyMesh> mesh,
+                                               const std::string& method) {
+  const Method m = parse_method(method);
+  auto bound = std::make_shared<BoundSolver>();
+  {
+    py::gil_scoped_release release;  // the precomputation (a factorization) may take a while
+    bound->solver = make_solver(*mesh, m);
+  }
+  bound->mesh = std::move(mesh);
+  return bound;
+}
+
+std::shared_ptr<BoundSolver> solver_of(py::handle mesh_or_solver, const std::string& method) {
+  if (py::isinstance<BoundSolver>(mesh_or_solver))
+    return mesh_or_solver.cast<std::shared_ptr<BoundSolver>>();
+  if (py::isinstance<PyMesh>(mesh_or_solver))
+    return make_bound_solver(mesh_or_solver.cast<std::shared_ptr<PyMesh>>(), method);
+  throw py::type_error("expected a gics.Mesh or a gics.GeodesicSolver, got " +
+                       std::string(py::str(py::type::of(mesh_or_solver).attr("__name__"))));
+}
+
+std::shared_ptr<PyMesh> mesh_of(py::handle mesh_or_solver) {
+  if (py::isinstance<BoundSolver>(mesh_or_solver))
+    return mesh_or_solver.cast<std::shared_ptr<BoundSolver>>()->mesh;
+  if (py::isinstance<PyMesh>(mesh_or_solver)) return mesh_or_solver.cast<std::shared_ptr<PyMesh>>();
+  throw py::type_error("expected a gics.Mesh or a gics.GeodesicSolver, got " +
+                       std::string(py::str(py::type::of(mesh_or_solver).attr("__name__"))));
+}
+
+namespace {
+
+bool is_integer(py::handle object) {
+  if (PyBool_Check(object.ptr())) return false;
+  if (PyLong_Check(object.ptr())) return true;
+  // numpy integer scalars
+  return py::isinstance(object, py::module_::import("numpy").attr("integer"));
+}
+
+int to_vertex_id(py::handle object) {
+  const long long v = object.cast<long long>();
+  if (v < 0 || v > std::numeric_limits<int>::max())
+    throw InvalidArgument("vertex " + std::to_string(v) + " is out of range");
+  return static_cast<int>(v);
+}
+
+void append_source(py::handle object, Source& out) {
+  if (py::isinstance<Source>(object)) {
+    for (const SourceElement& e : object.cast<const Source&>().elements) out.elements.push_back(e);
+  } else if (py::isinstance<SurfacePoint>(object)) {
+    out.elements.emplace_back(object.cast<SurfacePoint>());
+  } else if (is_integer(object)) {
+    out.elements.emplace_back(to_vertex_id(object));
+  } else if (py::isinstance<py::list>(object) || py::isinstance<py::tuple>(object)) {
+    for (py::handle item : object) append_source(item, out);
+  } else {
+    throw py::type_error(
+        "a source is a vertex id, a gics.SurfacePoint, a gics.Source (gics.vertex, "
+        "gics.surface_point, gics.polyline) or a list of them; got " +
+        std::string(py::str(py::type::of(object).attr("__name__"))));
+  }
+}
+
+}  // namespace
+
+Source to_source(py::handle object) {
+  Source source;
+  append_source(object, source);
+  if (source.elements.empty()) throw InvalidArgument("the source is empty");
+  return source;
+}
+
+std::vector<int> to_vertex_list(py::handle object, int n_vertices) {
+  std::vector<int> ids;
+  if (object.is_none()) return ids;
+  const auto check = [&](long long v) {
+    if (v < 0 || v >= n_vertices)
+      throw InvalidArgument("vertex " + std::to_string(v) + " is out of range (the mesh has " +
+                            std::to_string(n_vertices) + " vertices)");
+    return static_cast<int>(v);
+  };
+  if (is_integer(object)) return {check(object.cast<long long>())};
+  const py::array array = py::array::ensure(object);
+  if (!array || array.ndim() != 1 ||
+      (array.size() > 0 && array.dtype().kind() != 'i' && array.dtype().kind() != 'u'))
+    throw py::type_error("vertices must be None, an int or a 1-D sequence of ints");
+  const auto as_int64 = py::array_t<long long, py::array::c_style | py::array::forcecast>(array);
+  ids.reserve(static_cast<std::size_t>(as_int64.size()));
+  for (py::ssize_t i = 0; i < as_int64.size(); ++i) ids.push_back(check(as_int64.data()[i]));
+  if (ids.empty()) throw InvalidArgument("vertices is empty (pass None for all vertices)");
+  return ids;
+}
+
+SignatureOptions signature_options(int samples, double ls, py::handle sampling, bool normalized,
+                                   bool components) {
+  SignatureOptions o;
+  o.samples = samples;
+  o.ls = ls;
+  o.normalized = normalized;
+  o.components = components;
+  if (py::isinstance<py::str>(sampling))
+    o.sampling = parse_sampling(sampling.cast<std::string>());
+  else if (py::isinstance<py::float_>(sampling) || is_integer(sampling))
+    o.sampling = Sampling::power(sampling.cast<double>());
+  else
+    throw py::type_error("sampling must be 'x', 'x2', 'x4', 'pow:P' or a positive exponent");
+  signature_radii(1.0, o);  // n and l_s checked before any work
+  return o;
+}
+
+}  // namespace gics::python

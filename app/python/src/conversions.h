@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+// Python objects to core types and back: sources, vertex lists, signature options, solvers
+// bound to the meshes they need, and arrays handed to numpy without a copy.
+#pragma once
+
+#include "gics/core/geodesic/geodesic.h"
+#include "gics/core/mesh/mesh.h"
+#include "gics/core/mesh/mesh_build.h"
+#include "gics/core/signature/signature.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gics::python {
+
+namespace py = pybind11;
+
+/// gics.Mesh: a Mesh with the name it was read or made under and what building it found.
+struct PyMesh : Mesh {
+  PyMesh(Mesh&& mesh, std::string name_, MeshReport report_ = {})
+      : Mesh(std::move(mesh)), name(std::move(name_)), report(std::move(report_)) {}
+  std::string name;
+  MeshReport report;
+};
+
+/// A new gics.Mesh.
+std::shared_ptr<PyMesh> make_py_mesh(Mesh&& mesh, std::string name, MeshReport report = {});
+
+/// A solver with the mesh it is bound to: the Python object keeps the mesh alive however the
+/// caller drops its own reference (GeodesicSolver holds only a reference to it).
+struct BoundSolver {
+  std::shared_ptr<PyMesh> mesh;
+  std::unique_ptr<GeodesicSolver> solver;
+};
+
+/// A solver of `method` for `mesh` with default options.
+std::shared_ptr<BoundSolver> make_bound_solver(std::shared_ptr<PyMesh> mesh,
+                                               const std::string& method);
+
+/// The solver of `mesh_or_solver`: the given GeodesicSolver (its method then wins), or a new one
+/// of `method` for a Mesh. Throws TypeError otherwise.
+std::shared_ptr<BoundSolver> solver_of(py::handle mesh_or_solver, const std::string& method);
+
+/// The mesh of a Mesh or a GeodesicSolver. Throws TypeError otherwise.
+std::shared_ptr<PyMesh> mesh_of(py::handle mesh_or_solver);
+
+/// A source from a Source, a SurfacePoint, a vertex id (int), or a list or tuple of them (their
+/// union). Throws TypeError naming what was given.
+Source to_source(py::handle object);
+
+/// Vertex ids from None (all: an empty list), an int, or a sequence / integer array. Throws
+/// InvalidArgument on an id out of [0, n_vertices), TypeError on non-integers.
+std::vector<int> to_vertex_list(py::handle object, int n_vertices);
+
+/// Signature options from the keyword arguments shared by signature(), descriptors(), ...:
+/// `sampling` is "x", "x2", "x4", "pow:P" or a positive number P.
+SignatureOptions signature_options(int samples, double ls, py::handle sampling, bool normalized,
+                                   bool components = true);
+
+/// Keyword arguments of the signature options, for the binding declarations.
+#define GICS_SIGNATURE_KWARGS                                                \
+  py::arg("samples") = 100, py::arg("ls") = 2.0, py::arg("sampling") = "x4", \
+  py::arg("normalized") = false
+
+/// A vector moved into a numpy array that owns it (no copy).
+template <class T>
+py::array_t<T> to_numpy(std::vector<T>&& values) {
+  auto* owned = new std::vector<T>(std::move(values));
+  py::capsule free_when_done(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>({static_cast<py::ssize_t>(owned->size())}, {sizeof(T)}, owned->data(),
+                        free_when_done);
+}
+
+/// A read-only array viewing memory that `owner` keeps alive.
+template <class T>
+py::array_t<T> read_only_view(const T* data, std::vector<py::ssize_t> shape,
+                              std::vector<py::ssize_t> strides, py::handle owner) {
+  py::array_t<T> a(std::move(shape), std::move(strides), data, owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+}  // namespace gics::python
