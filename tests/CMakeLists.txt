@@ -241,6 +241,11 @@ if(GICS_PYTHON)
       "GICS_DATA=${GICS_DATA}" "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/python_cache" "MPLBACKEND=Agg"
       "PYTHONDONTWRITEBYTECODE=1" ${GICS_TEST_PRELOAD})
   file(GLOB GICS_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  if(GICS_SANITIZE)
+    # gics.dataset is pure Python over the module the other files test; its Dask worker
+    # processes would each carry the preloaded sanitizer runtime for nothing of ours.
+    list(FILTER GICS_PYTHON_TESTS EXCLUDE REGEX "test_dataset[.]py$")
+  endif()
   foreach(_test ${GICS_PYTHON_TESTS})
     get_filename_component(_name ${_test} NAME_WE)
     foreach(_kind fast slow)

@@ -37,3 +37,6 @@ add_custom_target(gics_python ALL DEPENDS ${_copied} _gics)
 
 install(TARGETS _gics LIBRARY DESTINATION ${GICS_PYTHON_INSTALL_DIR}/gics)
 install(FILES ${GICS_PYTHON_SOURCES} DESTINATION ${GICS_PYTHON_INSTALL_DIR}/gics)
+# gics-dataset: `python3 -m gics.dataset` for the interpreter the module is built for.
+configure_file(gics-dataset.in ${CMAKE_CURRENT_BINARY_DIR}/gics-dataset @ONLY)
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/gics-dataset DESTINATION bin)

@@ -31,14 +31,15 @@ def test_every_public_name_has_a_docstring():
     assert not missing, f"no docstring: {missing}"
 
 
-def test_every_public_method_has_a_docstring():
+def test_every_public_method_and_property_has_a_docstring():
     missing = []
     for name in gics.__all__:
         cls = getattr(gics, name)
         if not inspect.isclass(cls) or issubclass(cls, BaseException):
             continue
         for attr, value in vars(cls).items():
-            if not attr.startswith("_") and callable(value) and not (value.__doc__ or "").strip():
+            documented = callable(value) or isinstance(value, property)
+            if not attr.startswith("_") and documented and not (value.__doc__ or "").strip():
                 missing.append(f"{name}.{attr}")
     for attr in dir(P):
         if not attr.startswith("_") and not (getattr(P, attr).__doc__ or "").strip():

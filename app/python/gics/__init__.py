@@ -55,6 +55,7 @@ from ._gics import (  # noqa: F401  (re-exported)
     laplacian_spectrum,
     load_descriptors,
     make_descriptor,
+    merge_descriptors,
     nearest_vertex_map,
     parse_source,
     polyline,
