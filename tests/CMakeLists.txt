@@ -261,6 +261,11 @@ if(GICS_PYTHON)
                            TIMEOUT 600 ENVIRONMENT "${GICS_PYTHON_TEST_ENV}")
     endforeach()
   endforeach()
+  # The installed entry point of gics.dataset runs with the build's interpreter.
+  add_test(NAME python_gics_dataset_entry_point
+           COMMAND ${CMAKE_BINARY_DIR}/app/python/gics-dataset descriptors --help)
+  set_tests_properties(python_gics_dataset_entry_point PROPERTIES LABELS fast
+                       PASS_REGULAR_EXPRESSION "--scheduler" ENVIRONMENT "${GICS_PYTHON_TEST_ENV}")
   foreach(_example two_shapes geodesic_field)
     add_test(NAME python_example_${_example}
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/${_example}.py

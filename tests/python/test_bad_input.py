@@ -209,6 +209,15 @@ def test_file_without_faces(tmp_path):
     raises_one_line(gics.MeshError, gics.read_mesh, path, match="no faces")
 
 
+def test_correspondence_ids_are_integers():
+    # A float array was truncated to ids before (0.5 became vertex 0).
+    raises_one_line(TypeError, gics.Correspondence, [0.5, 1.0], [0, 1], match="reference")
+    raises_one_line(gics.InvalidArgument, gics.Correspondence, [0, -1], [0, 1], match="id -1")
+    raises_one_line(TypeError, gics.Correspondence, [0, 1], "ab", match="target")
+    c = gics.Correspondence(np.array([0, 2], dtype=np.uint16), [1, 3])
+    assert list(c.reference) == [0, 2] and list(c.target) == [1, 3]
+
+
 def test_truncated_file(tmp_path, spot):
     whole = tmp_path / "whole.off"
     spot.write_off(whole)

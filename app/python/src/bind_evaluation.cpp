@@ -62,20 +62,6 @@ py::dict stability_dict(const StabilityResult& r) {
   return d;
 }
 
-std::vector<int> int_vector(py::handle a) {
-  if (a.is_none()) return {};
-  const auto v = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(a);
-  if (!v || v.ndim() != 1) throw InvalidArgument("expected a 1-D sequence of vertex ids");
-  std::vector<int> out;
-  out.reserve(static_cast<std::size_t>(v.size()));
-  for (py::ssize_t i = 0; i < v.size(); ++i) {
-    if (v.data()[i] < 0 || v.data()[i] > std::numeric_limits<int>::max())
-      throw InvalidArgument("vertex id " + std::to_string(v.data()[i]) + " is out of range");
-    out.push_back(static_cast<int>(v.data()[i]));
-  }
-  return out;
-}
-
 EvaluationOptions evaluation_options(int cmc_ranks, int negatives, double negative_min_distance,
                                      std::uint64_t seed, double princeton_max,
                                      double princeton_step, int threads) {
@@ -106,7 +92,8 @@ void bind_evaluation(py::module_& m) {
 Query pairs for evaluation: reference[k] on the reference shape matches target[k] on the target;
 symmetric[k] (optional) is its left-right counterpart on the target.)doc")
       .def(py::init([](py::handle reference, py::handle target, py::handle symmetric) {
-             Correspondence c{int_vector(reference), int_vector(target), int_vector(symmetric)};
+             Correspondence c{to_ids(reference, "reference"), to_ids(target, "target"),
+                              to_ids(symmetric, "symmetric")};
              if (c.reference.size() != c.target.size() ||
                  (!c.symmetric.empty() && c.symmetric.size() != c.target.size()))
                throw InvalidArgument("reference, target (and symmetric) must have equal lengths");
@@ -130,7 +117,7 @@ symmetric[k] (optional) is its left-right counterpart on the target.)doc")
       .def(
           "with_symmetry",
           [](Correspondence c, py::handle self_map) {
-            set_symmetry(c, int_vector(self_map));
+            set_symmetry(c, to_ids(self_map, "target_self_map"));
             return c;
           },
           py::arg("target_self_map"),
@@ -226,7 +213,7 @@ vertex vertex_map[k] of the input.)doc");
          const std::string& method, int threads, py::object progress) {
         const std::shared_ptr<BoundSolver> hs = solver_of(high, method),
                                            ls = solver_of(low, method);
-        const std::vector<int> map = int_vector(counterpart);
+        const std::vector<int> map = to_ids(counterpart, "counterpart");
         return stability_dict(run_long(progress, [&](const Progress& p) {
           StabilityOptions o;
           o.threads = threads;

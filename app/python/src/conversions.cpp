@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gics::python {
 
@@ -83,23 +84,32 @@ Source to_source(py::handle object) {
   return source;
 }
 
-std::vector<int> to_vertex_list(py::handle object, int n_vertices) {
+std::vector<int> to_ids(py::handle object, const std::string& what) {
   std::vector<int> ids;
   if (object.is_none()) return ids;
-  const auto check = [&](long long v) {
-    if (v < 0 || v >= n_vertices)
-      throw InvalidArgument("vertex " + std::to_string(v) + " is out of range (the mesh has " +
-                            std::to_string(n_vertices) + " vertices)");
-    return static_cast<int>(v);
-  };
-  if (is_integer(object)) return {check(object.cast<long long>())};
   const py::array array = py::array::ensure(object);
   if (!array || array.ndim() != 1 ||
       (array.size() > 0 && array.dtype().kind() != 'i' && array.dtype().kind() != 'u'))
-    throw py::type_error("vertices must be None, an int or a 1-D sequence of ints");
+    throw py::type_error(what + " must be None or a 1-D sequence of ints");
   const auto as_int64 = py::array_t<long long, py::array::c_style | py::array::forcecast>(array);
   ids.reserve(static_cast<std::size_t>(as_int64.size()));
-  for (py::ssize_t i = 0; i < as_int64.size(); ++i) ids.push_back(check(as_int64.data()[i]));
+  for (py::ssize_t i = 0; i < as_int64.size(); ++i) {
+    const long long v = as_int64.data()[i];
+    if (v < 0 || v > std::numeric_limits<int>::max())
+      throw InvalidArgument(what + ": id " + std::to_string(v) + " is out of range");
+    ids.push_back(static_cast<int>(v));
+  }
+  return ids;
+}
+
+std::vector<int> to_vertex_list(py::handle object, int n_vertices) {
+  if (object.is_none()) return {};
+  std::vector<int> ids =
+      is_integer(object) ? std::vector<int>{to_vertex_id(object)} : to_ids(object, "vertices");
+  for (const int v : ids)
+    if (v >= n_vertices)
+      throw InvalidArgument("vertex " + std::to_string(v) + " is out of range (the mesh has " +
+                            std::to_string(n_vertices) + " vertices)");
   if (ids.empty()) throw InvalidArgument("vertices is empty (pass None for all vertices)");
   return ids;
 }

@@ -52,8 +52,13 @@ std::shared_ptr<PyMesh> mesh_of(py::handle mesh_or_solver);
 /// union). Throws TypeError naming what was given.
 Source to_source(py::handle object);
 
-/// Vertex ids from None (all: an empty list), an int, or a sequence / integer array. Throws
-/// InvalidArgument on an id out of [0, n_vertices), TypeError on non-integers.
+/// Ids from None (an empty list) or a 1-D sequence / integer array. Throws TypeError on
+/// non-integers (a float array is not truncated), InvalidArgument naming `what` on a negative id
+/// or one past the int range.
+std::vector<int> to_ids(py::handle object, const std::string& what);
+
+/// Vertex ids from None (all: an empty list), an int, or a sequence / integer array (to_ids).
+/// Throws InvalidArgument on an id out of [0, n_vertices) or an empty sequence.
 std::vector<int> to_vertex_list(py::handle object, int n_vertices);
 
 /// Signature options from the keyword arguments shared by signature(), descriptors(), ...:
