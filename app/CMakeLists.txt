@@ -6,17 +6,19 @@ target_include_directories(gics_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/in
 target_link_libraries(gics_app PUBLIC gics::core gics::render)
 gics_target_options(gics_app)
 
-# gics_scene: the scene `gics render` and `gics figure` draw, with the option parsing, limits and
-# progress bar it rests on; the Python package's gics.render() draws the same scene.
+# gics_scene: the scene `gics render` and `gics figure` draw and the outputs `gics eval` writes, with
+# the option parsing, limits and progress bar they rest on; the Python package's gics.render() draws
+# the same scene and gics.dataset's eval writes the same outputs.
 add_library(gics_scene STATIC
   cli/cli_common.cpp
+  cli/eval_outputs.cpp
   cli/output_paths.cpp
   cli/progress_bar.cpp
   cli/render_scene.cpp
   cli/work_limits.cpp
 )
 target_include_directories(gics_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(gics_scene PUBLIC gics::core gics::app CLI11::CLI11)
+target_link_libraries(gics_scene PUBLIC gics::core gics::app CLI11::CLI11 nlohmann_json::nlohmann_json)
 gics_target_options(gics_scene)
 
 add_executable(gics

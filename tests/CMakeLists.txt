@@ -244,7 +244,7 @@ if(GICS_PYTHON)
   if(GICS_SANITIZE)
     # gics.dataset is pure Python over the module the other files test; its Dask worker
     # processes would each carry the preloaded sanitizer runtime for nothing of ours.
-    list(FILTER GICS_PYTHON_TESTS EXCLUDE REGEX "test_dataset[.]py$")
+    list(FILTER GICS_PYTHON_TESTS EXCLUDE REGEX "test_dataset[_a-z]*[.]py$")
   endif()
   foreach(_test ${GICS_PYTHON_TESTS})
     get_filename_component(_name ${_test} NAME_WE)

@@ -4,6 +4,7 @@
 // shape and pooled over all shapes, a JSON summary, and optional plots (scripts/plot-eval).
 #include "cli_common.h"
 #include "commands.h"
+#include "eval_outputs.h"
 #include "output_paths.h"
 #include "progress_bar.h"
 
@@ -62,23 +63,8 @@ struct EvalCommand {
   bool plot = false;
 };
 
-/// What one descriptor's evaluation leaves until the outputs are written.
-struct DescriptorRun {
-  std::string name;
-  std::vector<EvaluationResult> results;  ///< one per target shape
-  nlohmann::json cached;
-  double descriptor_seconds = 0, protocol_seconds = 0, total_seconds = 0;
-};
-
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-/// A descriptor name as a folder name: "gics:x4" -> "gics_x4".
-std::string folder_name(std::string name) {
-  for (char& ch : name)
-    if (ch == ':' || ch == '/' || ch == '\\') ch = '_';
-  return name;
 }
 
 /// The .vts of `mesh` (ending in `suffix`): in --gt-dir when given, else in corres/ beside it.
@@ -105,128 +91,6 @@ Correspondence ground_truth(const EvalCommand& c, const Mesh& reference, const M
                                  vts_path(c, target_path, ".vts"), target.n_vertices(), sym);
   }
   return subsample(gt, c.queries);
-}
-
-/// Pooled ROC of several: each curve's steps give back how many positives and negatives fell
-/// at each threshold, so pooling is exact.
-RocCurve pool_roc(const std::vector<const RocCurve*>& curves) {
-  std::vector<double> positives, negatives;
-  for (const RocCurve* roc : curves) {
-    const double np = std::max<double>(1.0, static_cast<double>(roc->positives));
-    const double nn = std::max<double>(1.0, static_cast<double>(roc->negatives));
-    for (Eigen::Index j = 1; j < roc->thresholds.size(); ++j) {
-      const auto tp = std::llround((roc->tpr[j] - roc->tpr[j - 1]) * np);
-      const auto fp = std::llround((roc->fpr[j] - roc->fpr[j - 1]) * nn);
-      positives.insert(positives.end(), static_cast<size_t>(tp), roc->thresholds[j]);
-      negatives.insert(negatives.end(), static_cast<size_t>(fp), roc->thresholds[j]);
-    }
-  }
-  return roc_curve(positives, negatives);
-}
-
-/// Pooled protocols: CMC and Princeton fractions are means weighted by the query counts.
-ProtocolResults pool(const std::vector<const ProtocolResults*>& parts,
-                     const std::vector<int>& queries) {
-  ProtocolResults out = *parts.front();
-  double total = 0;
-  for (const int q : queries) total += q;
-  out.cmc.setZero();
-  out.princeton.fraction.setZero();
-  PrincetonCurve& p = out.princeton;
-  p.c0 = p.c005 = p.c01 = p.c025 = p.mean_error = 0;
-  std::vector<const RocCurve*> rocs;
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const double w = queries[i] / total;
-    const PrincetonCurve& q = parts[i]->princeton;
-    out.cmc += w * parts[i]->cmc;
-    p.fraction += w * q.fraction;
-    p.c0 += w * q.c0;
-    p.c005 += w * q.c005;
-    p.c01 += w * q.c01;
-    p.c025 += w * q.c025;
-    p.mean_error += w * q.mean_error;
-    rocs.push_back(&parts[i]->roc);
-  }
-  out.roc = pool_roc(rocs);
-  return out;
-}
-
-void write_csv_file(const fs::path& path, const std::string& header,
-                    const std::vector<const Eigen::VectorXd*>& columns,
-                    const std::vector<Eigen::Index>& rows) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    out << header << '\n';
-    for (const Eigen::Index i : rows) {
-      for (size_t c = 0; c < columns.size(); ++c)
-        out << (c ? "," : "") << format_value((*columns[c])[i]);
-      out << '\n';
-    }
-  });
-}
-
-std::vector<Eigen::Index> all_rows(Eigen::Index n) {
-  std::vector<Eigen::Index> rows(static_cast<size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) rows[static_cast<size_t>(i)] = i;
-  return rows;
-}
-
-/// ROC points kept for the CSV: the first and last, and any that moves FPR or TPR by 0.001 or
-/// FPR by 1% of itself since the last kept one (a ROC of 500k negatives has 500k steps; this
-/// keeps a few thousand and the curve's shape on linear and logarithmic FPR axes).
-std::vector<Eigen::Index> thinned_roc_rows(const RocCurve& roc) {
-  std::vector<Eigen::Index> rows;
-  const Eigen::Index n = roc.thresholds.size();
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!rows.empty() && i + 1 < n) {
-      const Eigen::Index k = rows.back();
-      const bool moved = roc.fpr[i] - roc.fpr[k] >= 1e-3 || roc.tpr[i] - roc.tpr[k] >= 1e-3 ||
-                         roc.fpr[i] >= 1.01 * roc.fpr[k] + 1e-12;
-      if (!moved) continue;
-    }
-    rows.push_back(i);
-  }
-  return rows;
-}
-
-/// Writes the three curves of one variant; returns its summary entry.
-nlohmann::json write_variant(const fs::path& out, const fs::path& stem, const ProtocolResults& r,
-                             int queries) {
-  const fs::path cmc = stem.string() + "_cmc.csv", roc = stem.string() + "_roc.csv",
-                 princeton = stem.string() + "_princeton.csv";
-  const Eigen::VectorXd ranks =
-      Eigen::VectorXd::LinSpaced(r.cmc.size(), 1.0, static_cast<double>(r.cmc.size()));
-  write_csv_file(out / cmc, "k,cmc", {&ranks, &r.cmc}, all_rows(r.cmc.size()));
-  write_csv_file(out / roc, "threshold,fpr,tpr", {&r.roc.thresholds, &r.roc.fpr, &r.roc.tpr},
-                 thinned_roc_rows(r.roc));
-  write_csv_file(out / princeton, "radius,fraction", {&r.princeton.radii, &r.princeton.fraction},
-                 all_rows(r.princeton.radii.size()));
-  const auto at = [&](int k) { return r.cmc[std::min<Eigen::Index>(k, r.cmc.size()) - 1]; };
-  return {{"queries", queries},
-          {"cmc_at_1", at(1)},
-          {"cmc_at_10", at(10)},
-          {"cmc_at_100", at(100)},
-          {"eer", r.roc.eer},
-          {"tpr_at_fpr_0.01", r.roc.tpr_at_fpr_1},
-          {"tpr_at_fpr_0.001", r.roc.tpr_at_fpr_01},
-          {"roc_positives", r.roc.positives},
-          {"roc_negatives", r.roc.negatives},
-          {"princeton_c0", r.princeton.c0},
-          {"princeton_c0.05", r.princeton.c005},
-          {"princeton_c0.1", r.princeton.c01},
-          {"princeton_c0.25", r.princeton.c025},
-          {"princeton_mean_error", r.princeton.mean_error},
-          {"files",
-           {{"cmc", cmc.generic_string()},
-            {"roc", roc.generic_string()},
-            {"princeton", princeton.generic_string()}}}};
-}
-
-nlohmann::json write_results(const fs::path& out, const fs::path& stem,
-                             const ProtocolResults& plain, const ProtocolResults* symmetric,
-                             int queries) {
-  nlohmann::json j = {{"plain", write_variant(out, stem, plain, queries)}};
-  if (symmetric) j["symmetric"] = write_variant(out, stem.string() + "_sym", *symmetric, queries);
-  return j;
 }
 
 std::string shell_quote(const std::string& s) {
@@ -306,7 +170,7 @@ void run(const EvalCommand& c, const WorkLimits& limits) {
   for (const Mesh& t : targets) solvers.push_back(make_solver(t, method));
   const std::string ref_name = fs::path(c.reference).stem().string();
 
-  std::vector<DescriptorRun> runs;
+  std::vector<EvalDescriptorResults> runs;
   for (const auto& descriptor : descriptors) {
     const auto d_start = Clock::now();
     const std::string name = descriptor->name();
@@ -351,69 +215,16 @@ void run(const EvalCommand& c, const WorkLimits& limits) {
   }
 
   // Everything is computed: only now write curves and summary (a cancelled run leaves none).
-  create_output_folder(out);
-  std::error_code ec;
-  nlohmann::json summary_descriptors = nlohmann::json::array();
-  for (const DescriptorRun& run : runs) {
-    const std::string& name = run.name;
-    const std::vector<EvaluationResult>& results = run.results;
-    // Curves and summary per shape, then pooled over all shapes.
-    const fs::path folder = folder_name(name);
-    fs::create_directories(out / folder / "shapes", ec);
-    nlohmann::json per_shape = nlohmann::json::object();
-    std::vector<const ProtocolResults*> plain, symmetric;
-    std::vector<int> queries;
-    for (size_t i = 0; i < results.size(); ++i) {
-      const EvaluationResult& r = results[i];
-      const bool sym = gts[i].has_symmetry();
-      const std::string shape = fs::path(c.shapes[i]).stem().string();
-      per_shape[shape] = write_results(out, folder / "shapes" / shape, r.plain,
-                                       sym ? &r.symmetric : nullptr, r.queries);
-      plain.push_back(&r.plain);
-      if (sym) symmetric.push_back(&r.symmetric);
-      queries.push_back(r.queries);
-    }
-    const ProtocolResults pooled_plain = pool(plain, queries);
-    const ProtocolResults pooled_symmetric =
-        c.symmetric ? pool(symmetric, queries) : ProtocolResults{};
-    int total_queries = 0;
-    for (const int q : queries) total_queries += q;
-    nlohmann::json entry = {
-        {"name", name},
-        {"folder", folder.generic_string()},
-        {"pooled", write_results(out, folder / "pooled", pooled_plain,
-                                 c.symmetric ? &pooled_symmetric : nullptr, total_queries)},
-        {"shapes", per_shape},
-        {"cached", run.cached},
-        {"time_s",
-         {{"descriptors", run.descriptor_seconds},
-          {"protocols", run.protocol_seconds},
-          {"total", run.total_seconds}}}};
-    summary_descriptors.push_back(entry);
-  }
-
-  nlohmann::json shapes = nlohmann::json::array();
-  for (const std::string& s : c.shapes) shapes.push_back(fs::absolute(s).string());
-  const nlohmann::json summary = {
-      {"format", "gics-eval"},
-      {"version", 1},
-      {"reference", fs::absolute(c.reference).string()},
-      {"shapes", shapes},
-      {"gt", c.gt},
-      {"symmetric", c.symmetric},
-      {"method", std::string(to_string(method))},
-      {"queries_requested", c.queries},
-      {"options",
-       {{"cmc_ranks", 100},
-        {"negatives_per_query", c.negatives},
-        {"negative_min_distance_sqrt_area", EvaluationOptions{}.negative_min_distance},
-        {"princeton_max", EvaluationOptions{}.princeton_max},
-        {"princeton_step", EvaluationOptions{}.princeton_step},
-        {"seed", c.seed}}},
-      {"descriptors", summary_descriptors},
-      {"time_s", seconds_since(start)}};
-  write_file_atomically(out / "summary.json",
-                        [&](std::ostream& o) { o << summary.dump(1) << '\n'; });
+  EvalRunInfo info;
+  info.reference = c.reference;
+  info.shapes.assign(c.shapes.begin(), c.shapes.end());
+  info.gt = c.gt;
+  info.symmetric = c.symmetric;
+  info.method = std::string(to_string(method));
+  info.queries_requested = c.queries;
+  info.negatives = c.negatives;
+  info.seed = c.seed;
+  write_eval_outputs(out, info, runs, seconds_since(start));
   if (c.plot)
     plot(out);
   else

@@ -12,6 +12,7 @@ pybind11_add_module(_gics MODULE NO_EXTRAS
   src/bind_applications.cpp
   src/bind_baselines.cpp
   src/bind_evaluation.cpp
+  src/bind_evaluation_records.cpp
   src/bind_geodesic.cpp
   src/bind_mesh.cpp
   src/bind_render.cpp
@@ -24,19 +25,22 @@ target_link_libraries(_gics PRIVATE gics::core gics::render gics::app gics_scene
 gics_target_options(_gics)
 set_target_properties(_gics PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GICS_PYTHON_DIR}/gics)
 
-file(GLOB GICS_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gics/*.py)
+file(GLOB_RECURSE GICS_PYTHON_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/gics/*.py)
 set(_copied "")
-foreach(_file ${GICS_PYTHON_SOURCES})
-  get_filename_component(_name ${_file} NAME)
-  add_custom_command(OUTPUT ${GICS_PYTHON_DIR}/gics/${_name}
-                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_file} ${GICS_PYTHON_DIR}/gics/${_name}
-                     DEPENDS ${_file} VERBATIM)
-  list(APPEND _copied ${GICS_PYTHON_DIR}/gics/${_name})
+foreach(_name ${GICS_PYTHON_SOURCES})
+  add_custom_command(OUTPUT ${GICS_PYTHON_DIR}/${_name}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/${_name} ${GICS_PYTHON_DIR}/${_name}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_name} VERBATIM)
+  list(APPEND _copied ${GICS_PYTHON_DIR}/${_name})
 endforeach()
 add_custom_target(gics_python ALL DEPENDS ${_copied} _gics)
 
 install(TARGETS _gics LIBRARY DESTINATION ${GICS_PYTHON_INSTALL_DIR}/gics)
-install(FILES ${GICS_PYTHON_SOURCES} DESTINATION ${GICS_PYTHON_INSTALL_DIR}/gics)
+foreach(_name ${GICS_PYTHON_SOURCES})
+  get_filename_component(_folder ${_name} DIRECTORY)
+  install(FILES ${_name} DESTINATION ${GICS_PYTHON_INSTALL_DIR}/${_folder})
+endforeach()
 # gics-dataset: `python3 -m gics.dataset` for the interpreter the module is built for.
 configure_file(gics-dataset.in ${CMAKE_CURRENT_BINARY_DIR}/gics-dataset @ONLY)
 install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/gics-dataset DESTINATION bin)

@@ -212,6 +212,42 @@ def test_evaluate_identity_on_the_same_mesh(spot):
     np.testing.assert_array_equal(again["plain"]["cmc"], cmc)
 
 
+def test_queries_in_blocks_summarize_to_evaluate(spot):
+    # The parts of a distributed evaluation: records of query ranges, joined in query order.
+    descriptor = gics.HOG(bins=16)
+    solver = gics.GeodesicSolver(spot, method="dijkstra")
+    rows = descriptor.compute(solver)
+    c = gics.identity_correspondence(spot.n_vertices, spot.n_vertices).subsample(60)
+    c = c.with_symmetry(np.roll(np.arange(spot.n_vertices), 7))  # any self-map will do
+    shuffled = gics.Correspondence(c.reference, np.roll(c.target, 3), c.symmetric)
+    kw = dict(negatives=9, seed=5)
+    ref_rows = rows[shuffled.reference]
+    whole = gics.evaluate(descriptor, solver, solver, shuffled, reference_rows=ref_rows,
+                          target_rows=rows, **kw)
+    parts = [gics.evaluate_queries(descriptor, solver, shuffled, ref_rows, rows, a, b, **kw)
+             for a, b in [(0, 17), (17, 17), (17, 60)]]
+    assert parts[0]["first"] == 0 and parts[0]["rank"].shape == (17,) and parts[0]["symmetric"]
+    assert parts[0]["negatives"].shape == (17 * 9,)
+    joined = gics.summarize_queries(parts, target_vertices=spot.n_vertices)
+    for variant in ("plain", "symmetric"):
+        a, b = whole[variant], joined[variant]
+        np.testing.assert_array_equal(a["cmc"], b["cmc"])
+        np.testing.assert_array_equal(a["roc"]["fpr"], b["roc"]["fpr"])
+        np.testing.assert_array_equal(a["roc"]["tpr"], b["roc"]["tpr"])
+        np.testing.assert_array_equal(a["princeton"]["fraction"], b["princeton"]["fraction"])
+        assert a["princeton"]["mean_error"] == b["princeton"]["mean_error"]
+    assert whole["plain"]["cmc"][0] < 1.0  # the shuffle makes the curves non-trivial
+    with pytest.raises(ValueError, match="begins at query 17, expected 0"):
+        gics.summarize_queries(parts[2], target_vertices=spot.n_vertices)
+    with pytest.raises(ValueError, match="part 1 begins at query 0, expected 17"):
+        gics.summarize_queries([parts[0], parts[0]], target_vertices=spot.n_vertices)
+    damaged = dict(parts[0], negative_counts=parts[0]["negative_counts"] + 1)
+    with pytest.raises(ValueError, match="sums to"):
+        gics.summarize_queries(damaged, target_vertices=spot.n_vertices)
+    with pytest.raises(ValueError, match="not a range"):
+        gics.evaluate_queries(descriptor, solver, shuffled, ref_rows, rows, 50, 61)
+
+
 def test_roc_and_princeton_curves():
     separated = gics.roc_curve([0.1, 0.2, 0.3], [0.5, 0.6, 0.7, 0.8])
     assert separated["eer"] == 0.0 and separated["positives"] == 3 and separated["negatives"] == 4

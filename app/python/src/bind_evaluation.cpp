@@ -3,6 +3,7 @@
 // as dicts of numpy arrays.
 #include "bindings.h"
 #include "conversions.h"
+#include "evaluation_dicts.h"
 #include "python_call.h"
 
 #include "gics/core/evaluation/evaluation.h"
@@ -62,6 +63,8 @@ py::dict stability_dict(const StabilityResult& r) {
   return d;
 }
 
+}  // namespace
+
 EvaluationOptions evaluation_options(int cmc_ranks, int negatives, double negative_min_distance,
                                      std::uint64_t seed, double princeton_max,
                                      double princeton_step, int threads) {
@@ -84,8 +87,6 @@ py::dict evaluation_dict(const EvaluationResult& r) {
   d["symmetric"] = r.symmetric.cmc.size() > 0 ? py::object(protocol_dict(r.symmetric)) : py::none();
   return d;
 }
-
-}  // namespace
 
 void bind_evaluation(py::module_& m) {
   py::class_<Correspondence>(m, "Correspondence", R"doc(

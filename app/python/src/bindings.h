@@ -15,6 +15,7 @@ void bind_geodesic(py::module_& m);
 void bind_signature(py::module_& m);
 void bind_baselines(py::module_& m);
 void bind_evaluation(py::module_& m);
+void bind_evaluation_records(py::module_& m);
 void bind_applications(py::module_& m);
 void bind_render(py::module_& m);
 

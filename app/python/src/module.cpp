@@ -58,6 +58,7 @@ PYBIND11_MODULE(_gics, m) {
   bind_signature(m);
   bind_baselines(m);
   bind_evaluation(m);
+  bind_evaluation_records(m);
   bind_applications(m);
   bind_render(m);
 }

@@ -14,14 +14,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// What one query leaves behind once its row of descriptor distances is gone.
-struct QueryResult {
-  int rank = 0, rank_symmetric = 0;
-  double error = kInf, error_symmetric = kInf;
-  double positive = 0.0, positive_symmetric = 0.0;
-  std::vector<double> negatives, negatives_symmetric;
-};
-
 /// SplitMix64 (Steele, Lea, Flood 2014): a small, portable generator, one stream per query.
 class SplitMix64 {
  public:
@@ -89,6 +81,11 @@ void check_inputs(const Descriptor& descriptor, const FeatureMatrix& reference_r
       fail("a true match is not a target vertex (pair " + std::to_string(k) + ")");
 }
 
+void check_options(const EvaluationOptions& options) {
+  if (options.cmc_ranks < 1 || options.negatives_per_query < 0 || options.block < 1)
+    throw InvalidArgument("evaluation: cmc_ranks and block must be >= 1, negatives >= 0");
+}
+
 /// The first vertex of smallest distance (NaN distances never win).
 Eigen::Index argmin_of(const Eigen::VectorXd& distances) {
   Eigen::Index best = 0;
@@ -102,21 +99,21 @@ Progress sub_progress(const Progress& progress, double from, double to) {
   return [=](double f) { return progress(from + (to - from) * f); };
 }
 
-Eigen::VectorXd cmc_curve(const std::vector<QueryResult>& results, bool symmetric, int ranks) {
+Eigen::VectorXd cmc_curve(std::span<const QueryRecord> results, bool symmetric, int ranks) {
   Eigen::VectorXd cmc = Eigen::VectorXd::Zero(ranks);
-  for (const QueryResult& r : results) {
+  for (const QueryRecord& r : results) {
     const int rank = symmetric ? r.rank_symmetric : r.rank;
     for (int k = rank; k <= ranks; ++k) cmc[k - 1] += 1.0;
   }
   return cmc / static_cast<double>(results.size());
 }
 
-ProtocolResults protocols(const std::vector<QueryResult>& results, bool symmetric,
+ProtocolResults protocols(std::span<const QueryRecord> results, bool symmetric,
                           const EvaluationOptions& options) {
   ProtocolResults out;
   out.cmc = cmc_curve(results, symmetric, options.cmc_ranks);
   std::vector<double> positives, negatives, errors;
-  for (const QueryResult& r : results) {
+  for (const QueryRecord& r : results) {
     positives.push_back(symmetric ? r.positive_symmetric : r.positive);
     const auto& n = symmetric ? r.negatives_symmetric : r.negatives;
     negatives.insert(negatives.end(), n.begin(), n.end());
@@ -198,14 +195,19 @@ PrincetonCurve princeton_curve(std::span<const double> errors, double max_radius
   return curve;
 }
 
-EvaluationResult evaluate(const Descriptor& descriptor, const FeatureMatrix& reference_rows,
-                          const FeatureMatrix& target_rows, const Correspondence& c,
-                          const GeodesicSolver& target_solver, const EvaluationOptions& options) {
+std::vector<QueryRecord> evaluate_queries(const Descriptor& descriptor,
+                                          const FeatureMatrix& reference_rows,
+                                          const FeatureMatrix& target_rows, const Correspondence& c,
+                                          const GeodesicSolver& target_solver, size_t first_query,
+                                          size_t last_query, const EvaluationOptions& options) {
   const Mesh& target = target_solver.mesh();
   const int n_target = target.n_vertices();
   check_inputs(descriptor, reference_rows, target_rows, c, n_target);
-  if (options.cmc_ranks < 1 || options.negatives_per_query < 0 || options.block < 1)
-    throw InvalidArgument("evaluation: cmc_ranks and block must be >= 1, negatives >= 0");
+  check_options(options);
+  if (first_query > last_query || last_query > c.size())
+    throw InvalidArgument("evaluation: queries " + std::to_string(first_query) + " to " +
+                          std::to_string(last_query) + " are not a range of the " +
+                          std::to_string(c.size()) + " pairs");
   const double sqrt_area = std::sqrt(target.total_area());
   const double min_distance = options.negative_min_distance * sqrt_area;
   const bool symmetric = c.has_symmetry();
@@ -214,10 +216,11 @@ EvaluationResult evaluate(const Descriptor& descriptor, const FeatureMatrix& ref
     return std::span<const float>(m.row(i).data(), dims);
   };
 
-  std::vector<QueryResult> results(c.size());
+  std::vector<QueryRecord> results(last_query - first_query);
   const auto block = static_cast<size_t>(options.block);
   detail::parallel_batches(
-      c.size(), block, options.threads, options.progress, [&](size_t first, size_t last) {
+      results.size(), block, options.threads, options.progress, [&](size_t b0, size_t b1) {
+        const size_t first = first_query + b0, last = first_query + b1;
         // Geodesic fields on the target from y* (and s(y*)) of every query in the block.
         std::vector<Source> sources;
         for (size_t q = first; q < last; ++q) {
@@ -235,7 +238,7 @@ EvaluationResult evaluate(const Descriptor& descriptor, const FeatureMatrix& ref
           for (Eigen::Index y = 0; y < n_target; ++y)
             distances[y] = descriptor.distance(row(reference_rows, static_cast<Eigen::Index>(q)),
                                                row(target_rows, y));
-          QueryResult& r = results[q];
+          QueryRecord& r = results[q - first_query];
           const Eigen::Index argmin = argmin_of(distances);
           r.rank = rank_of(distances, c.target[q]);
           r.positive = distances[c.target[q]];
@@ -259,12 +262,27 @@ EvaluationResult evaluate(const Descriptor& descriptor, const FeatureMatrix& ref
         }
       });
 
+  return results;
+}
+
+EvaluationResult summarize_queries(std::span<const QueryRecord> records, bool symmetric,
+                                   int target_vertices, const EvaluationOptions& options) {
+  check_options(options);
+  if (records.empty()) throw InvalidArgument("evaluation: no query records to summarize");
   EvaluationResult out;
-  out.queries = static_cast<int>(c.size());
-  out.target_vertices = n_target;
-  out.plain = protocols(results, false, options);
-  if (symmetric) out.symmetric = protocols(results, true, options);
+  out.queries = static_cast<int>(records.size());
+  out.target_vertices = target_vertices;
+  out.plain = protocols(records, false, options);
+  if (symmetric) out.symmetric = protocols(records, true, options);
   return out;
+}
+
+EvaluationResult evaluate(const Descriptor& descriptor, const FeatureMatrix& reference_rows,
+                          const FeatureMatrix& target_rows, const Correspondence& c,
+                          const GeodesicSolver& target_solver, const EvaluationOptions& options) {
+  const std::vector<QueryRecord> records = evaluate_queries(descriptor, reference_rows, target_rows,
+                                                            c, target_solver, 0, c.size(), options);
+  return summarize_queries(records, c.has_symmetry(), target_solver.mesh().n_vertices(), options);
 }
 
 EvaluationResult evaluate(const Descriptor& descriptor, const GeodesicSolver& reference_solver,

@@ -134,6 +134,56 @@ TEST(Evaluation, SameResultsForOneAndTwoThreads) {
   EXPECT_EQ(a.plain.princeton.fraction, b.plain.princeton.fraction);
 }
 
+TEST(Evaluation, QueriesEvaluatedInBlocksSummarizeToTheSameCurves) {
+  // The distributed evaluation's contract: records of disjoint query ranges, concatenated in
+  // query order, give exactly the curves of one evaluate() of all queries (negatives included).
+  const int nx = 16, ny = 7;
+  const Mesh m = procedural::plane_patch(2.0, 1.0, nx, ny);
+  const DijkstraSolver solver(m);
+  std::vector<int> mirror(static_cast<size_t>(m.n_vertices()));
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      mirror[static_cast<size_t>(j * (nx + 1) + i)] = j * (nx + 1) + nx - i;
+  Correspondence c = subsample(identity_correspondence(m.n_vertices(), m.n_vertices()), 50);
+  std::mt19937 rng(3);
+  std::shuffle(c.target.begin(), c.target.end(), rng);  // imperfect, so every curve has steps
+  set_symmetry(c, mirror);
+  const auto hog = make_hog({16});
+  const FeatureMatrix all = hog->compute(m, {}, {.solver = &solver});
+  FeatureMatrix reference_rows(static_cast<Eigen::Index>(c.size()), all.cols());
+  for (size_t k = 0; k < c.size(); ++k)
+    reference_rows.row(static_cast<Eigen::Index>(k)) = all.row(c.reference[k]);
+  const EvaluationOptions options{.negatives_per_query = 7, .seed = 11, .threads = 1};
+  const EvaluationResult whole = evaluate(*hog, reference_rows, all, c, solver, options);
+
+  std::vector<QueryRecord> records;
+  for (const auto& [first, last] : std::vector<std::pair<size_t, size_t>>{
+           {0, 13}, {13, 14}, {14, 14}, {14, 40}, {40, c.size()}}) {
+    const std::vector<QueryRecord> part =
+        evaluate_queries(*hog, reference_rows, all, c, solver, first, last, options);
+    ASSERT_EQ(part.size(), last - first);
+    records.insert(records.end(), part.begin(), part.end());
+  }
+  const EvaluationResult joined = summarize_queries(records, true, m.n_vertices(), options);
+  EXPECT_EQ(joined.queries, whole.queries);
+  for (const auto& [a, b] :
+       {std::pair{&whole.plain, &joined.plain}, std::pair{&whole.symmetric, &joined.symmetric}}) {
+    EXPECT_EQ(a->cmc, b->cmc);
+    EXPECT_EQ(a->roc.thresholds, b->roc.thresholds);
+    EXPECT_EQ(a->roc.tpr, b->roc.tpr);
+    EXPECT_EQ(a->roc.fpr, b->roc.fpr);
+    EXPECT_EQ(a->roc.negatives, 7LL * 50);
+    EXPECT_EQ(a->princeton.fraction, b->princeton.fraction);
+    EXPECT_EQ(a->princeton.mean_error, b->princeton.mean_error);
+  }
+  EXPECT_LT(whole.plain.cmc[0], 1.0);
+  EXPECT_THROW(evaluate_queries(*hog, reference_rows, all, c, solver, 10, 51, options),
+               InvalidArgument);
+  EXPECT_THROW(evaluate_queries(*hog, reference_rows, all, c, solver, 5, 4, options),
+               InvalidArgument);
+  EXPECT_THROW(summarize_queries({}, false, m.n_vertices(), options), InvalidArgument);
+}
+
 TEST(Evaluation, RocOfSeparatedAndOfEqualDistributions) {
   const std::vector<double> pos = {0.1, 0.2, 0.3}, neg = {0.5, 0.6, 0.7, 0.8};
   const RocCurve separated = roc_curve(pos, neg);

@@ -15,6 +15,9 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
 
 namespace gics {
 
@@ -64,6 +67,17 @@ struct EvaluationResult {
   ProtocolResults symmetric;  ///< empty curves unless the correspondence has a symmetric map
 };
 
+/// What the protocols keep of one query once its row of descriptor distances is gone: queries
+/// evaluated apart (in blocks, on other processes or machines) are summarized into the same
+/// curves as one evaluate() of all of them.
+struct QueryRecord {
+  int rank = 0, rank_symmetric = 0;  ///< rank of y* (symmetric: of y* or s(y*))
+  double error = std::numeric_limits<double>::infinity();  ///< Princeton error / √area
+  double error_symmetric = std::numeric_limits<double>::infinity();
+  double positive = 0.0, positive_symmetric = 0.0;     ///< ROC positive distance
+  std::vector<double> negatives, negatives_symmetric;  ///< sampled ROC negative distances
+};
+
 /// Evaluates descriptor rows: `reference_rows` has one row per query (row k describes
 /// correspondence.reference[k]), `target_rows` one per target vertex. Ties: y* ranks behind
 /// every other vertex at the same distance (rank = 1 + #{y ≠ y*: D(x,y) ≤ D(x,y*)}); the
@@ -78,6 +92,22 @@ EvaluationResult evaluate(const Descriptor& descriptor, const FeatureMatrix& ref
                           const FeatureMatrix& target_rows, const Correspondence& correspondence,
                           const GeodesicSolver& target_solver,
                           const EvaluationOptions& options = {});
+
+/// The records of queries first..last−1 of `correspondence` alone (arguments as evaluate(); the
+/// block's negatives are those evaluate() samples for the same queries, whatever the range).
+/// Progress is the fraction of the range done.
+std::vector<QueryRecord> evaluate_queries(const Descriptor& descriptor,
+                                          const FeatureMatrix& reference_rows,
+                                          const FeatureMatrix& target_rows,
+                                          const Correspondence& correspondence,
+                                          const GeodesicSolver& target_solver, size_t first,
+                                          size_t last, const EvaluationOptions& options = {});
+
+/// The curves of the records of all queries, in query order (evaluate() is evaluate_queries()
+/// of every query, then this). `symmetric`: also the symmetric variant. Throws
+/// InvalidArgument when there are no records or a symmetric record is missing its data.
+EvaluationResult summarize_queries(std::span<const QueryRecord> records, bool symmetric,
+                                   int target_vertices, const EvaluationOptions& options = {});
 
 /// Computes the rows (reference: query vertices only; target: all vertices) with the solvers'
 /// meshes and geodesics, then evaluate(). Progress: descriptors first, then the protocols.
