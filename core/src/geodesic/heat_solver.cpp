@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: MIT
 // Heat method (Crane, Weischedel, Wardetzky 2013) on the intrinsic Delaunay triangulation.
 //
-// Linear algebra. Both systems are factored once with CHOLMOD (AMD ordering, or METIS when it
-// fills less; supernodal numeric factorization) and then solved by SparseCholesky's simplicial
-// kernels. Measured with bench/heat_bench (BM_Backend*, one solve of man_6890's heat system per
-// right-hand side, 2-core AMD EPYC 2.1 GHz, Release, shared machine): Eigen SimplicialLDLT
-// 0.19 ms (1 column) and 0.23 ms/column (16); CHOLMOD supernodal cholmod_solve with Debian's
-// netlib BLAS 0.28 and 0.23 ms; SparseCholesky 0.12 and 0.053 ms. It is also the only one of the
-// three that treats every column of a block exactly like a lone column, which the bit-identity
-// of solve_many() and solve() requires.
+// Linear algebra. The systems are factored once with CHOLMOD, sharing one symbolic analysis
+// (AMD ordering, or METIS when it fills less; simplicial numeric factorization unless the fill
+// is 3-D-like, see SparseCholesky::kSupernodalSwitch), and then solved by SparseCholesky's
+// simplicial kernels. Measured with bench/heat_bench (BM_Backend*, one solve of man_6890's heat
+// system per right-hand side, 2-core AMD EPYC 2.1 GHz, Release, shared machine): Eigen
+// SimplicialLDLT 0.19 ms (1 column) and 0.23 ms/column (16); CHOLMOD supernodal cholmod_solve with
+// Debian's netlib BLAS 0.28 and 0.23 ms; SparseCholesky 0.12 and 0.053 ms. It is also the only one
+// of the three that treats every column of a block exactly like a lone column, which the
+// bit-identity of solve_many() and solve() requires.
 //
 // Regularization. L is singular (constants per component). The Poisson system pins one vertex
 // per connected component: its row and column become diagonal with φ = 0 there, which turns L
@@ -305,43 +306,55 @@ HeatSolver::HeatSolver(const Mesh& mesh, HeatOptions options)
   const double t = options.t_factor * s.h * s.h;
   const Eigen::SparseMatrix<double> heat_matrix = t * L + D;
 
-  s.heat = std::make_unique<SparseCholesky>(heat_matrix);
-  s.perm = s.heat->permutation();
-  s.poisson = std::make_unique<SparseCholesky>(
-      fix_rows(L + U, pinned, std::numeric_limits<double>::quiet_NaN()), s.perm);
-  GICS_CHECK(s.poisson->permutation() == s.perm, "Poisson factor did not keep the heat ordering");
-  s.inv_perm.assign(n, -1);
-  for (size_t i = 0; i < n; ++i) s.inv_perm[static_cast<size_t>(s.perm[i])] = static_cast<int>(i);
-
-  if (options.boundary == HeatBoundary::averaged) {
-    std::vector<char> on_boundary(n, 0);
+  // The Poisson system and the Dirichlet heat system have the heat system's pattern less the
+  // rows and columns fix_rows() makes diagonal: one symbolic analysis serves all three.
+  const Eigen::SparseMatrix<double> poisson_matrix =
+      fix_rows(L + U, pinned, std::numeric_limits<double>::quiet_NaN());
+  std::vector<char> on_boundary(n, 0);
+  if (options.boundary == HeatBoundary::averaged)
     for (const auto vh : mesh.halfedges().vertices())
       if (mesh.halfedges().is_boundary(vh)) on_boundary[static_cast<size_t>(vh.idx())] = 1;
-    for (int v = 0; v < s.n; ++v)
-      if (on_boundary[static_cast<size_t>(v)])
-        s.boundary.push_back(s.inv_perm[static_cast<size_t>(v)]);
-    if (!s.boundary.empty())
-      s.heat_dirichlet =
-          std::make_unique<SparseCholesky>(fix_rows(heat_matrix, on_boundary, 1.0), s.perm);
-  }
+  const bool dirichlet = std::find(on_boundary.begin(), on_boundary.end(), 1) != on_boundary.end();
+  const Eigen::SparseMatrix<double> dirichlet_matrix =
+      dirichlet ? fix_rows(heat_matrix, on_boundary, 1.0) : Eigen::SparseMatrix<double>();
+  std::vector<const Eigen::SparseMatrix<double>*> systems = {&heat_matrix, &poisson_matrix};
+  if (dirichlet) systems.push_back(&dirichlet_matrix);
+  std::vector<SparseCholesky> factors = SparseCholesky::factor_all(systems);
+  s.heat = std::make_unique<SparseCholesky>(std::move(factors[0]));
+  s.poisson = std::make_unique<SparseCholesky>(std::move(factors[1]));
+  if (dirichlet) s.heat_dirichlet = std::make_unique<SparseCholesky>(std::move(factors[2]));
+  s.perm = s.heat->permutation();
+  s.inv_perm.assign(n, -1);
+  for (size_t i = 0; i < n; ++i) s.inv_perm[static_cast<size_t>(s.perm[i])] = static_cast<int>(i);
+  for (int v = 0; v < s.n; ++v)
+    if (on_boundary[static_cast<size_t>(v)])
+      s.boundary.push_back(s.inv_perm[static_cast<size_t>(v)]);
 
   s.component.resize(n);
   for (size_t i = 0; i < n; ++i) {
     s.component[i] = component[static_cast<size_t>(s.perm[i])];
     if (pinned[static_cast<size_t>(s.perm[i])]) s.pinned.push_back(static_cast<int>(i));
   }
-  s.faces.reserve(static_cast<size_t>(tri.F.rows()));
-  for (Eigen::Index f = 0; f < tri.F.rows(); ++f)
-    s.faces.push_back(face_operator(
-        tri.lengths.row(f).transpose(),
-        {s.inv_perm[static_cast<size_t>(tri.F(f, 0))], s.inv_perm[static_cast<size_t>(tri.F(f, 1))],
-         s.inv_perm[static_cast<size_t>(tri.F(f, 2))]}));
-  // Faces in order of their first permuted corner: the gradient pass then walks u and b
-  // roughly in memory order.
-  std::stable_sort(s.faces.begin(), s.faces.end(),
-                   [](const FaceOperator& a, const FaceOperator& b) {
-                     return std::min({a.v[0], a.v[1], a.v[2]}) < std::min({b.v[0], b.v[1], b.v[2]});
-                   });
+  // Faces in order of their first permuted corner (a stable counting sort): the gradient
+  // pass then walks u and b roughly in memory order.
+  const auto n_faces = static_cast<size_t>(tri.F.rows());
+  std::vector<int> first_corner(n_faces), slot(n + 1, 0);
+  for (size_t f = 0; f < n_faces; ++f) {
+    const auto fi = static_cast<Eigen::Index>(f);
+    first_corner[f] = std::min({s.inv_perm[static_cast<size_t>(tri.F(fi, 0))],
+                                s.inv_perm[static_cast<size_t>(tri.F(fi, 1))],
+                                s.inv_perm[static_cast<size_t>(tri.F(fi, 2))]});
+    ++slot[static_cast<size_t>(first_corner[f]) + 1];
+  }
+  std::partial_sum(slot.begin(), slot.end(), slot.begin());
+  s.faces.resize(n_faces);
+  for (size_t f = 0; f < n_faces; ++f) {
+    const auto fi = static_cast<Eigen::Index>(f);
+    s.faces[static_cast<size_t>(slot[static_cast<size_t>(first_corner[f])]++)] = face_operator(
+        tri.lengths.row(fi).transpose(), {s.inv_perm[static_cast<size_t>(tri.F(fi, 0))],
+                                          s.inv_perm[static_cast<size_t>(tri.F(fi, 1))],
+                                          s.inv_perm[static_cast<size_t>(tri.F(fi, 2))]});
+  }
 }
 
 HeatSolver::~HeatSolver() = default;

@@ -26,6 +26,15 @@ struct Halfedges {
   double len(int h) const { return length[edge[h]]; }
 };
 
+/// The halfedge a -> b of face f, found among the face's three (not by a search around a).
+OpenMesh::HalfedgeHandle side_of(const TriMesh& m, int f, int a, int b) {
+  auto heh = m.halfedge_handle(m.face_handle(static_cast<unsigned>(f)));
+  for (int i = 0; i < 3; ++i, heh = m.next_halfedge_handle(heh))
+    if (m.from_vertex_handle(heh).idx() == a && m.to_vertex_handle(heh).idx() == b) return heh;
+  GICS_CHECK(false, "face " + std::to_string(f) + " has no halfedge for a side");
+  return heh;
+}
+
 Halfedges build_halfedges(const Mesh& mesh) {
   const TriMesh& m = mesh.halfedges();
   const auto n_slots = static_cast<size_t>(3 * mesh.n_faces());
@@ -39,9 +48,7 @@ Halfedges build_halfedges(const Mesh& mesh) {
     for (int k = 0; k < 3; ++k) {
       const int h = 3 * f + k;
       const int a = mesh.F()(f, k), b = mesh.F()(f, (k + 1) % 3);
-      const auto heh = m.find_halfedge(m.vertex_handle(static_cast<unsigned>(a)),
-                                       m.vertex_handle(static_cast<unsigned>(b)));
-      GICS_CHECK(heh.is_valid(), "face " + std::to_string(f) + " has no halfedge for a side");
+      const auto heh = side_of(m, f, a, b);
       const int e = m.edge_handle(heh).idx();
       he.tail[static_cast<size_t>(h)] = a;
       he.edge[static_cast<size_t>(h)] = e;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -64,24 +65,70 @@ Eigen::Vector3d corner_cotangents(const Eigen::Vector3d& l) {
 
 Eigen::SparseMatrix<double> cotan_laplacian(const EdgeLengthMesh& mesh) {
   check_shapes(mesh);
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<size_t>(mesh.F.rows()) * 12);
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+  // Assembled column by column, without triplets: every face gives each of its corners two
+  // off-diagonal contributions (the opposite corners), summed per neighbour in face order;
+  // the diagonal is the sum of a column's weights. Both entries of an edge see the same faces
+  // in the same order, so L is exactly symmetric.
+  const int n = mesh.n_vertices;
+  const Eigen::Index n_faces = mesh.F.rows();
+  std::vector<int> first(static_cast<size_t>(n) + 1, 0);
+  for (Eigen::Index f = 0; f < n_faces; ++f)
+    for (int k = 0; k < 3; ++k) first[static_cast<size_t>(mesh.F(f, k)) + 1] += 2;
+  for (int v = 0; v < n; ++v) first[static_cast<size_t>(v) + 1] += first[static_cast<size_t>(v)];
+  struct Entry {
+    int row;
+    double value;
+  };
+  std::vector<Entry> entries(static_cast<size_t>(first.back()));
+  std::vector<int> next(first.begin(), first.end() - 1);
+  for (Eigen::Index f = 0; f < n_faces; ++f) {
     checked_area(mesh, f);
     const Eigen::Vector3d cot = corner_cotangents(mesh.lengths.row(f));
     for (int k = 0; k < 3; ++k) {
       // Corner k is opposite the edge (i, j).
       const int i = mesh.F(f, (k + 1) % 3), j = mesh.F(f, (k + 2) % 3);
       const double w = 0.5 * cot[k];
-      triplets.emplace_back(i, j, -w);
-      triplets.emplace_back(j, i, -w);
-      triplets.emplace_back(i, i, w);
-      triplets.emplace_back(j, j, w);
+      entries[static_cast<size_t>(next[static_cast<size_t>(j)]++)] = {i, w};
+      entries[static_cast<size_t>(next[static_cast<size_t>(i)]++)] = {j, w};
     }
   }
-  Eigen::SparseMatrix<double> L(mesh.n_vertices, mesh.n_vertices);
-  L.setFromTriplets(triplets.begin(), triplets.end());
-  return L;
+  std::vector<int> outer(static_cast<size_t>(n) + 1, 0), inner;
+  std::vector<double> values;
+  inner.reserve(entries.size() / 2 + static_cast<size_t>(n));
+  values.reserve(inner.capacity());
+  for (int v = 0; v < n; ++v) {
+    Entry* begin = entries.data() + first[static_cast<size_t>(v)];
+    Entry* end = entries.data() + first[static_cast<size_t>(v) + 1];
+    // A stable sort by row keeps each neighbour's contributions in face order.
+    std::stable_sort(begin, end, [](const Entry& a, const Entry& b) { return a.row < b.row; });
+    if (begin == end) {  // a vertex no face uses: an empty column
+      outer[static_cast<size_t>(v) + 1] = static_cast<int>(inner.size());
+      continue;
+    }
+    double diagonal = 0.0;
+    size_t diagonal_slot = SIZE_MAX;
+    const auto place_diagonal = [&] {
+      diagonal_slot = inner.size();
+      inner.push_back(v);
+      values.push_back(0.0);  // filled once the column's weights are summed
+    };
+    for (Entry* e = begin; e != end;) {
+      double sum = 0.0;
+      const int row = e->row;
+      for (; e != end && e->row == row; ++e) sum += e->value;
+      if (row == v) continue;  // an intrinsic self-edge: its terms cancel
+      diagonal += sum;
+      if (diagonal_slot == SIZE_MAX && row > v) place_diagonal();
+      inner.push_back(row);
+      values.push_back(-sum);
+    }
+    if (diagonal_slot == SIZE_MAX) place_diagonal();
+    values[diagonal_slot] = diagonal;
+    outer[static_cast<size_t>(v) + 1] = static_cast<int>(inner.size());
+  }
+  const Eigen::Map<const Eigen::SparseMatrix<double>> map(
+      n, n, static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(), values.data());
+  return Eigen::SparseMatrix<double>(map);
 }
 
 Eigen::VectorXd lumped_mass(const EdgeLengthMesh& mesh) {

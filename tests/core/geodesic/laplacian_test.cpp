@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace gics {
 namespace {
@@ -53,6 +54,32 @@ TEST(Laplacian, DirichletEnergyOfALinearFunctionIsAreaTimesGradientSquared) {
   const Eigen::SparseMatrix<double> L = cotan_laplacian(edge_length_mesh(mesh));
   const Eigen::VectorXd f = 2.0 * mesh.V().col(0) + mesh.V().col(1);
   EXPECT_NEAR(f.dot(L * f), mesh.total_area() * 5.0, 1e-10 * mesh.total_area());
+}
+
+TEST(Laplacian, EqualsTheSumOfFaceContributions) {
+  // The column-wise assembly against the textbook one: ½ cot of each corner to the opposite
+  // edge's two off-diagonal entries (negated) and to its endpoints' diagonals.
+  for (const Mesh& mesh :
+       {procedural::torus(2.0, 0.7, 17, 9), procedural::plane_patch(1.0, 2.0, 8, 11, 0.35, 2)}) {
+    const EdgeLengthMesh elm = edge_length_mesh(mesh);
+    std::vector<Eigen::Triplet<double>> t;
+    for (Eigen::Index f = 0; f < elm.F.rows(); ++f) {
+      const Eigen::Vector3d cot = corner_cotangents(elm.lengths.row(f));
+      for (int k = 0; k < 3; ++k) {
+        const int i = elm.F(f, (k + 1) % 3), j = elm.F(f, (k + 2) % 3);
+        t.insert(t.end(), {{i, j, -0.5 * cot[k]},
+                           {j, i, -0.5 * cot[k]},
+                           {i, i, 0.5 * cot[k]},
+                           {j, j, 0.5 * cot[k]}});
+      }
+    }
+    Eigen::SparseMatrix<double> expected(elm.n_vertices, elm.n_vertices);
+    expected.setFromTriplets(t.begin(), t.end());
+    const Eigen::SparseMatrix<double> L = cotan_laplacian(elm);
+    ASSERT_EQ(L.nonZeros(), expected.nonZeros());
+    EXPECT_LE(scale(L - expected), 1e-14 * scale(L));
+    EXPECT_EQ(L.nonZeros(), Eigen::SparseMatrix<double>(L - expected).nonZeros());  // same pattern
+  }
 }
 
 TEST(Laplacian, MassSumsToTotalAreaAndMatchesVertexAreas) {

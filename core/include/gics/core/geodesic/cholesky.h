@@ -29,6 +29,18 @@ class SparseCholesky {
   explicit SparseCholesky(const Eigen::SparseMatrix<double>& A,
                           std::span<const int> permutation = {});
 
+  /// Factors of several n×n matrices sharing one symbolic analysis (ordering, elimination
+  /// tree, column counts), computed for the first: every other matrix's lower-triangle pattern
+  /// must lie within the first's (e.g. the first with some rows and columns made diagonal).
+  /// All factors have the first's permutation. Throws as the constructor, and InvalidArgument
+  /// when a pattern is not within the first's.
+  static std::vector<SparseCholesky> factor_all(
+      std::span<const Eigen::SparseMatrix<double>* const> matrices,
+      std::span<const int> permutation = {});
+
+  /// Simplicial factorization below this many flops a non-zero of L, supernodal above.
+  static constexpr double kSupernodalSwitch = 200.0;
+
   int size() const { return static_cast<int>(perm_.size()); }
   /// #n fill-reducing permutation: permuted index i is original index permutation()[i].
   const std::vector<int>& permutation() const { return perm_; }
@@ -52,6 +64,9 @@ class SparseCholesky {
   };
 
  private:
+  SparseCholesky() = default;
+  void read_factor(const void* cholmod_factor, int n);  // a simplicial LL' cholmod_factor
+
   std::vector<int> perm_;
   Csc L_;  // columns of L, diagonal first
 };
