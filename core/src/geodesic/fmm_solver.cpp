@@ -42,20 +42,39 @@ Eigen::Vector2d unfold(const Eigen::Vector2d& e0, const Eigen::Vector2d& e1, dou
   return e0 + along * (e / len) + height * normal;
 }
 
+/// An update triangle as seen from one of its known corners, stored in that corner's list so
+/// that accepting a vertex reads its updates in order: the triangle's data and where w sits in
+/// the plane with p at the origin and q at (lpq, 0) (y > 0), computed once.
+struct CornerUpdate {
+  int w = -1, other = -1;  ///< the vertex updated, and the other known corner
+  bool self_is_p = true;   ///< whether the listing corner is p (else q)
+  double lp = 0.0, lq = 0.0, lpq = 0.0, x = 0.0, y = 0.0;
+};
+
+CornerUpdate corner_update(const UpdateTriangle& t, bool self_is_p) {
+  CornerUpdate u;
+  u.w = t.w;
+  u.other = self_is_p ? t.q : t.p;
+  u.self_is_p = self_is_p;
+  u.lp = t.lp;
+  u.lq = t.lq;
+  u.lpq = t.lpq;
+  u.x = (t.lp * t.lp - t.lq * t.lq + t.lpq * t.lpq) / (2.0 * t.lpq);
+  u.y = std::sqrt(std::max(0.0, t.lp * t.lp - u.x * u.x));
+  return u;
+}
+
 /// The planar wavefront update of t.w from T(p) = dp and T(q) = dq: the front through both,
 /// accepted when its characteristic through w crosses the edge pq and the result is not below
 /// either known value; otherwise the shorter of the two edge paths.
-double triangle_update(const UpdateTriangle& t, double dp, double dq) {
+double triangle_update(const CornerUpdate& t, double dp, double dq) {
   double best = std::min(dp + t.lp, dq + t.lq);
   const double c = t.lpq, u = dq - dp;
   if (std::abs(u) >= c) return best;
-  // p at the origin, q at (c, 0), w at (x, y) with y > 0.
-  const double x = (t.lp * t.lp - t.lq * t.lq + c * c) / (2.0 * c);
-  const double y = std::sqrt(std::max(0.0, t.lp * t.lp - x * x));
   const double nx = u / c, ny = std::sqrt(1.0 - nx * nx);
   if (ny <= 0.0) return best;
-  const double value = dp + nx * x + ny * y;
-  const double foot = x - y * nx / ny;  // where the characteristic through w meets line pq
+  const double value = dp + nx * t.x + ny * t.y;
+  const double foot = t.x - t.y * nx / ny;  // where the characteristic through w meets line pq
   if (foot >= 0.0 && foot <= c && value >= std::max(dp, dq)) best = std::min(best, value);
   return best;
 }
@@ -163,9 +182,8 @@ struct Shortcut {
 }  // namespace
 
 struct FmmSolver::Impl {
-  std::vector<UpdateTriangle> triangles;
-  /// For each vertex x, the triangles in which x is p or q (indices into triangles).
-  PerVertex<int> triangles_of;
+  /// For each vertex x, the triangles in which x is p or q, seen from x.
+  PerVertex<CornerUpdate> updates_of;
   /// For each vertex x, the shortcuts leaving it.
   PerVertex<Shortcut> shortcuts_of;
 };
@@ -175,7 +193,7 @@ FmmSolver::FmmSolver(const Mesh& mesh, FmmOptions options)
   const Faces faces(mesh);
   const auto& V = mesh.V();
   const auto dist = [&](int a, int b) { return (V.row(a) - V.row(b)).norm(); };
-  auto& triangles = impl_->triangles;
+  std::vector<UpdateTriangle> triangles;
   triangles.reserve(static_cast<std::size_t>(3 * mesh.n_faces()));
   std::vector<Shortcut> shortcuts;
   for (int f = 0; f < mesh.n_faces(); ++f)
@@ -200,14 +218,14 @@ FmmSolver::FmmSolver(const Mesh& mesh, FmmOptions options)
     }
 
   // Each triangle is listed under both of its known corners.
-  std::vector<std::pair<int, int>> corner_of;  // (p or q, triangle)
+  std::vector<std::pair<int, CornerUpdate>> corner_of;  // (p or q, the triangle seen from it)
   corner_of.reserve(2 * triangles.size());
-  for (int i = 0; i < static_cast<int>(triangles.size()); ++i) {
-    corner_of.emplace_back(triangles[i].p, i);
-    corner_of.emplace_back(triangles[i].q, i);
+  for (const UpdateTriangle& t : triangles) {
+    corner_of.emplace_back(t.p, corner_update(t, true));
+    corner_of.emplace_back(t.q, corner_update(t, false));
   }
   const int nv = mesh.n_vertices();
-  impl_->triangles_of = group_by_vertex<int>(
+  impl_->updates_of = group_by_vertex<CornerUpdate>(
       nv, corner_of, [](const auto& c) { return c.first; }, [](const auto& c) { return c.second; });
   impl_->shortcuts_of = group_by_vertex<Shortcut>(
       nv, shortcuts, [](const Shortcut& c) { return c.from; }, [](const Shortcut& c) { return c; });
@@ -235,17 +253,17 @@ DistanceField FmmSolver::solve(const Source& source) const {
     trial.pop();
     if (accepted[x] || dist > d[x]) continue;
     accepted[x] = 1;
-    const auto& tri = impl_->triangles_of;
-    for (int k = tri.offset[x]; k < tri.offset[x + 1]; ++k) {
-      const UpdateTriangle& t = impl_->triangles[tri.items[k]];
+    const auto& updates = impl_->updates_of;
+    for (int k = updates.offset[x]; k < updates.offset[x + 1]; ++k) {
+      const CornerUpdate& t = updates.items[static_cast<std::size_t>(k)];
       if (accepted[t.w]) continue;
-      const bool x_is_p = t.p == x;
-      const int other = x_is_p ? t.q : t.p;
+      const int other = t.other;
       double value;
       if (accepted[other])
-        value = x_is_p ? triangle_update(t, dist, d[other]) : triangle_update(t, d[other], dist);
+        value =
+            t.self_is_p ? triangle_update(t, dist, d[other]) : triangle_update(t, d[other], dist);
       else
-        value = dist + (x_is_p ? t.lp : t.lq);
+        value = dist + (t.self_is_p ? t.lp : t.lq);
       if (value < d[t.w]) {
         d[t.w] = value;
         trial.emplace(value, t.w);
