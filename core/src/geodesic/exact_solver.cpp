@@ -26,6 +26,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kAngleSlack = 1e-9;
 /// Windows narrower than this fraction of their edge are rounding debris and are dropped.
 constexpr double kMinWidth = 1e-14;
+/// head_ of an edge whose windows were released: every window reaching it later is longer.
+constexpr int kReleased = -2;
+/// Relative margin between an edge's largest stored distance and the keys still to come when
+/// it is released (keys only fall below the bucket being popped by rounding).
+constexpr double kReleaseMargin = 1e-8;
+/// Buckets an edge waits past its largest distance before it is looked at: by then the windows
+/// still arriving have mostly stopped raising that distance, so most edges are looked at once.
+constexpr std::size_t kReleaseDelay = 3;
+/// The store is compacted when twice as many slots are released as are in use, and at least this
+/// many.
+constexpr int kCompactAt = 1 << 16;
 
 /// |(x, y)| (std::hypot guards against overflow we cannot have, at several times the cost).
 double norm(double x, double y) {
@@ -84,7 +95,9 @@ bool dominated(const Window& w, double length, double d0, double d1) {
 /// The per-solve state: distances, the queue and the "one angle, one split" records.
 class Propagation {
  public:
-  Propagation(const Mesh& mesh, const ExactLayout& impl, Workspace& workspace)
+  /// `release`: free the windows of edges no later window can improve (only the vertex
+  /// distances are wanted, not windows()), which bounds the memory by the wavefront's.
+  Propagation(const Mesh& mesh, const ExactLayout& impl, Workspace& workspace, bool release)
       : mesh_(mesh),
         impl_(impl),
         radius_(impl.options.max_radius),
@@ -97,10 +110,19 @@ class Propagation {
         queue_(workspace.queue),
         store_(workspace.store),
         pieces_(workspace.pieces),
-        popped_(workspace.popped) {
+        popped_(workspace.popped),
+        edge_max_(workspace.edge_max),
+        edge_due_(workspace.edge_due),
+        release_(workspace.release),
+        releasing_(release) {
     workspace.reset(static_cast<std::size_t>(mesh.n_vertices()), impl.halfedges.size(),
-                    impl.bucket_width);
+                    impl.bucket_width, release);
   }
+
+  /// Windows in the store at the end of run() (released slots not counted), and the most the
+  /// store held at once.
+  int stored_windows() const { return store_.live(); }
+  int peak_windows() const { return std::max(peak_, store_.size()); }
 
   void seed_vertex(int v) {
     relax(v, 0.0, [] { return 0.0; });
@@ -203,8 +225,14 @@ class Propagation {
 
   /// The distances at the vertices (+infinity beyond the radius), valid until the next solve.
   const std::vector<double>& run() {
+    std::size_t bucket = 0;
     while (!queue_.empty()) {
+      if (releasing_ && store_.released() > std::max(2 * store_.live(), kCompactAt)) compact();
       const Entry top = queue_.pop();
+      if (releasing_ && queue_.bucket() > bucket) {
+        bucket = queue_.bucket();
+        release_.pop_until(bucket, [&](int edge) { try_release(edge, bucket); });
+      }
       if (top.id < 0) {
         const auto v = static_cast<std::size_t>(-1 - top.id);
         if (top.key == d_[v] && top.key < emitted_[v]) {
@@ -256,6 +284,7 @@ class Propagation {
   void push(int h, double b0, double b1, double sx, double sy, double sigma, bool line = false) {
     const Halfedge& e = he(h);
     if (e.apex < 0 || !(line ? sy > 0.0 : sy < 0.0) || !(b1 - b0 > kMinWidth * e.length)) return;
+    if (head_[static_cast<std::size_t>(h / 2)] == kReleased) return;  // would be wholly trimmed
     Window w;
     w.b0 = b0;
     w.b1 = b1;
@@ -321,6 +350,91 @@ class Propagation {
     w.stored = store_.push_back({g, head_[edge], w.halfedge});
     head_[edge] = w.stored;
     queue_.push({w.key, w.stored});
+    if (releasing_) {
+      // Distances along an edge are convex in the position: the largest is at an end.
+      const double highest = std::max(w.at(w.b0), w.at(w.b1));
+      if (highest > edge_max_[edge]) {
+        edge_max_[edge] = highest;
+        schedule_release(static_cast<int>(edge), highest);
+      }
+    }
+  }
+
+  /// Packs the windows in use at the front of the store in their order of creation, renumbering the
+  /// edge lists and the queue (queued windows that were replaced are dropped: they would be
+  /// skipped). Reusing released slots in place would scatter each edge's list over the store;
+  /// this keeps windows created together side by side, as without releasing.
+  void compact() {
+    peak_ = std::max(peak_, store_.size());
+    renumbered_.assign(static_cast<std::size_t>(store_.size()), -1);
+    for (const int first : head_)
+      for (int i = first; i >= 0; i = store_[i].next) renumbered_[static_cast<std::size_t>(i)] = 0;
+    // In place: slot k <= i, so nothing is overwritten before it is moved; the blocks stay.
+    int kept = 0;
+    for (int i = 0; i < store_.size(); ++i)
+      if (renumbered_[static_cast<std::size_t>(i)] == 0) {
+        if (kept != i) store_[kept] = store_[i];
+        renumbered_[static_cast<std::size_t>(i)] = kept++;
+      }
+    store_.truncate(kept);
+    const auto to = [&](int i) { return i < 0 ? i : renumbered_[static_cast<std::size_t>(i)]; };
+    for (int i = 0; i < kept; ++i) store_[i].next = to(store_[i].next);
+    for (int& first : head_) first = to(first);
+    queue_.remap(to);
+  }
+
+  /// Queues edge e to be looked at once every key still to come exceeds `value`.
+  void schedule_release(int e, double value) {
+    const double at = value * (1.0 + kReleaseMargin) / queue_.width();
+    if (!(at < 1e15)) return;  // beyond any bucket: never released
+    const auto bucket = static_cast<std::size_t>(at) + kReleaseDelay;
+    std::size_t& due = edge_due_[static_cast<std::size_t>(e)];
+    if (bucket == due) return;  // already queued for that bucket
+    due = bucket;
+    release_.push(bucket, e);
+  }
+
+  /// Releases edge e's windows if no window can reach any point of it more cheaply any more:
+  /// every key still to come is at least `threshold`, above every stored window on the edge;
+  /// where the stored windows leave a gap, the paths along the edge from its ends must be at
+  /// most `threshold` (then queue() would drop the part of a later window there as dominated).
+  /// A later window would thus be trimmed to nothing, as push() now does at once.
+  void try_release(int e, std::size_t bucket) {
+    const auto edge = static_cast<std::size_t>(e);
+    if (head_[edge] == kReleased || edge_due_[edge] > bucket) return;  // done, or rescheduled
+    edge_due_[edge] = 0;  // not queued any more: a reschedule below queues it again
+    const double threshold = static_cast<double>(bucket) * queue_.width() * (1.0 - kReleaseMargin);
+    if (!(edge_max_[edge] < threshold)) return schedule_release(e, edge_max_[edge]);
+    const Halfedge& even = he(2 * e);
+    const double L = even.length, d0 = d(even.from), d1 = d(even.to);
+    covered_.clear();
+    for (int i = head_[edge]; i >= 0; i = store_[i].next)
+      covered_.push_back({store_[i].geometry.b0, store_[i].geometry.b1});
+    std::sort(covered_.begin(), covered_.end(),
+              [](const detail::Interval& a, const detail::Interval& b) { return a.lo < b.lo; });
+    // The largest end-path bound min(d0 + x, d1 + L − x) over the gaps.
+    const auto bound = [&](double lo, double hi) {
+      const double meet = 0.5 * (d1 + L - d0);
+      if (meet <= lo) return d1 + (L - lo);
+      if (meet >= hi) return d0 + hi;
+      return d0 + meet;
+    };
+    double needed = -kInf, at = 0.0;
+    for (const detail::Interval& c : covered_) {
+      if (c.lo > at) needed = std::max(needed, bound(at, c.lo));
+      at = std::max(at, c.hi);
+    }
+    if (at < L) needed = std::max(needed, bound(at, L));
+    if (!(needed <= threshold)) {
+      if (std::isfinite(needed)) schedule_release(e, needed);
+      return;
+    }
+    for (int i = head_[edge]; i >= 0;) {
+      const int next = store_[i].next;
+      store_.release(i);
+      i = next;
+    }
+    head_[edge] = kReleased;
   }
 
   /// Stored window `id` in the frame of its own halfedge.
@@ -506,6 +620,13 @@ class Propagation {
   BucketQueue& queue_;
   BlockStore<Stored>& store_;
   std::vector<detail::Interval>&pieces_, &popped_;
+  std::vector<double>& edge_max_;
+  std::vector<std::size_t>& edge_due_;
+  detail::ReleaseQueue& release_;
+  bool releasing_;
+  std::vector<detail::Interval> covered_;
+  std::vector<int> renumbered_;
+  int peak_ = 0;
 };
 
 }  // namespace
@@ -632,14 +753,23 @@ DistanceField to_field(const std::vector<double>& d) {
 }  // namespace
 
 DistanceField ExactSolver::solve(const Source& source) const {
+  SolveStats stats;
+  return solve(source, stats);
+}
+
+DistanceField ExactSolver::solve(const Source& source, SolveStats& stats) const {
   Lease workspace(impl_->workspaces);
-  Propagation propagation(mesh(), *impl_->layout, *workspace);
-  return to_field(propagate(propagation, mesh(), source));
+  const bool release = mesh().n_vertices() >= impl_->layout->options.release_windows_from;
+  Propagation propagation(mesh(), *impl_->layout, *workspace, release);
+  DistanceField field = to_field(propagate(propagation, mesh(), source));
+  stats.peak_windows = propagation.peak_windows();
+  stats.final_windows = propagation.stored_windows();
+  return field;
 }
 
 ExactField ExactSolver::solve_field(const Source& source) const {
   Lease workspace(impl_->workspaces);
-  Propagation propagation(mesh(), *impl_->layout, *workspace);
+  Propagation propagation(mesh(), *impl_->layout, *workspace, false);
   ExactField result;
   result.vertices_ = to_field(propagate(propagation, mesh(), source));
   auto data = std::make_shared<detail::ExactFieldData>();

@@ -36,6 +36,9 @@ class BucketQueue {
     buckets_.clear();
   }
   bool empty() const { return size_ == 0; }
+  /// The bucket popped last: every entry with a key below bucket() × width has been popped.
+  std::size_t bucket() const { return base_; }
+  double width() const { return 1.0 / inverse_width_; }
   void push(const Entry& entry) {
     const double at = entry.key * inverse_width_;
     const std::size_t index =
@@ -43,6 +46,20 @@ class BucketQueue {
     if (index - base_ >= buckets_.size()) buckets_.resize(index - base_ + 1);
     buckets_[index - base_].push_back(entry);
     ++size_;
+  }
+  /// Renumbers the window entries (id >= 0) to f(id), dropping those f maps to -1.
+  template <class F>
+  void remap(F&& f) {
+    for (std::vector<Entry>& bucket : buckets_) {
+      std::size_t kept = 0;
+      for (const Entry& e : bucket) {
+        const int id = e.id < 0 ? e.id : f(e.id);
+        if (e.id >= 0 && id < 0) continue;
+        bucket[kept++] = {e.key, id};
+      }
+      size_ -= bucket.size() - kept;
+      bucket.resize(kept);
+    }
   }
   /// The newest entry of the lowest non-empty bucket; the queue must not be empty.
   Entry pop() {
@@ -72,20 +89,64 @@ class BlockStore {
   const T& operator[](int i) const {
     return blocks_[static_cast<std::size_t>(i >> kShift)][i & kMask];
   }
+  /// Slots filled so far, in use or released.
   int size() const { return size_; }
+  /// Slots in use: size() less the released ones.
+  int live() const { return size_ - released_; }
+  int released() const { return released_; }
   /// Empties the store and keeps its blocks for reuse.
-  void clear() { size_ = 0; }
+  void clear() {
+    size_ = 0;
+    released_ = 0;
+  }
+  /// Appends x; returns its slot.
   int push_back(const T& x) {
     if ((size_ & kMask) == 0 && static_cast<std::size_t>(size_ >> kShift) == blocks_.size())
       blocks_.push_back(std::make_unique<T[]>(kBlock));
     blocks_[static_cast<std::size_t>(size_ >> kShift)][size_ & kMask] = x;
     return size_++;
   }
+  /// Keeps the first n slots, all in use (after the owner moved the live ones there).
+  void truncate(int n) {
+    size_ = n;
+    released_ = 0;
+  }
+  /// Counts slot i as no longer in use (its memory comes back when the owner compacts).
+  void release(int) { ++released_; }
 
  private:
   static constexpr int kShift = 12, kBlock = 1 << kShift, kMask = kBlock - 1;
   std::vector<std::unique_ptr<T[]>> blocks_;
-  int size_ = 0;
+  int size_ = 0, released_ = 0;
+};
+
+/// Edges waiting to be released, by the queue bucket from which on no window can reach them
+/// more cheaply than the windows they hold (ExactSolver::solve, which keeps only distances).
+class ReleaseQueue {
+ public:
+  void reset() {
+    base_ = 0;
+    buckets_.clear();
+  }
+  void push(std::size_t bucket, int edge) {
+    if (bucket < base_) bucket = base_;
+    if (bucket - base_ >= buckets_.size()) buckets_.resize(bucket - base_ + 1);
+    buckets_[bucket - base_].push_back(edge);
+  }
+  /// Calls f(edge) for every edge due at or before `bucket`, in bucket order.
+  template <class F>
+  void pop_until(std::size_t bucket, F&& f) {
+    while (!buckets_.empty() && base_ <= bucket) {
+      std::vector<int> due = std::move(buckets_.front());
+      buckets_.pop_front();
+      ++base_;
+      for (const int edge : due) f(edge);
+    }
+  }
+
+ private:
+  std::size_t base_ = 0;
+  std::deque<std::vector<int>> buckets_;
 };
 
 /// Every window ever queued, per edge (newest first), in the frame of the edge's even halfedge:
@@ -111,9 +172,17 @@ struct Workspace {
   BucketQueue queue;
   BlockStore<Stored> store;
   std::vector<Interval> pieces, popped;
+  /// Per edge, when windows are released: the largest distance any window stored on it had,
+  /// and the release bucket it is queued for.
+  std::vector<double> edge_max;
+  std::vector<std::size_t> edge_due;
+  ReleaseQueue release;
 
-  void reset(std::size_t n_vertices, std::size_t n_halfedges, double bucket_width) {
+  void reset(std::size_t n_vertices, std::size_t n_halfedges, double bucket_width, bool releasing) {
     queue.reset(bucket_width);
+    release.reset();
+    edge_max.assign(releasing ? n_halfedges / 2 : 0, -std::numeric_limits<double>::infinity());
+    edge_due.assign(releasing ? n_halfedges / 2 : 0, 0);
     d.assign(n_vertices, std::numeric_limits<double>::infinity());
     emitted.assign(n_vertices, std::numeric_limits<double>::infinity());
     incoming.assign(n_vertices, 0.0);

@@ -310,6 +310,39 @@ TEST(ExactSolver, AgreesWithCgalOnRealMeshes) {
   }
 }
 
+TEST(ExactSolver, ReleasingFinishedEdgesChangesNoDistanceAndBoundsTheWindows) {
+  // solve() frees the windows of edges no later window can improve; solve_field() keeps all.
+  // Same vertex distances to the bit, on closed and open meshes, with saddles (torus,
+  // elephant), for vertex, point and polyline sources and with a radius.
+  const Mesh elephant = load_mesh(test::resources_dir() / "meshes" / "elephant.off").mesh;
+  const Mesh torus = procedural::torus(2.0, 0.7, 40, 16);
+  const Mesh patch = procedural::plane_patch(2.0, 1.0, 30, 15, 0.3, 4);
+  const Mesh sphere = procedural::icosphere(1.0, 4);
+  for (const Mesh* mesh : {&elephant, &torus, &patch, &sphere}) {
+    for (const double radius : {std::numeric_limits<double>::infinity(), 0.4}) {
+      const double r = radius * mesh->bounding_box().diagonal();
+      const ExactSolver solver(*mesh, {.max_radius = r, .release_windows_from = 0});
+      const SurfacePoint p{mesh->n_faces() / 3, Eigen::Vector3d(0.2, 0.3, 0.5)};
+      const SurfacePoint q{mesh->n_faces() / 3, Eigen::Vector3d(0.6, 0.1, 0.3)};
+      for (const Source& source :
+           {Source::vertex(mesh->n_vertices() / 2), Source::point(p), Source::polyline({{p, q}})}) {
+        ExactSolver::SolveStats stats;
+        const Eigen::VectorXd released = solver.solve(source, stats).values;
+        const Eigen::VectorXd kept = solver.solve_field(source).vertices().values;
+        ASSERT_EQ(released.size(), kept.size());
+        EXPECT_TRUE((released.array() == kept.array()).all())
+            << "largest difference " << (released - kept).cwiseAbs().maxCoeff();
+        EXPECT_GT(stats.peak_windows, 0);
+        EXPECT_LE(stats.final_windows, stats.peak_windows);
+        if (std::isinf(radius) && mesh == &sphere) {
+          // The wavefront's windows, not the surface's: most are gone by the end.
+          EXPECT_LT(stats.final_windows, stats.peak_windows / 2);
+        }
+      }
+    }
+  }
+}
+
 TEST(ExactSolver, SymmetricAndTriangleInequality) {
   const Mesh mesh = procedural::torus(2.0, 0.7, 40, 16);  // saddles on the inner side
   const ExactSolver solver(mesh);

@@ -14,6 +14,9 @@ struct ExactOptions {
   /// Propagation stops at this geodesic distance (mesh units); vertices farther away are
   /// +infinity, vertices within it get exactly the unrestricted values. Must be > 0.
   double max_radius = std::numeric_limits<double>::infinity();
+  /// solve() releases the windows no later window can improve on meshes of at least this many
+  /// vertices (see ExactSolver): 10x less memory on a 164k-vertex sphere for ~10% more time.
+  int release_windows_from = 50'000;
 };
 
 namespace detail {
@@ -80,6 +83,16 @@ class ExactField {
 /// on each edge of its face, a line window carrying the band of rays that leave AB
 /// perpendicularly (distance σ + n·X for the unit normal n: parallel rays, unfolded exactly like
 /// a point source's). Window trimming takes the minimum of the three, exactly.
+/// Memory: the windows are 48 bytes each, and a solve creates about 0.5·V^1.5 of them (a
+/// 41k-vertex sphere from one vertex: 4.0M; 164k vertices: 32M), which MMP keeps to trim later
+/// arrivals. On meshes of ExactOptions::release_windows_from vertices or more, solve() releases
+/// the windows of an edge once every window still queued is longer than all of them (and the
+/// edge's ends bound its uncovered gaps): a later window would be trimmed to nothing there, so
+/// it is dropped at once, and the distances do not change by a bit. The store is compacted as
+/// windows are released, so the memory follows the wavefront rather than the surface: peak
+/// RSS of `gics geodesic -m exact` on the 41k sphere 238 → 57 MB, on the 164k one 1.74 GB →
+/// 180 MB, for about 10% more time (the release bookkeeping). solve_field() keeps every window,
+/// since they are its result.
 /// Concurrent solve() calls are safe: each takes its own workspace from the solver's pool (one per
 /// solve running at once, reused by the next solve and freed with the solver); solve_many() is
 /// the base class's thread pool.
@@ -96,6 +109,13 @@ class ExactSolver final : public GeodesicSolver {
   /// #V exact geodesic distances; +infinity on components the source does not touch and beyond
   /// max_radius. Throws InvalidArgument on an invalid source.
   DistanceField solve(const Source& source) const override;
+
+  /// What one solve() held: windows at its peak and at the end (48 bytes each).
+  struct SolveStats {
+    long long peak_windows = 0, final_windows = 0;
+  };
+  /// solve(), reporting its window counts (for benchmarks and memory estimates).
+  DistanceField solve(const Source& source, SolveStats& stats) const;
 
   /// The same solve, keeping the windows so that the distance can be evaluated anywhere on the
   /// surface (ExactField::distance_at). Costs the windows' memory (window_count() × 48 bytes).
