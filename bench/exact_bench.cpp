@@ -7,9 +7,14 @@
 // process-wide: run one benchmark per process to read one method's peak.
 //   exact_bench --benchmark_counters_tabular=true
 //   exact_bench --benchmark_filter='ExactSolve/refined_elephant'   (our peak alone)
+// ExactBig/<levels> times one source on refined_elephant Loop-subdivided `levels` times (1:
+// 178k vertices, 2: 711k; made here, not shipped) and reports the windows the solve held at its
+// peak (48 bytes each) next to the process's peak memory: run each in its own process.
+//   exact_bench --benchmark_filter=ExactBig/2
 #include "bench_support.h"
 #include "gics/core/geodesic/exact_solver.h"
 #include "gics/core/mesh/mesh_io.h"
+#include "gics/core/mesh/subdivision.h"
 
 #include <benchmark/benchmark.h>
 #include "cgal_mesh.h"
@@ -124,6 +129,27 @@ void BM_CgalExact(benchmark::State& state, const std::string& name) {
   state.counters["peak_rss_MiB"] = gics::bench::peak_rss_mib();
 }
 
+void BM_ExactBig(benchmark::State& state) {
+  const auto levels = static_cast<int>(state.range(0));
+  const gics::Mesh mesh = gics::loop_subdivide(
+      gics::load_mesh(std::filesystem::path(GICS_DATA) / "single/cgal/refined_elephant.off").mesh,
+      levels);
+  const gics::ExactSolver solver(mesh);
+  gics::ExactSolver::SolveStats stats;
+  double ms = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(solver.solve(gics::Source::vertex(0), stats));
+    ms = ms_since(start);
+    state.SetIterationTime(ms / 1000.0);
+  }
+  state.counters["vertices"] = mesh.n_vertices();
+  state.counters["s_per_source"] = ms / 1000.0;
+  state.counters["peak_windows_M"] = static_cast<double>(stats.peak_windows) / 1e6;
+  state.counters["window_MiB"] = static_cast<double>(stats.peak_windows) * 48.0 / 1048576.0;
+  state.counters["peak_rss_MiB"] = gics::bench::peak_rss_mib();
+}
+
 void BM_Ratio(benchmark::State& state, const std::string& name) {
   for (auto _ : state) benchmark::DoNotOptimize(name);
   auto& t = timings();
@@ -148,6 +174,12 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Ratio/" + name).c_str(), BM_Ratio, name)->Iterations(1);
   }
+  benchmark::RegisterBenchmark("ExactBig", BM_ExactBig)
+      ->Arg(1)
+      ->Arg(2)
+      ->Iterations(1)
+      ->UseManualTime()
+      ->Unit(benchmark::kSecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -5,6 +5,7 @@ add_library(gics_core STATIC
   src/support/parallel_batches.cpp src/support/text_lines.cpp
   # mesh/: the mesh, building and checking it, readers, writer, topology, procedural, decimation
   src/mesh/decimation.cpp src/mesh/mesh.cpp src/mesh/mesh_build.cpp src/mesh/mesh_io.cpp
+  src/mesh/subdivision.cpp
   src/mesh/byte_cursor.cpp src/mesh/obj_reader.cpp src/mesh/off_binary_reader.cpp
   src/mesh/off_reader.cpp src/mesh/ply_reader.cpp src/mesh/procedural.cpp src/mesh/soup_checks.cpp
   src/mesh/soup_importer.cpp src/mesh/stl_reader.cpp src/mesh/topology.cpp

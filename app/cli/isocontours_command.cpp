@@ -76,6 +76,9 @@ void run(const IsocontoursCommand& c, const WorkLimits& limits) {
   Isocontours contours;
   std::string what = "piecewise-linear level set of the vertex distances";
   if (method == Method::exact && !c.linear) {
+    check_memory(limits, ExactSolver::estimated_field_bytes(mesh.n_vertices()),
+                 "exact isocontours on " + std::to_string(mesh.n_vertices()) +
+                     " vertices (every window of the solve is kept; --linear needs none)");
     ExactIsocontours exact =
         exact_isocontours(mesh, ExactSolver(mesh).solve_field(source), c.radius, c.subdivide);
     contours = std::move(exact.contours);

@@ -78,6 +78,21 @@ TEST(CliLimits, DescriptorMemoryIsEstimatedBeforeTheWork) {
   EXPECT_EQ(run_command(gics("info " + torus().string() + " --max-memory lots")).exit_code, 2);
 }
 
+TEST(CliLimits, ExactIsocontoursEstimateTheirWindowsFirst) {
+  // solve_field keeps every window: 0.5 x 240^1.5 x 48 bytes = 87 KiB on the torus, above a
+  // budget of 50K; the piecewise-linear contours (--linear) keep none and run.
+  const auto out = test::temp_dir() / "contours.obj";
+  const std::string args = "isocontours " + torus().string() + " -s v:0 -r 1.0 -m exact -o " +
+                           out.string() + " --max-memory 50K";
+  expect_refused(run_command(gics(args)),
+                 "exact isocontours on 240 vertices (every window of the solve is kept; --linear "
+                 "needs none) would need about 87 KiB");
+  EXPECT_FALSE(fs::exists(out));
+  const auto linear = run_command(gics(args + " --linear"));
+  EXPECT_EQ(linear.exit_code, 0) << linear.err;
+  EXPECT_TRUE(fs::exists(out));
+}
+
 TEST(CliLimits, ARepeatedVertexListIsNotExpandedRepeatedly) {
   // 15,000 copies of the range of all 100,000 vertices: expanded one by one they were 1.5 G
   // ids (6 GB) before the duplicates went; merged, they are 100,000.

@@ -767,6 +767,11 @@ DistanceField ExactSolver::solve(const Source& source, SolveStats& stats) const 
   return field;
 }
 
+double ExactSolver::estimated_field_bytes(int n_vertices) {
+  const double n = std::max(n_vertices, 0);
+  return 0.5 * n * std::sqrt(n) * static_cast<double>(sizeof(Stored));
+}
+
 ExactField ExactSolver::solve_field(const Source& source) const {
   Lease workspace(impl_->workspaces);
   Propagation propagation(mesh(), *impl_->layout, *workspace, false);

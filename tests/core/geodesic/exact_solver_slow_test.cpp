@@ -3,9 +3,11 @@
 // no exception, finite values on single-component meshes (but at unreferenced vertices), zero at
 // the source, and agreement with CGAL's Surface_mesh_shortest_path on the meshes under 10k
 // vertices; a segment source from the same vertex within its Lipschitz bounds; isocontours drawn
-// on the exact level set. Labelled slow.
+// on the exact level set. And one source on a 164k-vertex sphere within bounded memory.
+// Labelled slow.
 #include "gics/core/geodesic/exact_solver.h"
 #include "gics/core/mesh/mesh_io.h"
+#include "gics/core/mesh/procedural.h"
 #include "gics/core/signature/exact_isocontours.h"
 
 #include "cgal_geodesic.h"
@@ -102,6 +104,36 @@ TEST(ExactSolverSlow, EveryCorpusMesh) {
     }
     EXPECT_EQ(bad, 0);
   }
+}
+
+}  // namespace
+}  // namespace gics
+
+namespace gics {
+namespace {
+
+TEST(ExactSolverSlow, BigSphereHoldsTheWavefrontNotTheSurface) {
+  // 164k vertices: kept whole, one source's 32M windows would take 1.5 GB (48 bytes each). With
+  // the finished edges released, the peak stays a fraction of that, and the distances are the
+  // sphere's great-circle ones to the polyhedral approximation's error (vertices on the unit
+  // sphere, edges ~0.0094 long: the faces lie within h²/8 ≈ 1.1e-5 of it; 1e-3 relative is a
+  // generous bound that any window lost would break by far).
+  const Mesh sphere = procedural::icosphere(1.0, 7);
+  ASSERT_GE(sphere.n_vertices(), ExactOptions{}.release_windows_from);
+  const ExactSolver solver(sphere);
+  ExactSolver::SolveStats stats;
+  const Eigen::VectorXd d = solver.solve(Source::vertex(0), stats).values;
+  EXPECT_LT(static_cast<double>(stats.peak_windows) * 48.0, 400e6) << stats.peak_windows;
+  EXPECT_LT(stats.final_windows, stats.peak_windows);
+  const Eigen::Vector3d s = sphere.V().row(0).transpose();
+  double worst = 0.0;
+  for (int v = 0; v < sphere.n_vertices(); v += 97) {
+    const Eigen::Vector3d p = sphere.V().row(v).transpose();
+    const double great_circle = std::acos(std::clamp(s.dot(p), -1.0, 1.0));
+    if (great_circle < 0.05) continue;  // relative error is meaningless near the source
+    worst = std::max(worst, std::abs(d[v] - great_circle) / great_circle);
+  }
+  EXPECT_LT(worst, 1e-3);
 }
 
 }  // namespace

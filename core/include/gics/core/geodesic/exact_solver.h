@@ -117,6 +117,10 @@ class ExactSolver final : public GeodesicSolver {
   /// solve(), reporting its window counts (for benchmarks and memory estimates).
   DistanceField solve(const Source& source, SolveStats& stats) const;
 
+  /// Memory solve_field() is expected to hold on a mesh of n vertices: 0.5·n^1.5 windows of 48
+  /// bytes (measured on 41k- and 164k-vertex spheres: 0.48·n^1.5), for limits checked first.
+  static double estimated_field_bytes(int n_vertices);
+
   /// The same solve, keeping the windows so that the distance can be evaluated anywhere on the
   /// surface (ExactField::distance_at). Costs the windows' memory (window_count() × 48 bytes).
   ExactField solve_field(const Source& source) const;
