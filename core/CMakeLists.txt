@@ -17,6 +17,7 @@ add_library(gics_core STATIC
   # signature/: isocontours, the signature and its distance, all-vertex descriptors and their files
   src/signature/curve_signature.cpp src/signature/descriptor_io.cpp src/signature/descriptors.cpp
   src/signature/exact_isocontours.cpp src/signature/isocontour.cpp src/signature/signature.cpp
+  src/signature/sampled_map.cpp
   # baselines/: the point-descriptor interface, GICS beside WKS, HKS, HOG and Tevs
   src/baselines/feature_cache.cpp src/baselines/geodesic_descriptors.cpp
   src/baselines/point_descriptor.cpp src/baselines/spectral_descriptors.cpp

@@ -86,6 +86,7 @@ gics_add_test(curve_signature_test SOURCES core/signature/curve_signature_test.c
 gics_add_test(descriptor_io_test SOURCES core/signature/descriptor_io_test.cpp)
 gics_add_test(descriptors_test SOURCES core/signature/descriptors_test.cpp)
 gics_add_test(exact_isocontours_test SOURCES core/signature/exact_isocontours_test.cpp)
+gics_add_test(sampled_map_test SOURCES core/signature/sampled_map_test.cpp)
 gics_add_test(isocontour_test SOURCES core/signature/isocontour_test.cpp)
 gics_add_test(signature_geodesic_test SOURCES core/signature/signature_geodesic_test.cpp)
 gics_add_test(signature_test SOURCES core/signature/signature_test.cpp)

@@ -6,6 +6,7 @@
 
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/descriptor_io.h"
+#include "gics/core/signature/sampled_map.h"
 #include "gics/core/support/array_io.h"
 #include "gics/core/support/error.h"
 
@@ -25,7 +26,31 @@ struct DistanceMapCommand {
   std::string out_dir = ".";
   std::string cache_dir;
   bool no_cache = false;
+  std::string map_samples = "auto";
 };
+
+/// Targets of at least this many vertices get sampled maps by default (docs/RESULTS.md §6:
+/// below it the full matrix takes seconds, and coarse meshes' maps are too noisy to
+/// interpolate well).
+constexpr int kSampledFrom = 20'000;
+constexpr int kAutoSamples = 2'000;
+
+/// The samples of a target's map: 0 for every vertex.
+int map_samples_for(const std::string& value, int n_vertices) {
+  if (value == "auto") return n_vertices >= kSampledFrom ? kAutoSamples : 0;
+  if (value == "all") return 0;
+  int n = 0;
+  try {
+    size_t used = 0;
+    n = std::stoi(value, &used);
+    if (used != value.size()) n = -1;
+  } catch (const std::exception&) {
+    n = -1;
+  }
+  if (n < 1)
+    throw InvalidArgument("--map-samples: expected auto, all or a count >= 1, got '" + value + "'");
+  return n < n_vertices ? n : 0;
+}
 
 std::filesystem::path output_of(const DistanceMapCommand& c, const std::string& target) {
   return std::filesystem::path(c.out_dir) /
@@ -58,6 +83,23 @@ void run(const DistanceMapCommand& c, const WorkLimits& limits) {
                  "descriptors of " + target_path + " (" + std::to_string(target.n_vertices()) +
                      " vertices x " + std::to_string(options.signature.samples) + " samples)");
     const auto solver = make_solver(target, method);
+    const int samples = map_samples_for(c.map_samples, target.n_vertices());
+    if (samples > 0) {
+      // Descriptors at farthest-point samples, interpolated, the best match refined (not cached).
+      const SampledMapOptions sampled{.samples = samples};
+      Eigen::VectorXd map;
+      {
+        ProgressBar bar(std::filesystem::path(target_path).filename().string() + " (" +
+                        std::to_string(samples) + " samples)");
+        options.progress = bar.callback();
+        const SampledTarget t = sample_target(*solver, sampled, options);
+        map = sampled_distance_map(s, t, *solver, sampled, options);
+      }
+      std::cerr << "gics: " << target_path << ": sampled map from " << samples << " of "
+                << target.n_vertices() << " vertices (--map-samples all for the full one)\n";
+      write_vector(output_of(c, target_path), map);
+      continue;
+    }
     Descriptors d;
     {
       ProgressBar bar(std::filesystem::path(target_path).filename().string());
@@ -77,7 +119,8 @@ void add_distance_map_command(CLI::App& app, const WorkLimits& limits) {
       "distance-map",
       "D_GICS from the signature of a source on MESH to every vertex of each target mesh: one\n"
       "OUT_DIR/<target name>.npy of #V float64 distances per target. Target descriptors are read\n"
-      "from the cache when present and computed (with progress) otherwise.");
+      "from the cache when present and computed (with progress) otherwise; targets of 20000\n"
+      "vertices or more get a sampled map by default (--map-samples).");
   cmd->add_option("mesh", c->mesh, "Mesh of the source (.off, .obj, .ply, .stl)")->required();
   add_source_option(cmd, c->sources);
   cmd->add_option("-t,--targets", c->targets, "Target meshes (MESH itself may be one)")->required();
@@ -88,6 +131,12 @@ void add_distance_map_command(CLI::App& app, const WorkLimits& limits) {
       "--cache-dir", c->cache_dir,
       "Descriptor cache (default $GICS_CACHE_DIR, $XDG_CACHE_HOME/gics or ~/.cache/gics)");
   cmd->add_flag("--no-cache", c->no_cache, "Neither read nor write the descriptor cache");
+  cmd->add_option("--map-samples", c->map_samples,
+                  "Vertices whose descriptors the map is computed from: auto (2000 farthest-point\n"
+                  "samples on targets of 20000 vertices or more, else all), all, or a count. A\n"
+                  "sampled map is exact at the samples and around the 64 best, interpolated\n"
+                  "elsewhere (docs/RESULTS.md section 6)")
+      ->capture_default_str();
   cmd->callback([c, &limits]() { run(*c, limits); });
 }
 

@@ -16,6 +16,7 @@ pybind11_add_module(_gics MODULE NO_EXTRAS
   src/bind_geodesic.cpp
   src/bind_mesh.cpp
   src/bind_render.cpp
+  src/bind_sampled_map.cpp
   src/bind_signature.cpp
   src/conversions.cpp
   src/module.cpp

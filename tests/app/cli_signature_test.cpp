@@ -12,8 +12,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace gics {
 namespace {
@@ -109,6 +113,32 @@ TEST(CliDistanceMap, OneFilePerTargetZeroAtTheSource) {
       gics("distance-map " + a.string() + " -s v:7 -t " + a.string() + " " + a.string()));
   EXPECT_EQ(twice.exit_code, 1);
   EXPECT_NE(twice.err.find("collide"), std::string::npos) << twice.err;
+}
+
+TEST(CliDistanceMap, ASampledMapIsExactAroundItsBestMatch) {
+  // 40 samples of the 576 vertices: the source's own vertex lies in a refined cell (its row is
+  // at distance 0, so its nearest sample is among the best), hence 0 there and the minimum.
+  const auto a = torus_file("a.off");
+  const auto out = test::temp_dir() / "sampled";
+  std::filesystem::create_directories(out);
+  const auto r = run_command(gics("distance-map " + a.string() + " -s v:7 -t " + a.string() +
+                                  " -n 20 --map-samples 40 --out-dir " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("sampled map from 40 of 576 vertices"), std::string::npos) << r.err;
+  std::ifstream in(out / "a.npy", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t header =
+      static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
+  ASSERT_EQ(bytes.size(), 10 + header + 8 * 576u);
+  std::vector<double> map(576);
+  std::memcpy(map.data(), bytes.data() + 10 + header, 8 * map.size());
+  EXPECT_EQ(map[7], 0.0);
+  EXPECT_EQ(*std::min_element(map.begin(), map.end()), 0.0);
+  for (const double d : map) EXPECT_TRUE(std::isfinite(d) && d >= 0.0);
+  const auto bad = run_command(gics("distance-map " + a.string() + " -s v:7 -t " + a.string() +
+                                    " --map-samples lots --out-dir " + out.string()));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--map-samples"), std::string::npos) << bad.err;
 }
 
 TEST(CliIsocontours, WritesObjAndPlyCurves) {

@@ -248,6 +248,24 @@ def test_queries_in_blocks_summarize_to_evaluate(spot):
         gics.evaluate_queries(descriptor, solver, shuffled, ref_rows, rows, 50, 61)
 
 
+def test_sampled_target_maps(spot):
+    solver = gics.GeodesicSolver(spot, method="heat")
+    sig = gics.signature(solver, gics.vertex(11), samples=16)
+    full = gics.distance_map(sig, gics.descriptors(solver, samples=16))
+    every = gics.SampledTarget(solver, samples=spot.n_vertices, refine=0, n=16)
+    np.testing.assert_array_equal(every.distance_map(sig), full)  # all samples: exact
+    t = gics.SampledTarget(solver, samples=60, n=16)
+    assert len(t.samples) == 60 and len(set(t.samples.tolist())) == 60
+    assert t.nearest.shape == (spot.n_vertices, 3)
+    sampled = t.distance_map(sig)
+    np.testing.assert_array_equal(sampled[t.samples], full[t.samples])
+    assert sampled[11] == 0.0 and sampled.min() == 0.0  # refined around the best match
+    with pytest.raises(ValueError):
+        gics.SampledTarget(solver, samples=0)
+    with pytest.raises(ValueError):
+        t.distance_map(gics.signature(solver, gics.vertex(11), samples=8))
+
+
 def test_roc_and_princeton_curves():
     separated = gics.roc_curve([0.1, 0.2, 0.3], [0.5, 0.6, 0.7, 0.8])
     assert separated["eer"] == 0.0 and separated["positives"] == 3 and separated["negatives"] == 4

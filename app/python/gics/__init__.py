@@ -35,6 +35,7 @@ from ._gics import (  # noqa: F401  (re-exported)
     IoError,
     Mesh,
     MeshError,
+    SampledTarget,
     Signature,
     Source,
     SurfacePoint,

@@ -13,6 +13,7 @@ void bind_errors(py::module_& m);
 void bind_mesh(py::module_& m);
 void bind_geodesic(py::module_& m);
 void bind_signature(py::module_& m);
+void bind_sampled_map(py::module_& m);
 void bind_baselines(py::module_& m);
 void bind_evaluation(py::module_& m);
 void bind_evaluation_records(py::module_& m);

@@ -56,6 +56,7 @@ PYBIND11_MODULE(_gics, m) {
   bind_mesh(m);
   bind_geodesic(m);
   bind_signature(m);
+  bind_sampled_map(m);
   bind_baselines(m);
   bind_evaluation(m);
   bind_evaluation_records(m);

@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+#include "gics/core/signature/sampled_map.h"
+
+#include "gics/core/support/error.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <string>
+#include <utility>
+
+namespace gics {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// The edge graph in compressed rows: the neighbours of v are to[first[v] .. first[v+1]).
+struct Graph {
+  std::vector<int> first, to;
+  std::vector<double> length;
+};
+
+Graph edge_graph(const Mesh& mesh) {
+  Graph g;
+  const int n = mesh.n_vertices();
+  g.first.assign(static_cast<size_t>(n) + 1, 0);
+  for (Eigen::Index e = 0; e < mesh.E().rows(); ++e) {
+    ++g.first[static_cast<size_t>(mesh.E()(e, 0)) + 1];
+    ++g.first[static_cast<size_t>(mesh.E()(e, 1)) + 1];
+  }
+  std::partial_sum(g.first.begin(), g.first.end(), g.first.begin());
+  g.to.resize(static_cast<size_t>(g.first.back()));
+  g.length.resize(g.to.size());
+  std::vector<int> fill(g.first.begin(), g.first.end() - 1);
+  for (Eigen::Index e = 0; e < mesh.E().rows(); ++e) {
+    const int a = mesh.E()(e, 0), b = mesh.E()(e, 1);
+    const double l = mesh.edge_lengths()[e];
+    g.to[static_cast<size_t>(fill[static_cast<size_t>(a)])] = b;
+    g.length[static_cast<size_t>(fill[static_cast<size_t>(a)]++)] = l;
+    g.to[static_cast<size_t>(fill[static_cast<size_t>(b)])] = a;
+    g.length[static_cast<size_t>(fill[static_cast<size_t>(b)]++)] = l;
+  }
+  return g;
+}
+
+/// Farthest-point sampling, keeping each vertex's k nearest samples. Each sample's Dijkstra
+/// stops where it is not among a vertex's k nearest: the k-th nearest distance is 1-Lipschitz
+/// along edges, so no vertex beyond could take it either.
+void farthest_points(const Graph& g, int count, SampledTarget& t) {
+  const auto n = static_cast<Eigen::Index>(g.first.size() - 1);
+  const auto k = t.nearest.cols();
+  std::vector<int> stamp(static_cast<size_t>(n), -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  // The first sample: the vertex farthest from vertex 0 (a Dijkstra from it, kept apart).
+  std::vector<double> from_zero(static_cast<size_t>(n), kInf);
+  from_zero[0] = 0.0;
+  heap.emplace(0.0, 0);
+  while (!heap.empty()) {
+    const auto [d, v] = heap.top();
+    heap.pop();
+    if (d > from_zero[static_cast<size_t>(v)]) continue;
+    for (int p = g.first[static_cast<size_t>(v)]; p < g.first[static_cast<size_t>(v) + 1]; ++p) {
+      const double nd = d + g.length[static_cast<size_t>(p)];
+      if (nd < from_zero[static_cast<size_t>(g.to[static_cast<size_t>(p)])]) {
+        from_zero[static_cast<size_t>(g.to[static_cast<size_t>(p)])] = nd;
+        heap.emplace(nd, g.to[static_cast<size_t>(p)]);
+      }
+    }
+  }
+  const auto farthest = [&](const auto& distance_of) {
+    Eigen::Index best = 0;
+    for (Eigen::Index v = 1; v < n; ++v)
+      if (distance_of(v) > distance_of(best)) best = v;
+    return static_cast<int>(best);
+  };
+  int next = farthest([&](Eigen::Index v) { return from_zero[static_cast<size_t>(v)]; });
+  for (int s = 0; s < count; ++s) {
+    t.samples.push_back(next);
+    heap.emplace(0.0, next);
+    while (!heap.empty()) {
+      const auto [d, v] = heap.top();
+      heap.pop();
+      if (stamp[static_cast<size_t>(v)] == s || !(d < t.distance(v, k - 1))) continue;
+      stamp[static_cast<size_t>(v)] = s;
+      // Insert (s, d) into v's sorted list.
+      Eigen::Index at = k - 1;
+      while (at > 0 && t.distance(v, at - 1) > d) {
+        t.distance(v, at) = t.distance(v, at - 1);
+        t.nearest(v, at) = t.nearest(v, at - 1);
+        --at;
+      }
+      t.distance(v, at) = d;
+      t.nearest(v, at) = s;
+      for (int p = g.first[static_cast<size_t>(v)]; p < g.first[static_cast<size_t>(v) + 1]; ++p) {
+        const int u = g.to[static_cast<size_t>(p)];
+        const double nd = d + g.length[static_cast<size_t>(p)];
+        if (stamp[static_cast<size_t>(u)] != s && nd < t.distance(u, k - 1)) heap.emplace(nd, u);
+      }
+    }
+    next = farthest([&](Eigen::Index v) { return t.distance(v, 0); });
+  }
+}
+
+void check(const SampledMapOptions& o) {
+  if (o.samples < 1) throw InvalidArgument("sampled map: samples must be >= 1");
+  if (o.neighbours < 1 || o.neighbours > 8)
+    throw InvalidArgument("sampled map: neighbours must be 1 to 8, got " +
+                          std::to_string(o.neighbours));
+  if (o.refine_cells < 0) throw InvalidArgument("sampled map: refine_cells must be >= 0");
+}
+
+}  // namespace
+
+SampledTarget sample_target(const GeodesicSolver& solver, const SampledMapOptions& options,
+                            const DescriptorOptions& descriptor_options) {
+  check(options);
+  const Mesh& mesh = solver.mesh();
+  const int n = mesh.n_vertices();
+  const int count = std::min(options.samples, n);
+  SampledTarget t;
+  t.nearest = Eigen::MatrixXi::Constant(n, options.neighbours, -1);
+  t.distance = Eigen::MatrixXd::Constant(n, options.neighbours, kInf);
+  farthest_points(edge_graph(mesh), count, t);
+  std::vector<int> sorted = t.samples;
+  std::sort(sorted.begin(), sorted.end());
+  t.descriptors = compute_descriptors(solver, sorted, descriptor_options);
+  t.row_of_sample.resize(t.samples.size());
+  for (size_t i = 0; i < t.samples.size(); ++i)
+    t.row_of_sample[i] = static_cast<int>(
+        std::lower_bound(sorted.begin(), sorted.end(), t.samples[i]) - sorted.begin());
+  return t;
+}
+
+Eigen::VectorXd sampled_distance_map(const Signature& source, const SampledTarget& target,
+                                     const GeodesicSolver& solver, const SampledMapOptions& options,
+                                     const DescriptorOptions& descriptor_options) {
+  check(options);
+  const Mesh& mesh = solver.mesh();
+  const Eigen::Index n = mesh.n_vertices();
+  if (target.nearest.rows() != n || target.distance.rows() != n ||
+      target.descriptors.mesh_checksum != mesh.checksum())
+    throw InvalidArgument("sampled map: the target was sampled on another mesh");
+  const Eigen::VectorXd rows = distance_map(source, target.descriptors);
+  Eigen::VectorXd at_sample(static_cast<Eigen::Index>(target.samples.size()));
+  for (size_t i = 0; i < target.samples.size(); ++i)
+    at_sample[static_cast<Eigen::Index>(i)] = rows[target.row_of_sample[i]];
+
+  Eigen::VectorXd out(n);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    if (target.nearest(v, 0) < 0) {
+      out[v] = kInf;
+    } else if (target.distance(v, 0) == 0.0) {  // a sample
+      out[v] = at_sample[target.nearest(v, 0)];
+    } else {
+      double sum = 0.0, weights = 0.0;
+      for (Eigen::Index j = 0; j < target.nearest.cols() && target.nearest(v, j) >= 0; ++j) {
+        const double w = 1.0 / (target.distance(v, j) * target.distance(v, j));
+        sum += w * at_sample[target.nearest(v, j)];
+        weights += w;
+      }
+      out[v] = sum / weights;
+    }
+  }
+
+  // The cells of the best samples get their own descriptors: the best match is found there.
+  const auto cells = std::min<Eigen::Index>(options.refine_cells, at_sample.size());
+  if (cells == 0) return out;
+  std::vector<int> order(target.samples.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return at_sample[a] < at_sample[b]; });
+  std::vector<char> best(target.samples.size(), 0);
+  for (Eigen::Index i = 0; i < cells; ++i)
+    best[static_cast<size_t>(order[static_cast<size_t>(i)])] = 1;
+  std::vector<int> refine;
+  for (Eigen::Index v = 0; v < n; ++v)
+    if (target.nearest(v, 0) >= 0 && target.distance(v, 0) > 0.0 &&
+        best[static_cast<size_t>(target.nearest(v, 0))])
+      refine.push_back(static_cast<int>(v));
+  if (refine.empty()) return out;
+  const Descriptors local = compute_descriptors(solver, refine, descriptor_options);
+  const Eigen::VectorXd exact = distance_map(source, local);
+  for (size_t i = 0; i < local.vertices.size(); ++i)
+    out[local.vertices[i]] = exact[static_cast<Eigen::Index>(i)];
+  return out;
+}
+
+}  // namespace gics

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// Sampled distance maps: farthest-point samples whose nearest-sample lists are true edge-graph
+// distances, a map that equals the full one wherever it is computed (every vertex when all are
+// samples; at the samples and in the refined cells otherwise) and is a weighted mean of sample
+// values elsewhere.
+#include "gics/core/signature/sampled_map.h"
+#include "gics/core/geodesic/dijkstra_solver.h"
+#include "gics/core/geodesic/heat_solver.h"
+#include "gics/core/mesh/procedural.h"
+#include "gics/core/support/error.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+namespace gics {
+namespace {
+
+DescriptorOptions small() {
+  DescriptorOptions o;
+  o.signature.samples = 16;
+  return o;
+}
+
+TEST(SampledMap, SamplesAreSpreadAndTheirListsAreGraphDistances) {
+  const Mesh mesh = procedural::torus(2.0, 0.7, 30, 12);
+  const HeatSolver solver(mesh);
+  const DijkstraSolver graph(mesh);
+  const SampledTarget t = sample_target(solver, {.samples = 40, .neighbours = 3}, small());
+  ASSERT_EQ(t.samples.size(), 40u);
+  EXPECT_EQ(std::set<int>(t.samples.begin(), t.samples.end()).size(), 40u);
+  EXPECT_EQ(t.descriptors.vertices.size(), 40u);
+  for (size_t i = 0; i < t.samples.size(); ++i)
+    EXPECT_EQ(t.descriptors.vertices[static_cast<size_t>(t.row_of_sample[i])], t.samples[i]);
+  // Every vertex's lists: the 3 nearest samples by edge-graph distance, ascending.
+  std::vector<Eigen::VectorXd> from;
+  for (const int s : t.samples) from.push_back(graph.solve(Source::vertex(s)).values);
+  for (int v = 0; v < mesh.n_vertices(); v += 7) {
+    std::vector<double> all;
+    for (const auto& f : from) all.push_back(f[v]);
+    std::sort(all.begin(), all.end());
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(t.distance(v, j), all[static_cast<size_t>(j)], 1e-12) << v << " " << j;
+      EXPECT_NEAR(from[static_cast<size_t>(t.nearest(v, j))][v], t.distance(v, j), 1e-12);
+    }
+  }
+  // Farthest-point order: each sample is at least as far from the earlier ones as any later.
+  double last = std::numeric_limits<double>::infinity();
+  for (size_t i = 1; i < t.samples.size(); ++i) {
+    double nearest_earlier = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < i; ++j)
+      nearest_earlier = std::min(nearest_earlier, from[j][t.samples[i]]);
+    EXPECT_LE(nearest_earlier, last + 1e-12);
+    last = nearest_earlier;
+  }
+}
+
+TEST(SampledMap, EqualsTheFullMapWhereComputedAndInterpolatesElsewhere) {
+  const Mesh mesh = procedural::torus(2.0, 0.7, 30, 12);
+  const HeatSolver solver(mesh);
+  const Descriptors full = compute_descriptors(solver, {}, small());
+  const Signature source = signature(solver, Source::vertex(17), small().signature);
+  const Eigen::VectorXd truth = distance_map(source, full);
+
+  // Every vertex a sample: the full map exactly.
+  const SampledMapOptions all{.samples = mesh.n_vertices() + 5, .refine_cells = 0};
+  const SampledTarget every = sample_target(solver, all, small());
+  EXPECT_TRUE(
+      (sampled_distance_map(source, every, solver, all, small()).array() == truth.array()).all());
+
+  const SampledMapOptions few{.samples = 30, .neighbours = 3, .refine_cells = 4};
+  const SampledTarget t = sample_target(solver, few, small());
+  const Eigen::VectorXd map = sampled_distance_map(source, t, solver, few, small());
+  const Eigen::VectorXd coarse =
+      sampled_distance_map(source, t, solver, {.samples = 30, .refine_cells = 0}, small());
+  int refined = 0;
+  for (int v = 0; v < mesh.n_vertices(); ++v) {
+    if (t.distance(v, 0) == 0.0) {
+      EXPECT_EQ(map[v], truth[v]) << "sample " << v;
+      continue;
+    }
+    // Elsewhere before refinement: a convex combination of its samples' values.
+    double lo = INFINITY, hi = -INFINITY;
+    for (int j = 0; j < 3; ++j) {
+      lo = std::min(lo, truth[t.samples[static_cast<size_t>(t.nearest(v, j))]]);
+      hi = std::max(hi, truth[t.samples[static_cast<size_t>(t.nearest(v, j))]]);
+    }
+    EXPECT_GE(coarse[v], lo - 1e-12);
+    EXPECT_LE(coarse[v], hi + 1e-12);
+    if (map[v] != coarse[v]) {
+      EXPECT_EQ(map[v], truth[v]) << "refined " << v;
+      ++refined;
+    }
+  }
+  EXPECT_GT(refined, 0);
+  // The refined best match is the full map's when it lies in a refined cell.
+  Eigen::Index best_full = 0, best_map = 0;
+  truth.minCoeff(&best_full);
+  map.minCoeff(&best_map);
+  if (map[best_full] == truth[best_full]) {
+    EXPECT_EQ(best_map, best_full);
+  }
+}
+
+TEST(SampledMap, RejectsBadOptionsAndAnotherMesh) {
+  const Mesh mesh = procedural::icosphere(1.0, 2);
+  const HeatSolver solver(mesh);
+  EXPECT_THROW(sample_target(solver, {.samples = 0}, small()), InvalidArgument);
+  EXPECT_THROW(sample_target(solver, {.samples = 10, .neighbours = 9}, small()), InvalidArgument);
+  const SampledTarget t = sample_target(solver, {.samples = 10}, small());
+  const Mesh other = procedural::icosphere(1.0, 1);
+  const HeatSolver other_solver(other);
+  const Signature s = signature(solver, Source::vertex(0), small().signature);
+  EXPECT_THROW(sampled_distance_map(s, t, other_solver, {}, small()), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace gics
