@@ -58,6 +58,15 @@ class CoordinateDescriptor final : public Descriptor {
   double mirror_x_;
 };
 
+/// Vertex (i, j) of procedural::plane_patch(·, ·, nx, ny) mirrors to (nx − i, j).
+std::vector<int> patch_mirror(int nx, int ny) {
+  std::vector<int> mirror(static_cast<size_t>((nx + 1) * (ny + 1)));
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      mirror[static_cast<size_t>(j * (nx + 1) + i)] = j * (nx + 1) + nx - i;
+  return mirror;
+}
+
 TEST(Evaluation, CoordinatesOnIdenticalShapesArePerfect) {
   const Mesh m = procedural::icosphere(1.0, 3);
   const DijkstraSolver solver(m);
@@ -100,10 +109,7 @@ TEST(Evaluation, MirrorInvariantFeaturesArePerfectOnlyWhenSymmetric) {
   const int nx = 20, ny = 9;
   const Mesh m = procedural::plane_patch(2.0, 1.0, nx, ny);
   const DijkstraSolver solver(m);
-  std::vector<int> mirror(static_cast<size_t>(m.n_vertices()));
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i)
-      mirror[static_cast<size_t>(j * (nx + 1) + i)] = j * (nx + 1) + nx - i;
+  const std::vector<int> mirror = patch_mirror(nx, ny);
   Correspondence c = identity_correspondence(m.n_vertices(), m.n_vertices());
   set_symmetry(c, mirror);
   const CoordinateDescriptor d(1.0);
@@ -140,10 +146,7 @@ TEST(Evaluation, QueriesEvaluatedInBlocksSummarizeToTheSameCurves) {
   const int nx = 16, ny = 7;
   const Mesh m = procedural::plane_patch(2.0, 1.0, nx, ny);
   const DijkstraSolver solver(m);
-  std::vector<int> mirror(static_cast<size_t>(m.n_vertices()));
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i)
-      mirror[static_cast<size_t>(j * (nx + 1) + i)] = j * (nx + 1) + nx - i;
+  const std::vector<int> mirror = patch_mirror(nx, ny);
   Correspondence c = subsample(identity_correspondence(m.n_vertices(), m.n_vertices()), 50);
   std::mt19937 rng(3);
   std::shuffle(c.target.begin(), c.target.end(), rng);  // imperfect, so every curve has steps
