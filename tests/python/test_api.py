@@ -248,6 +248,15 @@ def test_queries_in_blocks_summarize_to_evaluate(spot):
         gics.evaluate_queries(descriptor, solver, shuffled, ref_rows, rows, 50, 61)
 
 
+def test_loop_subdivide_counts():
+    coarse = gics.procedural.icosphere(1.0, 1)
+    fine = gics.loop_subdivide(coarse, 2)
+    assert fine.n_faces == 16 * coarse.n_faces
+    assert fine.n_vertices - fine.n_edges + fine.n_faces == 2  # still a sphere
+    with pytest.raises(ValueError):
+        gics.loop_subdivide(coarse, -1)
+
+
 def test_sampled_target_maps(spot):
     solver = gics.GeodesicSolver(spot, method="heat")
     sig = gics.signature(solver, gics.vertex(11), samples=16)

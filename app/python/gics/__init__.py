@@ -56,6 +56,7 @@ from ._gics import (  # noqa: F401  (re-exported)
     isocontours,
     laplacian_spectrum,
     load_descriptors,
+    loop_subdivide,
     make_descriptor,
     merge_descriptors,
     nearest_vertex_map,

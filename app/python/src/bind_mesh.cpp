@@ -5,6 +5,7 @@
 
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/mesh/procedural.h"
+#include "gics/core/mesh/subdivision.h"
 #include "gics/core/mesh/topology.h"
 #include "gics/core/support/error.h"
 
@@ -231,6 +232,19 @@ declaring more than `max_faces` faces or vertices are refused. repair=True welds
 vertices and drops unreferenced ones. The result's `report` says what was found and repaired.
 Raises gics.IoError (missing, unreadable, unknown extension), gics.FormatError (malformed or
 truncated, with file:line) or gics.MeshError (not a usable manifold mesh).)doc");
+
+  m.def(
+      "loop_subdivide",
+      [](const PyMesh& coarse, int levels) {
+        Mesh out = [&] {
+          py::gil_scoped_release release;
+          return loop_subdivide(coarse, levels);
+        }();
+        return make_py_mesh(std::move(out),
+                            coarse.name + " (Loop x" + std::to_string(levels) + ")");
+      },
+      py::arg("mesh"), py::arg("levels") = 1,
+      "Loop subdivision (OpenMesh's LoopT), `levels` times: about 4x the vertices a level.");
 
   py::module_ proc = m.def_submodule("procedural", "Meshes of known geometry (tests, demos).");
   const auto named = [](const char* name) {
