@@ -85,14 +85,15 @@ void run(const DistanceMapCommand& c, const WorkLimits& limits) {
     const auto solver = make_solver(target, method);
     const int samples = map_samples_for(c.map_samples, target.n_vertices());
     if (samples > 0) {
-      // Descriptors at farthest-point samples, interpolated, the best match refined (not cached).
+      // Descriptors at farthest-point samples (cached), interpolated, the best match refined.
       const SampledMapOptions sampled{.samples = samples};
       Eigen::VectorXd map;
       {
         ProgressBar bar(std::filesystem::path(target_path).filename().string() + " (" +
                         std::to_string(samples) + " samples)");
         options.progress = bar.callback();
-        const SampledTarget t = sample_target(*solver, sampled, options);
+        const SampledTarget t = cached_sample_target(*solver, sampled, options,
+                                                     c.no_cache ? std::filesystem::path() : cache);
         map = sampled_distance_map(s, t, *solver, sampled, options);
       }
       std::cerr << "gics: " << target_path << ": sampled map from " << samples << " of "

@@ -257,13 +257,18 @@ def test_loop_subdivide_counts():
         gics.loop_subdivide(coarse, -1)
 
 
-def test_sampled_target_maps(spot):
+def test_sampled_target_maps(spot, tmp_path):
     solver = gics.GeodesicSolver(spot, method="heat")
     sig = gics.signature(solver, gics.vertex(11), samples=16)
     full = gics.distance_map(sig, gics.descriptors(solver, samples=16))
     every = gics.SampledTarget(solver, samples=spot.n_vertices, refine=0, n=16)
     np.testing.assert_array_equal(every.distance_map(sig), full)  # all samples: exact
-    t = gics.SampledTarget(solver, samples=60, n=16)
+    t = gics.SampledTarget(solver, samples=60, n=16, cache_dir=tmp_path)
+    assert list(tmp_path.glob("*-s60.npy"))  # cached as the CLI caches
+    again = gics.SampledTarget(solver, samples=60, n=16, cache_dir=tmp_path)
+    np.testing.assert_array_equal(again.distance_map(
+        gics.signature(solver, gics.vertex(11), samples=16)), t.distance_map(
+        gics.signature(solver, gics.vertex(11), samples=16)))
     assert len(t.samples) == 60 and len(set(t.samples.tolist())) == 60
     assert t.nearest.shape == (spot.n_vertices, 3)
     sampled = t.distance_map(sig)

@@ -5,11 +5,13 @@
 #include "conversions.h"
 #include "python_call.h"
 
+#include "gics/core/signature/descriptor_io.h"
 #include "gics/core/signature/sampled_map.h"
 #include "gics/core/support/error.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <memory>
 
@@ -36,7 +38,12 @@ big meshes: on refined_elephant (44k vertices) 2000 samples find the full map's 
 within one edge for 50 of 50 sources, from 12x fewer geodesic fields.)doc")
       .def(py::init([](py::handle mesh_or_solver, int samples, int neighbours, int refine, int n,
                        double ls, py::handle sampling, bool normalized, const std::string& method,
-                       int threads, py::object progress) {
+                       int threads, py::object cache_dir, py::object progress) {
+             const std::filesystem::path cache =
+                 cache_dir.is_none() ? std::filesystem::path()
+                 : py::isinstance<py::bool_>(cache_dir)
+                     ? (cache_dir.cast<bool>() ? default_cache_dir() : std::filesystem::path())
+                     : cache_dir.cast<std::filesystem::path>();
              auto t = std::make_shared<PySampledTarget>();
              t->solver = solver_of(mesh_or_solver, method);
              t->options = {samples, neighbours, refine};
@@ -46,16 +53,18 @@ within one edge for 50 of 50 sources, from 12x fewer geodesic fields.)doc")
              t->target = run_long(progress, [&](const Progress& p) {
                DescriptorOptions o = t->descriptor_options;
                o.progress = p;
-               return sample_target(*t->solver->solver, t->options, o);
+               return cached_sample_target(*t->solver->solver, t->options, o, cache);
              });
              return t;
            }),
            py::arg("mesh"), py::kw_only(), py::arg("samples") = 2000, py::arg("neighbours") = 3,
            py::arg("refine") = 64, py::arg("n") = 100, py::arg("ls") = 2.0,
            py::arg("sampling") = "x4", py::arg("normalized") = false, py::arg("method") = "heat",
-           py::arg("threads") = 0, py::arg("progress") = py::none(),
+           py::arg("threads") = 0, py::arg("cache_dir") = py::none(),
+           py::arg("progress") = py::none(),
            "Samples `mesh` (a Mesh or GeodesicSolver) and computes the samples' descriptors with\n"
-           "n radii (the signature options of the sources to compare).")
+           "n radii (the signature options of the sources to compare); cache_dir (a folder, or\n"
+           "True for the user cache) keeps them as the CLI does.")
       .def_property_readonly(
           "samples",
           [](const PySampledTarget& t) { return to_numpy(std::vector<int>(t.target.samples)); },

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "gics/core/signature/sampled_map.h"
 
+#include "gics/core/signature/descriptor_io.h"
+#include "gics/core/support/atomic_file.h"
 #include "gics/core/support/error.h"
 
 #include <algorithm>
@@ -115,6 +117,12 @@ void check(const SampledMapOptions& o) {
 
 SampledTarget sample_target(const GeodesicSolver& solver, const SampledMapOptions& options,
                             const DescriptorOptions& descriptor_options) {
+  return cached_sample_target(solver, options, descriptor_options, {});
+}
+
+SampledTarget cached_sample_target(const GeodesicSolver& solver, const SampledMapOptions& options,
+                                   const DescriptorOptions& descriptor_options,
+                                   const std::filesystem::path& cache_dir) {
   check(options);
   const Mesh& mesh = solver.mesh();
   const int n = mesh.n_vertices();
@@ -125,11 +133,43 @@ SampledTarget sample_target(const GeodesicSolver& solver, const SampledMapOption
   farthest_points(edge_graph(mesh), count, t);
   std::vector<int> sorted = t.samples;
   std::sort(sorted.begin(), sorted.end());
-  t.descriptors = compute_descriptors(solver, sorted, descriptor_options);
   t.row_of_sample.resize(t.samples.size());
   for (size_t i = 0; i < t.samples.size(); ++i)
     t.row_of_sample[i] = static_cast<int>(
         std::lower_bound(sorted.begin(), sorted.end(), t.samples[i]) - sorted.begin());
+
+  std::filesystem::path path;
+  if (!cache_dir.empty()) {
+    const SignatureOptions& o = descriptor_options.signature;
+    path = descriptor_cache_path(cache_dir, mesh, o, solver.method());
+    path.replace_filename(path.stem().string() + "-s" + std::to_string(count) + ".npy");
+    remove_stale_temporaries(cache_dir);
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec)) {
+      try {
+        Descriptors d = load_descriptors(path);
+        if (d.mesh_checksum == mesh.checksum() && d.method == solver.method() &&
+            d.options.samples == o.samples && d.options.ls == o.ls &&
+            d.options.normalized == o.normalized && d.options.sampling.name == o.sampling.name &&
+            d.vertices == sorted) {
+          t.descriptors = std::move(d);
+          return t;
+        }
+      } catch (const std::exception&) {
+        // Any entry that fails validation is a miss, recomputed and replaced.
+      }
+    }
+  }
+  t.descriptors = compute_descriptors(solver, sorted, descriptor_options);
+  if (!path.empty()) {
+    try {
+      std::error_code ec;
+      std::filesystem::create_directories(cache_dir, ec);
+      save_descriptors(path, t.descriptors);
+    } catch (const Error&) {
+      // Caching is an optimization: an unwritable cache does not fail the map.
+    }
+  }
   return t;
 }
 

@@ -7,11 +7,13 @@
 #include "gics/core/geodesic/dijkstra_solver.h"
 #include "gics/core/geodesic/heat_solver.h"
 #include "gics/core/mesh/procedural.h"
+#include "gics/core/signature/descriptor_io.h"
 #include "gics/core/support/error.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 
 namespace gics {
@@ -101,6 +103,37 @@ TEST(SampledMap, EqualsTheFullMapWhereComputedAndInterpolatesElsewhere) {
   if (map[best_full] == truth[best_full]) {
     EXPECT_EQ(best_map, best_full);
   }
+}
+
+TEST(SampledMap, SampleDescriptorsAreCachedUnderTheirOwnName) {
+  const Mesh mesh = procedural::torus(2.0, 0.7, 30, 12);
+  const HeatSolver solver(mesh);
+  const auto cache = std::filesystem::temp_directory_path() / "gics_sampled_map_cache";
+  std::filesystem::remove_all(cache);
+  const SampledMapOptions o{.samples = 25};
+  const SampledTarget first = cached_sample_target(solver, o, small(), cache);
+  std::filesystem::path entry;
+  for (const auto& f : std::filesystem::directory_iterator(cache))
+    if (f.path().extension() == ".npy") entry = f.path();
+  ASSERT_FALSE(entry.empty());
+  EXPECT_NE(entry.filename().string().find("-s25.npy"), std::string::npos) << entry;
+  EXPECT_EQ(load_descriptors(entry).vertices, first.descriptors.vertices);  // the sidecar's samples
+  // A hit gives the same rows; a damaged entry is recomputed, the same again.
+  const auto written = std::filesystem::last_write_time(entry);
+  const SampledTarget again = cached_sample_target(solver, o, small(), cache);
+  EXPECT_EQ(std::filesystem::last_write_time(entry), written);
+  EXPECT_TRUE((again.descriptors.lengths.array() == first.descriptors.lengths.array()).all());
+  std::filesystem::resize_file(entry, 100);
+  const SampledTarget rebuilt = cached_sample_target(solver, o, small(), cache);
+  EXPECT_TRUE((rebuilt.descriptors.lengths.array() == first.descriptors.lengths.array()).all());
+  EXPECT_EQ(load_descriptors(entry).vertices, first.descriptors.vertices);
+  // Other sample counts are other entries.
+  (void)cached_sample_target(solver, {.samples = 30}, small(), cache);
+  int entries = 0;
+  for (const auto& f : std::filesystem::directory_iterator(cache))
+    entries += f.path().extension() == ".npy";
+  EXPECT_EQ(entries, 2);
+  std::filesystem::remove_all(cache);
 }
 
 TEST(SampledMap, RejectsBadOptionsAndAnotherMesh) {

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <filesystem>
 #include <vector>
 
 namespace gics {
@@ -40,6 +41,15 @@ struct SampledTarget {
 /// InvalidArgument on options out of range, Cancelled.
 SampledTarget sample_target(const GeodesicSolver& solver, const SampledMapOptions& options = {},
                             const DescriptorOptions& descriptor_options = {});
+
+/// The same target with the samples' descriptors read from `cache_dir` when a matching entry is
+/// there, else computed and saved there (as cached_descriptors(); an empty or unwritable
+/// `cache_dir` only disables the cache). The entry is the all-vertex entry's name with
+/// "-s<samples>" before ".npy"; its sidecar lists the sample vertices, which must be this
+/// sampling's for a hit (the sampling itself is recomputed: it is deterministic and cheap).
+SampledTarget cached_sample_target(const GeodesicSolver& solver, const SampledMapOptions& options,
+                                   const DescriptorOptions& descriptor_options,
+                                   const std::filesystem::path& cache_dir);
 
 /// D_GICS from `source` to every vertex of the target: exact at the samples and in the cells
 /// (vertices whose nearest sample it is) of the refine_cells samples of least distance, whose
