@@ -67,32 +67,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// The .vts of `mesh` (ending in `suffix`): in --gt-dir when given, else in corres/ beside it.
-fs::path vts_path(const EvalCommand& c, const fs::path& mesh, const std::string& suffix) {
-  const fs::path dir = c.gt_dir.empty() ? mesh.parent_path() / "corres" : fs::path(c.gt_dir);
-  return dir / (mesh.stem().string() + suffix);
-}
-
-Correspondence ground_truth(const EvalCommand& c, const Mesh& reference, const Mesh& target,
-                            const fs::path& target_path) {
-  Correspondence gt;
-  if (c.gt == "identity") {
-    try {
-      gt = identity_correspondence(reference.n_vertices(), target.n_vertices());
-    } catch (const InvalidArgument&) {
-      throw InvalidArgument("--gt identity: " + target_path.string() + " has " +
-                            std::to_string(target.n_vertices()) + " vertices, the reference " +
-                            std::to_string(reference.n_vertices()) +
-                            " (identity needs shared connectivity; use --gt vts)");
-    }
-  } else {
-    const fs::path sym = c.symmetric ? vts_path(c, target_path, ".sym.vts") : fs::path();
-    gt = read_vts_correspondence(vts_path(c, c.reference, ".vts"), reference.n_vertices(),
-                                 vts_path(c, target_path, ".vts"), target.n_vertices(), sym);
-  }
-  return subsample(gt, c.queries);
-}
-
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (const char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
@@ -152,7 +126,8 @@ void run(const EvalCommand& c, const WorkLimits& limits) {
   double negatives = 0;
   for (const std::string& s : c.shapes) {
     targets.push_back(load_input_mesh(limits, s).mesh);
-    gts.push_back(ground_truth(c, reference, targets.back(), s));
+    gts.push_back(eval_ground_truth({c.gt, c.gt_dir, c.symmetric, c.queries}, c.reference,
+                                    reference, s, targets.back()));
     negatives += static_cast<double>(gts.back().size()) * c.negatives * (c.symmetric ? 2 : 1);
   }
   check_memory(limits,

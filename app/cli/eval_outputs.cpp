@@ -144,6 +144,33 @@ nlohmann::json write_results(const fs::path& out, const fs::path& stem,
 
 }  // namespace
 
+Correspondence eval_ground_truth(const GroundTruthSpec& spec, const fs::path& reference_path,
+                                 const Mesh& reference, const fs::path& target_path,
+                                 const Mesh& target) {
+  // The .vts of a mesh (ending in `suffix`): in --gt-dir when given, else in corres/ beside it.
+  const auto vts_path = [&](const fs::path& mesh, const std::string& suffix) {
+    const fs::path dir =
+        spec.gt_dir.empty() ? mesh.parent_path() / "corres" : fs::path(spec.gt_dir);
+    return dir / (mesh.stem().string() + suffix);
+  };
+  Correspondence gt;
+  if (spec.gt == "identity") {
+    try {
+      gt = identity_correspondence(reference.n_vertices(), target.n_vertices());
+    } catch (const InvalidArgument&) {
+      throw InvalidArgument("--gt identity: " + target_path.string() + " has " +
+                            std::to_string(target.n_vertices()) + " vertices, the reference " +
+                            std::to_string(reference.n_vertices()) +
+                            " (identity needs shared connectivity; use --gt vts)");
+    }
+  } else {
+    const fs::path sym = spec.symmetric ? vts_path(target_path, ".sym.vts") : fs::path();
+    gt = read_vts_correspondence(vts_path(reference_path, ".vts"), reference.n_vertices(),
+                                 vts_path(target_path, ".vts"), target.n_vertices(), sym);
+  }
+  return subsample(gt, spec.queries);
+}
+
 std::string descriptor_folder_name(std::string name) {
   for (char& ch : name)
     if (ch == ':' || ch == '/' || ch == '\\') ch = '_';

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
-// The outputs of `gics eval`, shared with gics.dataset's distributed `eval` so that both write
-// the same files from the same results: per descriptor the CSV curves of each shape and pooled
-// over all shapes (CMC, ROC, Princeton; plain and symmetric), and OUT/summary.json.
+// What `gics eval` shares with gics.dataset's distributed `eval`, so that both evaluate the same
+// pairs and write the same files from the same results: the ground truth of a target (the .vts
+// files' places), and the outputs: per descriptor the CSV curves of each shape and pooled over
+// all shapes (CMC, ROC, Princeton; plain and symmetric), and OUT/summary.json.
 #pragma once
 
 #include "gics/core/evaluation/evaluation.h"
+#include "gics/core/evaluation/ground_truth.h"
+#include "gics/core/mesh/mesh.h"
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +17,21 @@
 #include <vector>
 
 namespace gics::cli {
+
+/// How the query pairs are found: --gt, --gt-dir, --symmetric, --queries.
+struct GroundTruthSpec {
+  std::string gt = "identity";  ///< identity (vertex i <-> i) or vts
+  std::string gt_dir;           ///< folder of the .vts files; empty: corres/ beside each mesh
+  bool symmetric = false;       ///< also <target>.sym.vts
+  int queries = 0;              ///< evenly strided subsample (0: all)
+};
+
+/// The query pairs from `reference` to `target`: identity, or line k of <reference>.vts with
+/// line k of <target>.vts (and <target>.sym.vts), subsampled. Throws InvalidArgument (identity
+/// on meshes of other sizes, naming the target) and what read_vts_correspondence() throws.
+Correspondence eval_ground_truth(const GroundTruthSpec& spec,
+                                 const std::filesystem::path& reference_path, const Mesh& reference,
+                                 const std::filesystem::path& target_path, const Mesh& target);
 
 /// What the run was asked: echoed in summary.json.
 struct EvalRunInfo {

@@ -199,6 +199,17 @@ evaluate() computes them: the same negatives whatever the range. Rows as in eval
 The curves of evaluate() from the records of evaluate_queries(): one dict, or a list of dicts
 that together hold queries 0, 1, ... in order. Returns what evaluate() returns.)doc");
   m.def(
+      "_eval_ground_truth",
+      [](const std::string& gt, const std::string& gt_dir, bool symmetric, int queries,
+         const std::filesystem::path& reference_path, const PyMesh& reference,
+         const std::filesystem::path& target_path, const PyMesh& target) {
+        return cli::eval_ground_truth({gt, gt_dir, symmetric, queries}, reference_path, reference,
+                                      target_path, target);
+      },
+      py::arg("gt"), py::arg("gt_dir"), py::arg("symmetric"), py::arg("queries"),
+      py::arg("reference_path"), py::arg("reference"), py::arg("target_path"), py::arg("target"),
+      "The pairs `gics eval` evaluates (gics.dataset's eval; not a public API).");
+  m.def(
       "_write_eval_outputs",
       [](const std::filesystem::path& out, const std::string& run_json, py::list descriptors,
          double total_seconds, const std::string& extra_json) {

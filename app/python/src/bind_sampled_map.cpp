@@ -5,7 +5,6 @@
 #include "conversions.h"
 #include "python_call.h"
 
-#include "gics/core/signature/descriptor_io.h"
 #include "gics/core/signature/sampled_map.h"
 #include "gics/core/support/error.h"
 
@@ -39,11 +38,7 @@ within one edge for 50 of 50 sources, from 12x fewer geodesic fields.)doc")
       .def(py::init([](py::handle mesh_or_solver, int samples, int neighbours, int refine, int n,
                        double ls, py::handle sampling, bool normalized, const std::string& method,
                        int threads, py::object cache_dir, py::object progress) {
-             const std::filesystem::path cache =
-                 cache_dir.is_none() ? std::filesystem::path()
-                 : py::isinstance<py::bool_>(cache_dir)
-                     ? (cache_dir.cast<bool>() ? default_cache_dir() : std::filesystem::path())
-                     : cache_dir.cast<std::filesystem::path>();
+             const std::filesystem::path cache = cache_dir_of(cache_dir);
              auto t = std::make_shared<PySampledTarget>();
              t->solver = solver_of(mesh_or_solver, method);
              t->options = {samples, neighbours, refine};

@@ -222,11 +222,7 @@ describes vertices[k]), `dmax` each row's d_max, `unit_radii` the radii for d_ma
         const std::vector<int> ids = to_vertex_list(vertices, solver->mesh->n_vertices());
         if (!cache_dir.is_none() && !ids.empty())
           throw InvalidArgument("cache_dir caches all-vertex descriptors: give vertices=None");
-        const std::filesystem::path cache =
-            cache_dir.is_none() ? std::filesystem::path()
-            : py::isinstance<py::bool_>(cache_dir)
-                ? (cache_dir.cast<bool>() ? default_cache_dir() : std::filesystem::path())
-                : cache_dir.cast<std::filesystem::path>();
+        const std::filesystem::path cache = cache_dir_of(cache_dir);
         return run_long(progress, [&](const Progress& p) {
           o.progress = p;
           return cache.empty() ? compute_descriptors(*solver->solver, ids, o)

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "conversions.h"
 
+#include "gics/core/signature/descriptor_io.h"
 #include "gics/core/support/error.h"
+
+#include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
 #include <cmath>
@@ -112,6 +115,13 @@ std::vector<int> to_vertex_list(py::handle object, int n_vertices) {
                             std::to_string(n_vertices) + " vertices)");
   if (ids.empty()) throw InvalidArgument("vertices is empty (pass None for all vertices)");
   return ids;
+}
+
+std::filesystem::path cache_dir_of(py::handle cache_dir) {
+  if (cache_dir.is_none()) return {};
+  if (py::isinstance<py::bool_>(cache_dir))
+    return cache_dir.cast<bool>() ? default_cache_dir() : std::filesystem::path();
+  return cache_dir.cast<std::filesystem::path>();
 }
 
 SignatureOptions signature_options(int samples, double ls, py::handle sampling, bool normalized,

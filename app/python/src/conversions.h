@@ -11,6 +11,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +61,10 @@ std::vector<int> to_ids(py::handle object, const std::string& what);
 /// Vertex ids from None (all: an empty list), an int, or a sequence / integer array (to_ids).
 /// Throws InvalidArgument on an id out of [0, n_vertices) or an empty sequence.
 std::vector<int> to_vertex_list(py::handle object, int n_vertices);
+
+/// A cache_dir= argument: None or False (no cache: an empty path), True (the user cache,
+/// default_cache_dir()), or a folder.
+std::filesystem::path cache_dir_of(py::handle cache_dir);
 
 /// Signature options from the keyword arguments shared by signature(), descriptors(), ...:
 /// `sampling` is "x", "x2", "x4", "pow:P" or a positive number P.

@@ -41,34 +41,6 @@ MAX_NEGATIVES = 100_000  # as `gics eval`
 WHOLE_SHAPE = ("wks", "hks")
 
 
-def _vts_path(mesh, suffix, gt_dir):
-    mesh = pathlib.Path(mesh)
-    folder = pathlib.Path(gt_dir) if gt_dir else mesh.parent / "corres"
-    return folder / (mesh.stem + suffix)
-
-
-def _ground_truth(gt, reference_path, reference, target_path, target, symmetric, gt_dir, queries):
-    """The query pairs `gics eval` uses for this target (the same files and subsampling)."""
-    if gt == "identity":
-        try:
-            c = gics.identity_correspondence(reference.n_vertices, target.n_vertices)
-        except ValueError:
-            raise gics.InvalidArgument(
-                f"--gt identity: {target_path} has {target.n_vertices} vertices, the reference "
-                f"{reference.n_vertices} (identity needs shared connectivity; use --gt vts)"
-            ) from None
-    else:
-        sym = _vts_path(target_path, ".sym.vts", gt_dir) if symmetric else pathlib.Path()
-        c = gics.read_vts_correspondence(
-            _vts_path(reference_path, ".vts", gt_dir),
-            reference.n_vertices,
-            _vts_path(target_path, ".vts", gt_dir),
-            target.n_vertices,
-            sym,
-        )
-    return c.subsample(queries)
-
-
 def _rows_ok(path, rows, dimensions):
     """Whether `path` holds a (rows, dimensions) float32 matrix (a damaged one is removed)."""
     if not path.exists():
@@ -291,8 +263,9 @@ def evaluate(
     for path, stem in zip(shapes, stems):
         try:
             mesh = gics.read_mesh(path)
-            c = _ground_truth(
-                gt, reference, reference_mesh, path, mesh, symmetric, gt_dir, queries
+            # The pairs `gics eval` takes (the same .vts places and subsampling).
+            c = gics._gics._eval_ground_truth(
+                gt, gt_dir or "", symmetric, queries, reference, reference_mesh, path, mesh
             )
         except (gics.Error, OSError) as e:
             failures.add(path, str(e))
