@@ -15,6 +15,7 @@ add_library(gics_scene STATIC
   cli/output_paths.cpp
   cli/progress_bar.cpp
   cli/render_scene.cpp
+  cli/target_map.cpp
   cli/work_limits.cpp
 )
 target_include_directories(gics_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)

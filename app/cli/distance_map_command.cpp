@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "output_paths.h"
 #include "progress_bar.h"
+#include "target_map.h"
 
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/descriptor_io.h"
@@ -28,29 +29,6 @@ struct DistanceMapCommand {
   bool no_cache = false;
   std::string map_samples = "auto";
 };
-
-/// Targets of at least this many vertices get sampled maps by default (docs/RESULTS.md §6:
-/// below it the full matrix takes seconds, and coarse meshes' maps are too noisy to
-/// interpolate well).
-constexpr int kSampledFrom = 20'000;
-constexpr int kAutoSamples = 2'000;
-
-/// The samples of a target's map: 0 for every vertex.
-int map_samples_for(const std::string& value, int n_vertices) {
-  if (value == "auto") return n_vertices >= kSampledFrom ? kAutoSamples : 0;
-  if (value == "all") return 0;
-  int n = 0;
-  try {
-    size_t used = 0;
-    n = std::stoi(value, &used);
-    if (used != value.size()) n = -1;
-  } catch (const std::exception&) {
-    n = -1;
-  }
-  if (n < 1)
-    throw InvalidArgument("--map-samples: expected auto, all or a count >= 1, got '" + value + "'");
-  return n < n_vertices ? n : 0;
-}
 
 std::filesystem::path output_of(const DistanceMapCommand& c, const std::string& target) {
   return std::filesystem::path(c.out_dir) /
@@ -79,36 +57,23 @@ void run(const DistanceMapCommand& c, const WorkLimits& limits) {
       c.cache_dir.empty() ? default_cache_dir() : std::filesystem::path(c.cache_dir);
   for (const auto& target_path : c.targets) {
     const Mesh target = load_input_mesh(limits, target_path).mesh;
-    check_memory(limits, descriptor_bytes(target.n_vertices(), options.signature.samples),
+    const int samples = map_samples_for(c.map_samples, target.n_vertices());
+    check_memory(limits, target_map_bytes(target.n_vertices(), samples, options.signature.samples),
                  "descriptors of " + target_path + " (" + std::to_string(target.n_vertices()) +
                      " vertices x " + std::to_string(options.signature.samples) + " samples)");
     const auto solver = make_solver(target, method);
-    const int samples = map_samples_for(c.map_samples, target.n_vertices());
-    if (samples > 0) {
-      // Descriptors at farthest-point samples (cached), interpolated, the best match refined.
-      const SampledMapOptions sampled{.samples = samples};
-      Eigen::VectorXd map;
-      {
-        ProgressBar bar(std::filesystem::path(target_path).filename().string() + " (" +
-                        std::to_string(samples) + " samples)");
-        options.progress = bar.callback();
-        const SampledTarget t = cached_sample_target(*solver, sampled, options,
-                                                     c.no_cache ? std::filesystem::path() : cache);
-        map = sampled_distance_map(s, t, *solver, sampled, options);
-      }
+    Eigen::VectorXd map;
+    {
+      const std::string name = std::filesystem::path(target_path).filename().string();
+      ProgressBar bar(samples > 0 ? name + " (" + std::to_string(samples) + " samples)" : name);
+      options.progress = bar.callback();
+      map = target_distance_map(s, *solver, options, samples,
+                                c.no_cache ? std::filesystem::path() : cache);
+    }
+    if (samples > 0)
       std::cerr << "gics: " << target_path << ": sampled map from " << samples << " of "
                 << target.n_vertices() << " vertices (--map-samples all for the full one)\n";
-      write_vector(output_of(c, target_path), map);
-      continue;
-    }
-    Descriptors d;
-    {
-      ProgressBar bar(std::filesystem::path(target_path).filename().string());
-      options.progress = bar.callback();
-      d = c.no_cache ? compute_descriptors(*solver, {}, options)
-                     : cached_descriptors(*solver, options, cache);
-    }
-    write_vector(output_of(c, target_path), distance_map(s, d));
+    write_vector(output_of(c, target_path), map);
   }
 }
 
@@ -132,12 +97,7 @@ void add_distance_map_command(CLI::App& app, const WorkLimits& limits) {
       "--cache-dir", c->cache_dir,
       "Descriptor cache (default $GICS_CACHE_DIR, $XDG_CACHE_HOME/gics or ~/.cache/gics)");
   cmd->add_flag("--no-cache", c->no_cache, "Neither read nor write the descriptor cache");
-  cmd->add_option("--map-samples", c->map_samples,
-                  "Vertices whose descriptors the map is computed from: auto (2000 farthest-point\n"
-                  "samples on targets of 20000 vertices or more, else all), all, or a count. A\n"
-                  "sampled map is exact at the samples and around the 64 best, interpolated\n"
-                  "elsewhere (docs/RESULTS.md section 6)")
-      ->capture_default_str();
+  add_map_samples_option(cmd, c->map_samples);
   cmd->callback([c, &limits]() { run(*c, limits); });
 }
 

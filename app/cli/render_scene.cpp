@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "render_scene.h"
+#include "target_map.h"
 
 #include "output_paths.h"
 #include "progress_bar.h"
@@ -81,6 +82,7 @@ void check_scene_options(const RenderSceneOptions& c) {
   if (c.up != "auto") render::parse_up_axis(c.up);
   to_signature_options(c.flags);
   parse_method(c.flags.method);
+  map_samples_for(c.map_samples, 1);
 }
 
 }  // namespace
@@ -174,6 +176,7 @@ void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& c) {
   cmd->add_option("--cache-dir", c.cache_dir, "Descriptor cache folder (default: the user cache)");
   cmd->add_flag("--no-cache", c.no_cache,
                 "Compute descriptors without reading or writing the cache");
+  add_map_samples_option(cmd, c.map_samples);
 }
 
 RenderScene build_render_scene(const RenderSceneOptions& c, const WorkLimits& limits) {
@@ -221,12 +224,15 @@ RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
 
   const bool has_source = input.source.has_value();
   const std::set<std::string> layers = layers_of(c, has_source, meshes.size());
+  std::vector<int> map_samples(meshes.size(), 0);  // per mesh: 0 for the full map
   if (layers.contains("signature-distance"))
-    for (std::size_t i = 0; i < meshes.size(); ++i)
-      check_memory(limits, descriptor_bytes(meshes[i].n_vertices(), options.samples),
-                   "descriptors of " + input.names[i] + " (" +
-                       std::to_string(meshes[i].n_vertices()) + " vertices x " +
-                       std::to_string(options.samples) + " samples)");
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+      map_samples[i] = map_samples_for(c.map_samples, meshes[i].n_vertices());
+      check_memory(
+          limits, target_map_bytes(meshes[i].n_vertices(), map_samples[i], options.samples),
+          "descriptors of " + input.names[i] + " (" + std::to_string(meshes[i].n_vertices()) +
+              " vertices x " + std::to_string(options.samples) + " samples)");
+    }
 
   RenderScene out;
   render::Scene& scene = out.scene;
@@ -297,23 +303,21 @@ RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
           c.cache_dir.empty() ? default_cache_dir() : std::filesystem::path(c.cache_dir);
       for (std::size_t i = 0; i < meshes.size(); ++i) {
         const auto target_solver = make_solver(meshes[i], method);
-        Descriptors d;
-        const auto describe = [&] {
-          return c.no_cache ? compute_descriptors(*target_solver, {}, d_options)
-                            : cached_descriptors(*target_solver, d_options, cache);
-        };
+        const std::filesystem::path target_cache = c.no_cache ? std::filesystem::path() : cache;
+        Eigen::VectorXd distances;
         if (progress) {
           const double n = static_cast<double>(meshes.size());
           d_options.progress = [&progress, i, n](double f) {
             return progress((static_cast<double>(i) + f) / n);
           };
-          d = describe();
+          distances = target_distance_map(view.signature, *target_solver, d_options, map_samples[i],
+                                          target_cache);
         } else {
           ProgressBar bar(std::filesystem::path(input.names[i]).filename().string());
           d_options.progress = bar.callback();
-          d = describe();
+          distances = target_distance_map(view.signature, *target_solver, d_options, map_samples[i],
+                                          target_cache);
         }
-        Eigen::VectorXd distances = distance_map(view.signature, d);
         scene.shapes[i]->set_scalar(app::to_float(distances));
         std::vector<render::Marker> markers = app::best_match_markers(meshes[i], distances, c.best);
         if (i == 0) markers.insert(markers.end(), view.markers.begin(), view.markers.end());

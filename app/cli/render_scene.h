@@ -34,6 +34,7 @@ struct RenderSceneOptions {
   int best = 1;
   std::string cache_dir;
   bool no_cache = false;
+  std::string map_samples = "auto";  ///< signature-distance maps: auto, all or a count
 };
 
 /// Adds the options of RenderSceneOptions, the mesh files and --show included.

@@ -78,6 +78,28 @@ TEST(CliRender, TwoShapesWithTheDescriptorHeatmap) {
   EXPECT_EQ(render::read_png(out).width, 240);
 }
 
+TEST(CliRender, HeatmapsOfBigShapesComeFromSamples) {
+  // --map-samples 30 stands in for auto on a big mesh: the heatmap is the sampled map, whose
+  // samples' descriptors land in the cache under their own entry.
+  const auto mesh = sphere_file();
+  const auto cache = test::temp_dir() / "sampled_cache";
+  std::filesystem::remove_all(cache);
+  const auto out = test::temp_dir() / "sampled.png";
+  const auto r = run_command(gics(mesh.string() + " " + mesh.string() +
+                                  " -s v:3 --method heat -n 16 --map-samples 30 --size 240x120 "
+                                  "--supersample 1 --cache-dir " +
+                                  cache.string() + " -o " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(render::read_png(out).width, 240);
+  int sampled = 0, full = 0;
+  for (const auto& f : std::filesystem::directory_iterator(cache)) {
+    if (f.path().extension() != ".npy") continue;
+    (f.path().filename().string().ends_with("-s30.npy") ? sampled : full) += 1;
+  }
+  EXPECT_EQ(sampled, 1);
+  EXPECT_EQ(full, 0);
+}
+
 TEST(CliRender, OwnScaleFramesEachShapeInItsCell) {
   const auto big = sphere_file(1.0, "big.off"), small = sphere_file(0.1, "small.off");
   const auto shared = test::temp_dir() / "shared.png", own = test::temp_dir() / "own.png";
@@ -160,6 +182,7 @@ TEST(CliRender, BadInputIsOneLineAndLeavesNoFile) {
       {"--line-width -1 -s v:0", "--line-width"},
       {"--scale 0", "--scale '0'"},
       {"--plot-svg p.txt -s v:0", "must name a .svg"},
+      {"--map-samples lots", "--map-samples"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = run_command(gics(mesh.string() + " " + args + " -o " + out.string()));

@@ -41,8 +41,9 @@ void bind_render(py::module_& m) {
          bool orthographic, std::string colormap, py::object range, std::string up,
          py::object isolines, float line_width, bool flat, int columns, bool own_scale, int best,
          int samples, double ls, py::handle sampling, bool normalized, std::string method,
-         py::object cache_dir, std::string gl, py::object progress) {
+         py::object cache_dir, py::object map_samples, std::string gl, py::object progress) {
         cli::RenderSceneOptions o;
+        o.map_samples = py::str(map_samples).cast<std::string>();
         o.show = layers_of(show);
         o.colormap = colormap;
         if (!range.is_none()) o.range = join_floats(range.cast<std::vector<double>>());
@@ -146,8 +147,8 @@ void bind_render(py::module_& m) {
       py::arg("range") = py::none(), py::arg("up") = "auto", py::arg("isolines") = 14,
       py::arg("line_width") = 2.0f, py::arg("flat") = false, py::arg("columns") = 0,
       py::arg("own_scale") = false, py::arg("best") = 1, GICS_SIGNATURE_KWARGS,
-      py::arg("method") = "exact", py::arg("cache_dir") = true, py::arg("gl") = "auto",
-      py::arg("progress") = py::none(), R"doc(
+      py::arg("method") = "exact", py::arg("cache_dir") = true, py::arg("map_samples") = "auto",
+      py::arg("gl") = "auto", py::arg("progress") = py::none(), R"doc(
 Renders what `gics render` draws into an (height, width, 4) uint8 RGBA array, headless (EGL).
 
 meshes: a Mesh or a list of them, one grid cell each, upright (`up`: auto, +y, -z, ...).
@@ -160,7 +161,8 @@ view: front, back, left, right, top, bottom; camera=(azimuth, elevation, distanc
 method: the geodesics, "exact" as in `gics render`; the heatmap's all-vertex descriptors are then
 exact too, minutes per shape the first time: method="heat" takes seconds. cache_dir: where those
 descriptors are cached, True (the default) for the user cache that `gics` shares, a folder, or
-None to compute them without a cache.)doc");
+None to compute them without a cache. map_samples: "auto" (heatmaps of meshes of 20000 vertices
+or more from 2000 farthest-point samples, see gics.SampledTarget), "all" or a count.)doc");
 }
 
 }  // namespace gics::python

@@ -111,9 +111,74 @@ void check(const SampledMapOptions& o) {
     throw InvalidArgument("sampled map: neighbours must be 1 to 8, got " +
                           std::to_string(o.neighbours));
   if (o.refine_cells < 0) throw InvalidArgument("sampled map: refine_cells must be >= 0");
+  if (o.refine_vertices < 0) throw InvalidArgument("sampled map: refine_vertices must be >= 0");
+  if (o.descent_steps < 0) throw InvalidArgument("sampled map: descent_steps must be >= 0");
+}
+
+/// Whether `d` holds rows of this solver's mesh and method with these signature options.
+bool describes(const Descriptors& d, const GeodesicSolver& solver, const SignatureOptions& o) {
+  return d.mesh_checksum == solver.mesh().checksum() && d.method == solver.method() &&
+         d.options.samples == o.samples && d.options.ls == o.ls &&
+         d.options.normalized == o.normalized && d.options.sampling.name == o.sampling.name;
+}
+
+/// Descriptors of `vertices` (ascending, not empty): the rows `known` has, the others computed.
+Descriptors describe(const GeodesicSolver& solver, const std::vector<int>& vertices,
+                     const DescriptorOptions& options, const Descriptors* known) {
+  if (!known || !describes(*known, solver, options.signature) || known->vertices.empty())
+    return compute_descriptors(solver, vertices, options);
+  std::vector<int> from_known(vertices.size(), -1), missing;
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    const auto it = std::lower_bound(known->vertices.begin(), known->vertices.end(), vertices[i]);
+    if (it != known->vertices.end() && *it == vertices[i])
+      from_known[i] = static_cast<int>(it - known->vertices.begin());
+    else
+      missing.push_back(vertices[i]);
+  }
+  Descriptors computed;
+  if (!missing.empty()) computed = compute_descriptors(solver, missing, options);
+  Descriptors out;
+  out.vertices = vertices;
+  out.options = known->options;
+  out.method = known->method;
+  out.mesh_checksum = known->mesh_checksum;
+  out.unit_radii = known->unit_radii;
+  out.lengths.resize(static_cast<Eigen::Index>(vertices.size()), known->lengths.cols());
+  out.dmax.resize(static_cast<Eigen::Index>(vertices.size()));
+  Eigen::Index next_computed = 0;
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    if (from_known[i] >= 0) {
+      out.lengths.row(row) = known->lengths.row(from_known[i]);
+      out.dmax[row] = known->dmax[from_known[i]];
+    } else {
+      out.lengths.row(row) = computed.lengths.row(next_computed);
+      out.dmax[row] = computed.dmax[next_computed++];
+    }
+  }
+  return out;
+}
+
+/// Progress of one part of a job: [lo, hi) of the whole.
+Progress part_of(const Progress& progress, double lo, double hi) {
+  if (!progress) return {};
+  return [progress, lo, hi](double f) { return progress(lo + (hi - lo) * f); };
 }
 
 }  // namespace
+
+int default_map_samples(int n_vertices) {
+  return n_vertices >= kSampledMapFrom ? kSampledMapSamples : 0;
+}
+
+std::filesystem::path sampled_cache_path(const std::filesystem::path& cache_dir, const Mesh& mesh,
+                                         const SignatureOptions& options, Method method,
+                                         int samples) {
+  std::filesystem::path path = descriptor_cache_path(cache_dir, mesh, options, method);
+  const int count = std::clamp(samples, 1, std::max(1, mesh.n_vertices()));
+  path.replace_filename(path.stem().string() + "-s" + std::to_string(count) + ".npy");
+  return path;
+}
 
 SampledTarget sample_target(const GeodesicSolver& solver, const SampledMapOptions& options,
                             const DescriptorOptions& descriptor_options) {
@@ -122,7 +187,8 @@ SampledTarget sample_target(const GeodesicSolver& solver, const SampledMapOption
 
 SampledTarget cached_sample_target(const GeodesicSolver& solver, const SampledMapOptions& options,
                                    const DescriptorOptions& descriptor_options,
-                                   const std::filesystem::path& cache_dir) {
+                                   const std::filesystem::path& cache_dir,
+                                   const Descriptors* known) {
   check(options);
   const Mesh& mesh = solver.mesh();
   const int n = mesh.n_vertices();
@@ -141,17 +207,13 @@ SampledTarget cached_sample_target(const GeodesicSolver& solver, const SampledMa
   std::filesystem::path path;
   if (!cache_dir.empty()) {
     const SignatureOptions& o = descriptor_options.signature;
-    path = descriptor_cache_path(cache_dir, mesh, o, solver.method());
-    path.replace_filename(path.stem().string() + "-s" + std::to_string(count) + ".npy");
+    path = sampled_cache_path(cache_dir, mesh, o, solver.method(), count);
     remove_stale_temporaries(cache_dir);
     std::error_code ec;
     if (std::filesystem::exists(path, ec)) {
       try {
         Descriptors d = load_descriptors(path);
-        if (d.mesh_checksum == mesh.checksum() && d.method == solver.method() &&
-            d.options.samples == o.samples && d.options.ls == o.ls &&
-            d.options.normalized == o.normalized && d.options.sampling.name == o.sampling.name &&
-            d.vertices == sorted) {
+        if (describes(d, solver, o) && d.vertices == sorted) {
           t.descriptors = std::move(d);
           return t;
         }
@@ -160,7 +222,7 @@ SampledTarget cached_sample_target(const GeodesicSolver& solver, const SampledMa
       }
     }
   }
-  t.descriptors = compute_descriptors(solver, sorted, descriptor_options);
+  t.descriptors = describe(solver, sorted, descriptor_options, known);
   if (!path.empty()) {
     try {
       std::error_code ec;
@@ -173,11 +235,8 @@ SampledTarget cached_sample_target(const GeodesicSolver& solver, const SampledMa
   return t;
 }
 
-Eigen::VectorXd sampled_distance_map(const Signature& source, const SampledTarget& target,
-                                     const GeodesicSolver& solver, const SampledMapOptions& options,
-                                     const DescriptorOptions& descriptor_options) {
-  check(options);
-  const Mesh& mesh = solver.mesh();
+Eigen::VectorXd interpolated_distance_map(const Signature& source, const SampledTarget& target,
+                                          const Mesh& mesh) {
   const Eigen::Index n = mesh.n_vertices();
   if (target.nearest.rows() != n || target.distance.rows() != n ||
       target.descriptors.mesh_checksum != mesh.checksum())
@@ -203,28 +262,91 @@ Eigen::VectorXd sampled_distance_map(const Signature& source, const SampledTarge
       out[v] = sum / weights;
     }
   }
+  return out;
+}
+
+void refine_distance_map(Eigen::VectorXd& map, const Signature& source, const SampledTarget& target,
+                         const GeodesicSolver& solver, const SampledMapOptions& options,
+                         const DescriptorOptions& descriptor_options) {
+  check(options);
+  const Mesh& mesh = solver.mesh();
+  const Eigen::Index n = mesh.n_vertices();
+  if (map.size() != n || target.nearest.rows() != n ||
+      target.descriptors.mesh_checksum != mesh.checksum())
+    throw InvalidArgument("sampled map: the map or target is of another mesh");
+  const auto n_samples = static_cast<Eigen::Index>(target.samples.size());
+  const auto cells = std::min<Eigen::Index>(options.refine_cells, n_samples);
+  if (cells == 0 || options.refine_vertices == 0) return;
+  std::vector<char> exact(static_cast<size_t>(n), 0);
+  for (const int s : target.samples) exact[static_cast<size_t>(s)] = 1;
+  const auto set_exact = [&](const std::vector<int>& vertices, const Progress& progress) {
+    DescriptorOptions o = descriptor_options;
+    o.progress = progress;
+    const Descriptors local = compute_descriptors(solver, vertices, o);
+    const Eigen::VectorXd values = distance_map(source, local);
+    for (size_t i = 0; i < local.vertices.size(); ++i) {
+      map[local.vertices[i]] = values[static_cast<Eigen::Index>(i)];
+      exact[static_cast<size_t>(local.vertices[i])] = 1;
+    }
+  };
 
   // The cells of the best samples get their own descriptors: the best match is found there.
-  const auto cells = std::min<Eigen::Index>(options.refine_cells, at_sample.size());
-  if (cells == 0) return out;
   std::vector<int> order(target.samples.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return at_sample[a] < at_sample[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return map[target.samples[static_cast<size_t>(a)]] <
+           map[target.samples[static_cast<size_t>(b)]];
+  });
   std::vector<char> best(target.samples.size(), 0);
   for (Eigen::Index i = 0; i < cells; ++i)
     best[static_cast<size_t>(order[static_cast<size_t>(i)])] = 1;
   std::vector<int> refine;
   for (Eigen::Index v = 0; v < n; ++v)
-    if (target.nearest(v, 0) >= 0 && target.distance(v, 0) > 0.0 &&
+    if (target.nearest(v, 0) >= 0 && !exact[static_cast<size_t>(v)] &&
         best[static_cast<size_t>(target.nearest(v, 0))])
       refine.push_back(static_cast<int>(v));
-  if (refine.empty()) return out;
-  const Descriptors local = compute_descriptors(solver, refine, descriptor_options);
-  const Eigen::VectorXd exact = distance_map(source, local);
-  for (size_t i = 0; i < local.vertices.size(); ++i)
-    out[local.vertices[i]] = exact[static_cast<Eigen::Index>(i)];
-  return out;
+  if (std::ssize(refine) > options.refine_vertices) {
+    // Equal discs about the best samples: the vertices nearest their sample (ties by id).
+    const auto nearer = [&](int a, int b) {
+      return std::pair(target.distance(a, 0), a) < std::pair(target.distance(b, 0), b);
+    };
+    std::nth_element(refine.begin(), refine.begin() + options.refine_vertices, refine.end(),
+                     nearer);
+    refine.resize(static_cast<size_t>(options.refine_vertices));
+    std::sort(refine.begin(), refine.end());
+  }
+  const Progress& progress = descriptor_options.progress;
+  if (!refine.empty()) set_exact(refine, part_of(progress, 0.0, 0.9));
+
+  // Descent from the best computed vertex: to a better 1-ring neighbour while there is one.
+  if (options.descent_steps == 0) return;
+  const Graph g = edge_graph(mesh);
+  int at = -1;
+  for (Eigen::Index v = 0; v < n; ++v)
+    if (exact[static_cast<size_t>(v)] && (at < 0 || map[v] < map[at])) at = static_cast<int>(v);
+  for (int step = 0; at >= 0 && step < options.descent_steps; ++step) {
+    if (progress && !progress(0.9 + 0.1 * step / options.descent_steps)) throw Cancelled();
+    std::vector<int> unknown;
+    for (int p = g.first[static_cast<size_t>(at)]; p < g.first[static_cast<size_t>(at) + 1]; ++p)
+      if (!exact[static_cast<size_t>(g.to[static_cast<size_t>(p)])])
+        unknown.push_back(g.to[static_cast<size_t>(p)]);
+    std::sort(unknown.begin(), unknown.end());
+    if (!unknown.empty()) set_exact(unknown, {});
+    int next = at;
+    for (int p = g.first[static_cast<size_t>(at)]; p < g.first[static_cast<size_t>(at) + 1]; ++p)
+      if (map[g.to[static_cast<size_t>(p)]] < map[next]) next = g.to[static_cast<size_t>(p)];
+    if (next == at) break;
+    at = next;
+  }
+}
+
+Eigen::VectorXd sampled_distance_map(const Signature& source, const SampledTarget& target,
+                                     const GeodesicSolver& solver, const SampledMapOptions& options,
+                                     const DescriptorOptions& descriptor_options) {
+  check(options);
+  Eigen::VectorXd map = interpolated_distance_map(source, target, solver.mesh());
+  refine_distance_map(map, source, target, solver, options, descriptor_options);
+  return map;
 }
 
 }  // namespace gics

@@ -6,6 +6,7 @@
 #include "gics/core/signature/sampled_map.h"
 #include "gics/core/geodesic/dijkstra_solver.h"
 #include "gics/core/geodesic/heat_solver.h"
+#include "gics/core/mesh/mesh_build.h"
 #include "gics/core/mesh/procedural.h"
 #include "gics/core/signature/descriptor_io.h"
 #include "gics/core/support/error.h"
@@ -13,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -105,6 +107,112 @@ TEST(SampledMap, EqualsTheFullMapWhereComputedAndInterpolatesElsewhere) {
   }
 }
 
+// A torus whose vertices are moved a little along their normals, so that no two vertices have
+// equal signatures (the plain torus is symmetric about its axis).
+Mesh bumpy_torus() {
+  const Mesh t = procedural::torus(2.0, 0.7, 40, 16);
+  Eigen::MatrixX3d V = t.V();
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const Eigen::Vector3d p = V.row(v).transpose();
+    const Eigen::Vector3d axis_point = 2.0 * Eigen::Vector3d(p.x(), p.y(), 0.0).normalized();
+    const double bump = 0.08 * std::sin(0.7 * static_cast<double>(v)) + 0.05 * std::cos(p.x());
+    V.row(v) += (bump * (p - axis_point).normalized()).transpose();
+  }
+  return make_mesh(V, t.F());
+}
+
+TEST(SampledMap, RefinementIsBoundedAndEndsAtAnExactLocalMinimum) {
+  const Mesh mesh = bumpy_torus();
+  const HeatSolver solver(mesh);
+  const Descriptors full = compute_descriptors(solver, {}, small());
+  const Signature source = signature(solver, Source::vertex(301), small().signature);
+  const Eigen::VectorXd truth = distance_map(source, full);
+  // 12 samples: cells of ~53 vertices, 4 of them refined but at most 30 vertices, no descent.
+  const SampledMapOptions few{
+      .samples = 12, .refine_cells = 4, .refine_vertices = 30, .descent_steps = 0};
+  const SampledTarget t = sample_target(solver, few, small());
+  const Eigen::VectorXd coarse = interpolated_distance_map(source, t, mesh);
+  Eigen::VectorXd map = coarse;
+  refine_distance_map(map, source, t, solver, few, small());
+  EXPECT_TRUE((map.array() == sampled_distance_map(source, t, solver, few, small()).array()).all());
+  std::vector<int> refined;
+  double farthest_refined = 0.0;
+  for (int v = 0; v < mesh.n_vertices(); ++v)
+    if (t.distance(v, 0) > 0.0 && map[v] != coarse[v]) {
+      EXPECT_EQ(map[v], truth[v]) << v;
+      refined.push_back(v);
+      farthest_refined = std::max(farthest_refined, t.distance(v, 0));
+    }
+  EXPECT_GT(refined.size(), 20u);
+  EXPECT_LE(refined.size(), 30u);
+  // Discs: every vertex of a refined cell nearer its sample than a refined one is refined.
+  std::set<int> cells;
+  for (const int v : refined) cells.insert(t.nearest(v, 0));
+  for (int v = 0; v < mesh.n_vertices(); ++v)
+    if (t.distance(v, 0) > 0.0 && cells.contains(t.nearest(v, 0)) &&
+        t.distance(v, 0) < farthest_refined) {
+      EXPECT_EQ(map[v], truth[v]) << "inside the disc " << v;
+    }
+
+  // With the descent the best vertex is an exact local minimum: its whole 1-ring is exact and
+  // none is lower.
+  SampledMapOptions descend = few;
+  descend.descent_steps = 1000;
+  const Eigen::VectorXd walked = sampled_distance_map(source, t, solver, descend, small());
+  Eigen::Index best = 0;
+  walked.minCoeff(&best);
+  EXPECT_EQ(walked[best], truth[best]);
+  int ring = 0;
+  for (Eigen::Index e = 0; e < mesh.E().rows(); ++e)
+    for (int end = 0; end < 2; ++end)
+      if (mesh.E()(e, end) == best) {
+        const int u = mesh.E()(e, 1 - end);
+        EXPECT_EQ(walked[u], truth[u]) << "neighbour " << u;
+        EXPECT_GE(truth[u], truth[best]);
+        ++ring;
+      }
+  EXPECT_GE(ring, 3);
+  // No worse than without it.
+  EXPECT_LE(walked.minCoeff(), map.minCoeff());
+}
+
+TEST(SampledMap, AFinerSamplingReusesACoarserOnesDescriptors) {
+  const Mesh mesh = procedural::torus(2.0, 0.7, 30, 12);
+  const HeatSolver solver(mesh);
+  const SampledTarget coarse = sample_target(solver, {.samples = 10}, small());
+  const SampledTarget scratch = sample_target(solver, {.samples = 40}, small());
+  // Farthest-point samples are nested.
+  ASSERT_EQ(scratch.samples.size(), 40u);
+  EXPECT_TRUE(std::equal(coarse.samples.begin(), coarse.samples.end(), scratch.samples.begin()));
+  int fields = 0;
+  DescriptorOptions counting = small();
+  counting.batch = 1;
+  counting.threads = 1;
+  counting.progress = [&fields](double) {
+    ++fields;
+    return true;
+  };
+  const SampledTarget reused =
+      cached_sample_target(solver, {.samples = 40}, counting, {}, &coarse.descriptors);
+  EXPECT_EQ(reused.descriptors.vertices, scratch.descriptors.vertices);
+  EXPECT_TRUE((reused.descriptors.lengths.array() == scratch.descriptors.lengths.array()).all());
+  EXPECT_TRUE((reused.descriptors.dmax.array() == scratch.descriptors.dmax.array()).all());
+  EXPECT_LE(fields, 31);  // the 30 new samples (and a final report), not 40
+  // Rows of other options are not reused.
+  DescriptorOptions other = small();
+  other.signature.normalized = true;
+  const SampledTarget fresh =
+      cached_sample_target(solver, {.samples = 40}, other, {}, &coarse.descriptors);
+  EXPECT_TRUE(fresh.descriptors.options.normalized);
+  EXPECT_FALSE((fresh.descriptors.lengths.array() == scratch.descriptors.lengths.array()).all());
+}
+
+TEST(SampledMap, BigMeshesAreSampledByDefault) {
+  EXPECT_EQ(default_map_samples(kSampledMapFrom - 1), 0);
+  EXPECT_EQ(default_map_samples(kSampledMapFrom), kSampledMapSamples);
+  EXPECT_EQ(default_map_samples(711'420), kSampledMapSamples);
+}
+
 TEST(SampledMap, SampleDescriptorsAreCachedUnderTheirOwnName) {
   const Mesh mesh = procedural::torus(2.0, 0.7, 30, 12);
   const HeatSolver solver(mesh);
@@ -141,6 +249,8 @@ TEST(SampledMap, RejectsBadOptionsAndAnotherMesh) {
   const HeatSolver solver(mesh);
   EXPECT_THROW(sample_target(solver, {.samples = 0}, small()), InvalidArgument);
   EXPECT_THROW(sample_target(solver, {.samples = 10, .neighbours = 9}, small()), InvalidArgument);
+  EXPECT_THROW(sample_target(solver, {.samples = 10, .refine_vertices = -1}, small()),
+               InvalidArgument);
   const SampledTarget t = sample_target(solver, {.samples = 10}, small());
   const Mesh other = procedural::icosphere(1.0, 1);
   const HeatSolver other_solver(other);
