@@ -4,6 +4,7 @@
 set(CMAKE_AUTOMOC ON)
 add_library(gics_viewer_lib STATIC
   export_dialog.cpp
+  lazy_solver.cpp
   main_window.cpp
   parameters_dock.cpp
   params_io.cpp
@@ -12,6 +13,7 @@ add_library(gics_viewer_lib STATIC
   session_crest_lines.cpp
   session_descriptors.cpp
   session_file.cpp
+  session_heatmaps.cpp
   session_scene.cpp
   session_soft_map.cpp
   session_source.cpp

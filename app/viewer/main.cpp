@@ -5,6 +5,8 @@
 #include "parameters_dock.h"
 #include "viewport.h"
 
+#include "gics/core/signature/sampled_map.h"
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -75,9 +77,19 @@ int main(int argc, char** argv) {
   QCommandLineOption soft_map(
       "soft-map", "compute the soft map of shape SOURCE onto TARGET, then show vertex V's row",
       "SOURCE:TARGET:V");
+  QCommandLineOption log("log",
+                         "print status messages to stderr with the seconds since start, and the "
+                         "frame times when the script ends");
   QCommandLineOption quit("quit", "quit when the scripted steps are done (exit 1 on any error)");
-  parser.addOptions(
-      {pick, screenshot, size, window_shot, plot, crest, match_curve, soft_map, quit});
+  static_assert(gics::kSampledMapFrom == 20'000 && gics::kSampledMapSamples == 2'000,
+                "update the --map-samples help text");
+  QCommandLineOption map_samples(
+      "map-samples",
+      "heatmaps from the descriptors of N farthest-point samples (interpolated, then refined "
+      "around the best match): auto (2000 on shapes of 20000 vertices or more), all, or N",
+      "N", "auto");
+  parser.addOptions({pick, screenshot, size, window_shot, plot, crest, match_curve, soft_map,
+                     map_samples, log, quit});
   parser.process(app);
 
   gics::viewer::Script script;
@@ -98,6 +110,19 @@ int main(int argc, char** argv) {
     script.height = m.captured(2).toInt();
   }
 
+  int samples = -1;  // auto
+  if (const QString m = parser.value(map_samples); m == "all") {
+    samples = 0;
+  } else if (m != "auto") {
+    bool ok = false;
+    samples = m.toInt(&ok);
+    if (!ok || samples < 1) {
+      std::fprintf(stderr, "gics-viewer: --map-samples %s: expected auto, all or a count >= 1\n",
+                   m.toLocal8Bit().constData());
+      return 2;
+    }
+  }
+
   QStringList meshes = parser.positionalArguments();
   if (meshes.isEmpty()) meshes = example_meshes();
 
@@ -105,6 +130,8 @@ int main(int argc, char** argv) {
   const bool scripted = script.quit || !script.screenshot.isEmpty() ||
                         !script.window_shot.isEmpty() || !script.pick.isEmpty() ||
                         !script.match_curve.isEmpty() || !script.soft_map.isEmpty();
+  window.session().set_map_samples(samples);
+  window.set_log(parser.isSet(log));
   if (script.quit) window.set_dialogs(false);
   if (parser.isSet(plot) || parser.isSet(crest) || parser.isSet(match_curve)) {
     gics::viewer::ViewerParams p = window.session().state().params;

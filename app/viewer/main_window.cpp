@@ -53,6 +53,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -94,6 +95,7 @@ const char* const kShortcutHelp =
 
 MainWindow::MainWindow(bool use_settings, QWidget* parent)
     : QMainWindow(parent), use_settings_(use_settings) {
+  started_.start();
   setWindowTitle("GICS Studio");
   setAcceptDrops(true);
   viewport_ = new Viewport(session_, this);
@@ -102,8 +104,12 @@ MainWindow::MainWindow(bool use_settings, QWidget* parent)
   build_menus();
   build_status_bar();
   connect(&session_, &Session::error, this, &MainWindow::show_error);
-  connect(&session_, &Session::message, this,
-          [this](const QString& m) { statusBar()->showMessage(m, 5000); });
+  connect(&session_, &Session::message, this, [this](const QString& m) {
+    statusBar()->showMessage(m, 5000);
+    if (log_)
+      std::fprintf(stderr, "gics-viewer [%.1f s]: %s\n",
+                   static_cast<double>(started_.elapsed()) / 1000.0, m.toLocal8Bit().constData());
+  });
   connect(&session_, &Session::shapes_changed, this, &MainWindow::refresh_shape_list);
   connect(&session_, &Session::shape_progress, this, &MainWindow::refresh_shape_progress);
   session_.set_repair_question([this](const QString& path, const QString& problems) {
@@ -746,10 +752,16 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 // --- scripted use ------------------------------------------------------------------------
 
+void MainWindow::set_log(bool on) {
+  log_ = on;
+  viewport_->set_frame_timing(on);
+}
+
 void MainWindow::run_script(const Script& script) {
   script_ = script;
   script_picked_ = false;
   script_soft_map_started_ = false;
+  script_steps_done_ = false;
   QTimer::singleShot(0, this, &MainWindow::script_step);
 }
 
@@ -768,80 +780,91 @@ void MainWindow::script_step() {
     QTimer::singleShot(50, this, &MainWindow::script_step);
     return;
   }
-  int status = error_count_ > 0 ? 1 : 0;
-  if (!script_->pick.isEmpty() && !script_picked_) {
-    script_picked_ = true;
-    const QString spec = script_->pick;
-    const auto colon = spec.indexOf(':');
-    const QString shape = spec.left(colon);
-    const auto& shapes = session_.state().shapes;
-    const std::optional<std::size_t> index = find_shape(shapes, shape);
-    if (colon < 0 || !index) {
-      show_error(
-          QString("--pick %1: expected SHAPE:SOURCE with SHAPE a loaded shape's index or name")
-              .arg(spec));
-      status = 1;
-    } else {
-      try {
-        const std::string source = spec.mid(colon + 1).toStdString();
-        const Source s = parse_source(source, *shapes[*index].mesh);
-        if (!session_.set_source(*index, s, shapes[*index].name() + " " + source)) status = 1;
-      } catch (const std::exception& e) {
-        show_error(QString("--pick %1: %2").arg(spec, e.what()));
-        status = 1;
-      }
-    }
-  }
-  if (!script_->soft_map.isEmpty()) {
-    const QStringList parts = script_->soft_map.split(':');
-    bool ok = parts.size() == 3;
-    int from = 0, to = 0, v = 0;
-    if (ok) from = parts[0].toInt(&ok);
-    if (ok) to = parts[1].toInt(&ok);
-    if (ok) v = parts[2].toInt(&ok);
-    const int n = static_cast<int>(session_.state().shapes.size());
-    ok = ok && from >= 0 && from < n && to >= 0 && to < n && from != to;
-    if (!ok) {
-      show_error(QString("--soft-map %1: expected SOURCE:TARGET:V, two loaded shapes' indices "
-                         "and a vertex of the source")
-                     .arg(script_->soft_map));
-      status = 1;
-    } else if (!script_soft_map_started_) {
-      script_soft_map_started_ = true;
-      if (session_.compute_soft_map(static_cast<std::size_t>(from), static_cast<std::size_t>(to))) {
-        QTimer::singleShot(50, this, &MainWindow::script_step);  // once it is done
-        return;
-      }
-      status = 1;
-    } else if (!session_.state().soft_map || !session_.state().soft_map->map) {
-      status = 1;  // cancelled or failed (reported)
-    } else {
-      session_.show_soft_map_row(v);
-      if (session_.state().soft_map->vertex != v) {
+  if (!script_steps_done_) {
+    int status = error_count_ > 0 ? 1 : 0;
+    if (!script_->pick.isEmpty() && !script_picked_) {
+      script_picked_ = true;
+      const QString spec = script_->pick;
+      const auto colon = spec.indexOf(':');
+      const QString shape = spec.left(colon);
+      const auto& shapes = session_.state().shapes;
+      const std::optional<std::size_t> index = find_shape(shapes, shape);
+      if (colon < 0 || !index) {
         show_error(
-            QString("--soft-map %1: no vertex %2 on the source").arg(script_->soft_map).arg(v));
+            QString("--pick %1: expected SHAPE:SOURCE with SHAPE a loaded shape's index or name")
+                .arg(spec));
+        status = 1;
+      } else {
+        try {
+          const std::string source = spec.mid(colon + 1).toStdString();
+          const Source s = parse_source(source, *shapes[*index].mesh);
+          if (!session_.set_source(*index, s, shapes[*index].name() + " " + source)) status = 1;
+        } catch (const std::exception& e) {
+          show_error(QString("--pick %1: %2").arg(spec, e.what()));
+          status = 1;
+        }
+      }
+    }
+    if (!script_->soft_map.isEmpty()) {
+      const QStringList parts = script_->soft_map.split(':');
+      bool ok = parts.size() == 3;
+      int from = 0, to = 0, v = 0;
+      if (ok) from = parts[0].toInt(&ok);
+      if (ok) to = parts[1].toInt(&ok);
+      if (ok) v = parts[2].toInt(&ok);
+      const int n = static_cast<int>(session_.state().shapes.size());
+      ok = ok && from >= 0 && from < n && to >= 0 && to < n && from != to;
+      if (!ok) {
+        show_error(QString("--soft-map %1: expected SOURCE:TARGET:V, two loaded shapes' indices "
+                           "and a vertex of the source")
+                       .arg(script_->soft_map));
+        status = 1;
+      } else if (!script_soft_map_started_) {
+        script_soft_map_started_ = true;
+        if (session_.compute_soft_map(static_cast<std::size_t>(from),
+                                      static_cast<std::size_t>(to))) {
+          QTimer::singleShot(50, this, &MainWindow::script_step);  // once it is done
+          return;
+        }
+        status = 1;
+      } else if (!session_.state().soft_map || !session_.state().soft_map->map) {
+        status = 1;  // cancelled or failed (reported)
+      } else {
+        session_.show_soft_map_row(v);
+        if (session_.state().soft_map->vertex != v) {
+          show_error(
+              QString("--soft-map %1: no vertex %2 on the source").arg(script_->soft_map).arg(v));
+          status = 1;
+        }
+      }
+    }
+    if (!script_->match_curve.isEmpty()) {
+      const QString spec = script_->match_curve;
+      const auto colon = spec.lastIndexOf(':');
+      const QString shape = spec.left(colon);
+      const auto& shapes = session_.state().shapes;
+      const std::optional<std::size_t> index = find_shape(shapes, shape);
+      bool line_ok = false;
+      const int line = spec.mid(colon + 1).toInt(&line_ok);
+      if (colon < 0 || !index || !line_ok || !session_.select_curve(*index, line)) {
+        show_error(QString("--match-curve %1: expected SHAPE:LINE with SHAPE a loaded shape's "
+                           "index or name and LINE one of its crest lines")
+                       .arg(spec));
         status = 1;
       }
     }
+    // The picked source (or the curve's) is computed off the UI thread: shoot it once shown.
+    session_.wait_for_source();
+    if (error_count_ > 0) status = 1;
+    script_status_ = status;
+    script_steps_done_ = true;
   }
-  if (!script_->match_curve.isEmpty()) {
-    const QString spec = script_->match_curve;
-    const auto colon = spec.lastIndexOf(':');
-    const QString shape = spec.left(colon);
-    const auto& shapes = session_.state().shapes;
-    const std::optional<std::size_t> index = find_shape(shapes, shape);
-    bool line_ok = false;
-    const int line = spec.mid(colon + 1).toInt(&line_ok);
-    if (colon < 0 || !index || !line_ok || !session_.select_curve(*index, line)) {
-      show_error(QString("--match-curve %1: expected SHAPE:LINE with SHAPE a loaded shape's "
-                         "index or name and LINE one of its crest lines")
-                     .arg(spec));
-      status = 1;
-    }
+  // Sampled heatmaps refine in the background after the source shows: shoot the final picture.
+  if (session_.heatmaps_busy()) {
+    QTimer::singleShot(50, this, &MainWindow::script_step);
+    return;
   }
-  // The picked source (or the curve's) is computed off the UI thread: shoot it once shown.
-  session_.wait_for_source();
-  if (error_count_ > 0) status = 1;
+  int status = error_count_ > 0 ? 1 : script_status_;
   if (!script_->screenshot.isEmpty()) {
     render::ExportOptions o;
     o.width = script_->width > 0 ? script_->width : viewport_->frame_width();
@@ -852,6 +875,13 @@ void MainWindow::script_step() {
     refresh_plot();
     QApplication::processEvents();
     if (!save_window_screenshot(script_->window_shot)) status = 1;
+  }
+  if (log_ && !viewport_->frame_ms().empty()) {
+    std::vector<double> ms = viewport_->frame_ms();
+    std::sort(ms.begin(), ms.end());
+    std::fprintf(stderr, "gics-viewer [%.1f s]: %zu frames, median %.1f ms, max %.1f ms\n",
+                 static_cast<double>(started_.elapsed()) / 1000.0, ms.size(), ms[ms.size() / 2],
+                 ms.back());
   }
   const bool quit = script_->quit;
   script_.reset();

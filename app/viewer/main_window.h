@@ -8,6 +8,7 @@
 
 #include "gics/render/renderer.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QString>
 #include <QStringList>
@@ -32,7 +33,8 @@ class Viewport;
 /// What the command line asks for once the shapes are loaded.
 struct Script {
   QString pick;         ///< "SHAPE:SOURCE": a shape index or name, then v:…, f:… or poly:…
-  QString screenshot;   ///< PNG written once descriptors are ready and the pick is shown
+  QString screenshot;   ///< PNG written once descriptors are ready, the pick is shown and
+                        ///< its sampled heatmaps are refined
   QString window_shot;  ///< PNG of the whole window (docks, plot, status bar) at that time
   QString match_curve;  ///< "SHAPE:LINE": crest line LINE of SHAPE as the curve query
   QString soft_map;     ///< "SOURCE:TARGET:V": that soft map, then vertex V's row shown
@@ -69,6 +71,9 @@ class MainWindow : public QMainWindow {
   /// Modal error dialogs on (default) or off (scripted runs, tests): errors still go to the
   /// status bar, stderr and last_error().
   void set_dialogs(bool on) { dialogs_ = on; }
+  /// --log: status-bar messages also on stderr with the seconds since start, and a summary of
+  /// the frame times when the script ends (measurements of big meshes).
+  void set_log(bool on);
   /// Without dialogs: the answer to "repair this mesh?" (scripted sessions, tests).
   void set_repair_without_asking(bool repair) { repair_without_asking_ = repair; }
   QString last_error() const { return last_error_; }
@@ -151,6 +156,10 @@ class MainWindow : public QMainWindow {
   std::optional<Script> script_;
   bool script_picked_ = false;
   bool script_soft_map_started_ = false;
+  bool log_ = false;
+  QElapsedTimer started_;
+  bool script_steps_done_ = false;  // picked and shown: the shots wait for refined heatmaps
+  int script_status_ = 0;
 };
 
 }  // namespace gics::viewer

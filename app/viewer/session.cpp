@@ -4,6 +4,8 @@
 // session_soft_map.cpp; what the state shows in session_scene.cpp.
 #include "session.h"
 
+#include "lazy_solver.h"
+
 #include "session_jobs.h"
 
 #include "gics/core/mesh/mesh_build.h"
@@ -63,6 +65,11 @@ Session::~Session() {
     job->watcher.disconnect();
   }
   for (const auto& job : descriptor_jobs_) job->watcher.waitForFinished();
+  for (const auto& job : refine_jobs_) {
+    job->cancel->store(true);
+    job->watcher.disconnect();
+  }
+  for (const auto& job : refine_jobs_) job->watcher.waitForFinished();
   if (estimate_job_) {
     estimate_job_->watcher.disconnect();
     estimate_job_->watcher.waitForFinished();
@@ -125,7 +132,7 @@ void Session::add_shape(Mesh built, const std::string& path, const std::string& 
   shape.path = path;
   auto mesh = std::make_shared<const Mesh>(std::move(built));
   shape.mesh = mesh;
-  shape.solver = std::shared_ptr<const GeodesicSolver>(make_solver(*mesh, state_.params.method));
+  shape.solver = viewer_solver(*mesh, state_.params.method);
   shape.view = std::make_shared<render::ShapeView>(name, *mesh);
   shape.view->up = up_axis_ ? *up_axis_ : render::guess_up_axis(shape.view->positions());
   state_.shapes.push_back(std::move(shape));
@@ -231,6 +238,8 @@ void Session::set_params(const ViewerParams& params) {
     queue_.clear();
     for (ViewerShape& s : state_.shapes) {
       s.descriptors.reset();
+      s.sampled.reset();
+      s.sampled_final = false;
       s.heatmap.resize(0);
       queue_descriptors(s);  // from memory at once when computed for these options before
     }
@@ -256,7 +265,7 @@ void Session::set_params(const ViewerParams& params) {
 void Session::rebuild_solvers() {
   for (ViewerShape& s : state_.shapes) {
     try {
-      s.solver = std::shared_ptr<const GeodesicSolver>(make_solver(*s.mesh, state_.params.method));
+      s.solver = viewer_solver(*s.mesh, state_.params.method);
     } catch (const std::exception& e) {
       emit error(QString("%1: %2 solver: %3")
                      .arg(QString::fromStdString(s.name()),

@@ -115,6 +115,15 @@ class Session : public QObject {
   /// Cancels one shape's: it is marked cancelled at once and its result, if any, dropped.
   void cancel_descriptors(std::uint64_t shape_id);
   bool descriptors_busy() const;
+  /// Heatmaps of big shapes come from farthest-point samples (core/signature/sampled_map.h):
+  /// -1 (auto) samples shapes of kSampledMapFrom vertices or more with kSampledMapSamples, 0
+  /// never samples, N > 0 samples every shape of more than N vertices with N. Applies to the
+  /// descriptors computed from then on (set it before loading).
+  void set_map_samples(int samples) { map_samples_ = samples; }
+  /// The samples shape `s` gets (0: all-vertex descriptors).
+  int map_samples_of(const ViewerShape& s) const;
+  /// Whether a sampled heatmap is being refined (the descriptors of its best cells).
+  bool heatmaps_busy() const { return !refine_jobs_.empty(); }
   /// Exact all-vertex descriptors take minutes to hours: they wait (DescriptorStatus::awaiting)
   /// until the user says go, after exact_estimate_ready() has said how long they would take.
   void confirm_exact_descriptors();
@@ -161,6 +170,7 @@ class Session : public QObject {
   /// Descriptor work: fraction of the running job, the shape's name, shapes still queued.
   void descriptor_progress(double fraction, const QString& shape, int queued);
   void descriptors_idle();
+  void heatmaps_refined();  ///< the last heatmap refinement ended
   /// The measured cost of the awaiting exact descriptors, as a question for the user.
   void exact_estimate_ready(const QString& question);
   /// Per-shape descriptor progress changed (ViewerShape::descriptor_fraction and its estimate).
@@ -170,6 +180,7 @@ class Session : public QObject {
 
  private:
   struct DescriptorJob;
+  struct RefineJob;
   struct SourceJob;
   struct CrestJob;
   struct SoftMapJob;
@@ -182,6 +193,13 @@ class Session : public QObject {
   void start_next_descriptor_job();
   void start_descriptor_job(ViewerShape& shape);
   void descriptor_job_finished(DescriptorJob* job);
+  /// A coarse first sampling of a running job's shape: its heatmap shows now.
+  void coarse_samples_ready(std::uint64_t shape_id, std::uint64_t generation,
+                            std::shared_ptr<const SampledTarget> coarse);
+  std::filesystem::path descriptor_cache_file(const ViewerShape& shape) const;
+  /// Refines the sampled heatmaps just interpolated (recompute_heatmaps), cancelling older ones.
+  void start_refine_jobs();
+  void refine_job_finished(RefineJob* job);
   void queue_descriptors(ViewerShape& shape);
   std::string descriptor_key(const ViewerShape& shape) const;
   void start_exact_estimate();
@@ -218,6 +236,9 @@ class Session : public QObject {
   AppState state_;
   std::filesystem::path cache_dir_;
   std::vector<std::unique_ptr<DescriptorJob>> descriptor_jobs_;  // running, one per shape
+  std::vector<std::unique_ptr<RefineJob>> refine_jobs_;          // running or cancelled
+  std::uint64_t heatmap_token_ = 0;  // bumped by every recompute_heatmaps()
+  int map_samples_ = -1;             // set_map_samples()
   std::unique_ptr<SourceJob> source_job_;
   std::optional<SourceRequest> pending_source_;
   std::unique_ptr<CrestJob> crest_job_;

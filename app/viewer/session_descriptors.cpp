@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The Session's descriptor jobs: all-vertex GICS descriptors of each shape in the background,
-// read from or written to the disk cache. Shapes are scheduled for the user: smallest first,
-// those already in the disk cache (or in memory, for earlier parameters) at once, the others
-// concurrently up to one per core; each can be cancelled on its own.
+// read from or written to the disk cache; on big shapes those of farthest-point samples, a
+// coarse eighth of them first so that a heatmap shows early. Shapes are scheduled for the user:
+// smallest first, those already in the disk cache (or in memory, for earlier parameters) at
+// once, the others concurrently up to one per core; each can be cancelled on its own.
 #include "session.h"
 
 #include "session_jobs.h"
@@ -10,6 +11,7 @@
 #include "gics/core/signature/descriptor_io.h"
 
 #include <QElapsedTimer>
+#include <QMetaObject>
 #include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -17,7 +19,6 @@
 #include <filesystem>
 
 namespace gics::viewer {
-namespace {
 
 DescriptorOptions descriptor_options(const ViewerParams& params) {
   DescriptorOptions options;
@@ -29,12 +30,22 @@ DescriptorOptions descriptor_options(const ViewerParams& params) {
   return options;
 }
 
-}  // namespace
+int Session::map_samples_of(const ViewerShape& s) const {
+  const int n = s.mesh->n_vertices();
+  if (map_samples_ < 0) return default_map_samples(n);
+  return map_samples_ > 0 && map_samples_ < n ? map_samples_ : 0;
+}
+
+std::filesystem::path Session::descriptor_cache_file(const ViewerShape& s) const {
+  const SignatureOptions options = state_.params.signature_options();
+  const int samples = map_samples_of(s);
+  return samples > 0
+             ? sampled_cache_path(cache_dir_, *s.mesh, options, state_.params.method, samples)
+             : descriptor_cache_path(cache_dir_, *s.mesh, options, state_.params.method);
+}
 
 std::string Session::descriptor_key(const ViewerShape& s) const {
-  return descriptor_cache_path("", *s.mesh, state_.params.signature_options(), state_.params.method)
-      .filename()
-      .string();
+  return descriptor_cache_file(s).filename().string();
 }
 
 bool Session::descriptors_busy() const {
@@ -42,15 +53,17 @@ bool Session::descriptors_busy() const {
 }
 
 void Session::queue_descriptors(ViewerShape& s) {
-  if (s.descriptors || !s.solver) return;
+  if (s.has_descriptors() || !s.solver) return;
   if (std::find(queue_.begin(), queue_.end(), s.id()) != queue_.end()) return;
   for (const auto& job : descriptor_jobs_)
     if (job->shape_id == s.id() && job->generation == generation_) return;
   // Computed earlier for these parameters: back at once.
   const std::string key = descriptor_key(s);
-  for (const auto& [k, d] : s.descriptor_memo)
-    if (k == key) {
-      s.descriptors = d;
+  for (const DescriptorMemo& m : s.descriptor_memo)
+    if (m.key == key) {
+      s.descriptors = m.all;
+      s.sampled = m.sampled;
+      s.sampled_final = m.sampled != nullptr;
       s.descriptor_status = DescriptorStatus::ready;
       return;
     }
@@ -85,12 +98,14 @@ void Session::start_exact_estimate() {
     std::uint64_t id;
     std::shared_ptr<const Mesh> mesh;
     std::shared_ptr<const GeodesicSolver> solver;
+    int fields;  // one per vertex, or per sample
   };
   std::vector<Probe> probes;
   for (const ViewerShape& s : state_.shapes)
     if (s.descriptor_status == DescriptorStatus::awaiting && s.solver &&
         s.descriptor_seconds_left < 0.0)  // not measured yet
-      probes.push_back({s.id(), s.mesh, s.solver});
+      probes.push_back({s.id(), s.mesh, s.solver,
+                        map_samples_of(s) > 0 ? map_samples_of(s) : s.mesh->n_vertices()});
   if (probes.empty()) return;
   estimate_job_ = std::make_unique<EstimateJob>();
   connect(&estimate_job_->watcher, &QFutureWatcher<void>::finished, this, [this] {
@@ -116,7 +131,7 @@ void Session::start_exact_estimate() {
   });
   const int threads = max_descriptor_jobs_;
   estimate_job_->watcher.setFuture(QtConcurrent::run(&descriptor_pool_, [probes, threads] {
-    // Two sources apart on each shape: their mean time, times the vertices, over the cores.
+    // Two sources apart on each shape: their mean time, times the fields, over the cores.
     std::vector<std::pair<std::uint64_t, double>> out;
     for (const Probe& p : probes) {
       const int n = p.mesh->n_vertices();
@@ -132,7 +147,7 @@ void Session::start_exact_estimate() {
       }
       const double per_source =
           static_cast<double>(timer.nsecsElapsed()) * 1e-9 / std::max(1, solved);
-      out.emplace_back(p.id, per_source * n / std::max(1, threads));
+      out.emplace_back(p.id, per_source * p.fields / std::max(1, threads));
     }
     return out;
   }));
@@ -140,7 +155,8 @@ void Session::start_exact_estimate() {
 
 void Session::compute_missing_descriptors() {
   for (ViewerShape& s : state_.shapes)
-    if (!s.descriptors && s.descriptor_status != DescriptorStatus::computing) queue_descriptors(s);
+    if (!s.has_descriptors() && s.descriptor_status != DescriptorStatus::computing)
+      queue_descriptors(s);
   recompute_heatmaps();
   refresh_scene();
   emit shapes_changed();
@@ -181,11 +197,7 @@ void Session::start_next_descriptor_job() {
   for (std::size_t i = 0; i < queue_.size();) {
     ViewerShape* s = shape_by_id(queue_[i]);
     std::error_code ec;
-    if (s && s->solver &&
-        std::filesystem::is_regular_file(
-            descriptor_cache_path(cache_dir_, *s->mesh, state_.params.signature_options(),
-                                  state_.params.method),
-            ec)) {
+    if (s && s->solver && std::filesystem::is_regular_file(descriptor_cache_file(*s), ec)) {
       queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
       start_descriptor_job(*s);
     } else {
@@ -197,7 +209,7 @@ void Session::start_next_descriptor_job() {
   while (computing < max_descriptor_jobs_ && !queue_.empty()) {
     ViewerShape* s = shape_by_id(queue_.front());
     queue_.erase(queue_.begin());
-    if (!s || s->descriptors || !s->solver) continue;
+    if (!s || s->has_descriptors() || !s->solver) continue;
     start_descriptor_job(*s);
     ++computing;
   }
@@ -220,8 +232,8 @@ void Session::start_descriptor_job(ViewerShape& s) {
   job->generation = generation_;
   job->name = s.name();
   job->key = descriptor_key(s);
-  job->cached = std::filesystem::is_regular_file(descriptor_cache_path(
-      cache_dir_, *s.mesh, state_.params.signature_options(), state_.params.method));
+  std::error_code ec;
+  job->cached = std::filesystem::is_regular_file(descriptor_cache_file(s), ec);
   job->timer.start();
   DescriptorOptions options = descriptor_options(state_.params);
   auto cancel = job->cancel;
@@ -238,14 +250,43 @@ void Session::start_descriptor_job(ViewerShape& s) {
     std::shared_ptr<const Mesh> mesh;
     std::shared_ptr<const GeodesicSolver> solver;
   };
+  const int samples = map_samples_of(s);
+  const bool cached = job->cached;
+  const std::uint64_t id = s.id(), generation = generation_;
   job->watcher.setFuture(QtConcurrent::run(
       &descriptor_pool_,
-      [held = Held{s.mesh, s.solver}, options, dir = cache_dir_, cancel]() -> DescriptorJobResult {
+      [this, held = Held{s.mesh, s.solver}, options, dir = cache_dir_, cancel, progress, samples,
+       cached, id, generation]() -> DescriptorJobResult {
         DescriptorJobResult result;
         try {
-          result.descriptors =
-              std::make_shared<const Descriptors>(cached_descriptors(*held.solver, options, dir));
-          if (cancel->load()) result = DescriptorJobResult{nullptr, "", true};
+          if (samples == 0) {
+            result.descriptors =
+                std::make_shared<const Descriptors>(cached_descriptors(*held.solver, options, dir));
+          } else {
+            // An eighth of the samples first (farthest points are nested: they are the first
+            // of the final ones, whose rows they give), shown while the rest compute.
+            std::shared_ptr<const SampledTarget> coarse;
+            const int first = std::max(1, samples / 8);
+            const double share = static_cast<double>(first) / samples;
+            DescriptorOptions o = options;
+            if (!cached) {
+              o.progress = [&options, share](double f) { return options.progress(share * f); };
+              coarse = std::make_shared<const SampledTarget>(
+                  cached_sample_target(*held.solver, {.samples = first}, o, {}));
+              // Delivered on the UI thread; dropped by Qt if the session is gone by then.
+              QMetaObject::invokeMethod(
+                  this,
+                  [this, id, generation, coarse] { coarse_samples_ready(id, generation, coarse); },
+                  Qt::QueuedConnection);
+              o.progress = [&options, share](double f) {
+                return options.progress(share + (1.0 - share) * f);
+              };
+            }
+            result.sampled = std::make_shared<const SampledTarget>(
+                cached_sample_target(*held.solver, {.samples = samples}, o, dir,
+                                     coarse ? &coarse->descriptors : nullptr));
+          }
+          if (cancel->load()) result = DescriptorJobResult{nullptr, nullptr, "", true};
         } catch (const Cancelled&) {
           result.cancelled = true;
         } catch (const std::exception& e) {
@@ -289,31 +330,65 @@ void Session::descriptor_job_finished(DescriptorJob* finished) {
   const DescriptorJobResult result = job->watcher.result();
   ViewerShape* s = shape_by_id(job->shape_id);
   const bool current = s && job->generation == generation_;
-  if (s && result.descriptors) {
+  if (s && (result.descriptors || result.sampled)) {
     // Kept for its parameters even when they changed meanwhile: going back is then instant.
     auto& memo = s->descriptor_memo;
-    std::erase_if(memo, [&](const auto& e) { return e.first == job->key; });
-    memo.emplace_back(job->key, result.descriptors);
+    std::erase_if(memo, [&](const DescriptorMemo& e) { return e.key == job->key; });
+    memo.push_back({job->key, result.descriptors, result.sampled});
     if (memo.size() > kDescriptorMemo) memo.erase(memo.begin());
   }
   if (current && s->descriptor_status == DescriptorStatus::computing) {
-    if (result.descriptors) {
+    if (result.descriptors || result.sampled) {
       s->descriptors = result.descriptors;
+      s->sampled = result.sampled;
+      s->sampled_final = result.sampled != nullptr;
       s->descriptor_status = DescriptorStatus::ready;
       s->descriptor_seconds_left = -1.0;
+      const double seconds = static_cast<double>(job->timer.elapsed()) / 1000.0;
+      emit message(result.sampled ? QString("descriptors of %1: %2 samples ready (%3 s)")
+                                        .arg(QString::fromStdString(s->name()))
+                                        .arg(result.sampled->samples.size())
+                                        .arg(seconds, 0, 'f', 1)
+                                  : QString("descriptors of %1 ready (%2 s)")
+                                        .arg(QString::fromStdString(s->name()))
+                                        .arg(seconds, 0, 'f', 1));
       recompute_heatmaps();
       refresh_scene();
       emit changed();
-    } else if (result.cancelled) {
-      s->descriptor_status = DescriptorStatus::cancelled;
     } else {
-      s->descriptor_status = DescriptorStatus::failed;
-      s->descriptor_error = result.error;
-      emit error(QString::fromStdString("descriptors of " + s->name() + ": " + result.error));
+      s->descriptor_status =
+          result.cancelled ? DescriptorStatus::cancelled : DescriptorStatus::failed;
+      if (!result.cancelled) {
+        s->descriptor_error = result.error;
+        emit error(QString::fromStdString("descriptors of " + s->name() + ": " + result.error));
+      }
+      if (s->sampled) {  // the coarse first samples go with the job: nothing partial stays
+        s->sampled.reset();
+        recompute_heatmaps();
+        refresh_scene();
+        emit changed();
+      }
     }
   }
   emit shapes_changed();
   start_next_descriptor_job();
+}
+
+void Session::coarse_samples_ready(std::uint64_t shape_id, std::uint64_t generation,
+                                   std::shared_ptr<const SampledTarget> coarse) {
+  ViewerShape* s = shape_by_id(shape_id);
+  if (!s || generation != generation_ || s->descriptor_status != DescriptorStatus::computing ||
+      s->has_descriptors())
+    return;
+  s->sampled = std::move(coarse);
+  s->sampled_final = false;
+  emit message(QString("%1: heatmap from its first %2 of %3 samples while the rest compute")
+                   .arg(QString::fromStdString(s->name()))
+                   .arg(s->sampled->samples.size())
+                   .arg(map_samples_of(*s)));
+  recompute_heatmaps();
+  refresh_scene();
+  emit changed();
 }
 
 }  // namespace gics::viewer

@@ -25,6 +25,10 @@ namespace gics::viewer {
 
 inline const render::Rgba kSourceColor = app::kSourceMarkerColor;
 
+/// The descriptor options of the viewer's parameters (session_descriptors.cpp): no component
+/// counts, and exact solves one source a batch, so that a cancel waits for one source a thread.
+DescriptorOptions descriptor_options(const ViewerParams& params);
+
 /// A source's field, signature and curves, or why they could not be computed.
 struct SourceJobResult {
   std::optional<SourceState> state;
@@ -41,6 +45,7 @@ struct Session::SourceJob {
 
 struct DescriptorJobResult {
   std::shared_ptr<const Descriptors> descriptors;
+  std::shared_ptr<const SampledTarget> sampled;  ///< instead, on big shapes
   std::string error;
   bool cancelled = false;
 };
@@ -55,6 +60,22 @@ struct Session::DescriptorJob {
   std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
   std::shared_ptr<std::atomic<double>> progress = std::make_shared<std::atomic<double>>(0.0);
   QFutureWatcher<DescriptorJobResult> watcher;
+};
+
+/// The refinement of one shape's sampled heatmap for one source (heatmap token): the
+/// descriptors of the best samples' cells, off the UI thread, cancelled by the next source.
+struct RefineJobResult {
+  Eigen::VectorXd heatmap;
+  std::string error;
+  bool cancelled = false;
+  double seconds = 0.0;
+};
+
+struct Session::RefineJob {
+  std::uint64_t shape_id = 0;
+  std::uint64_t token = 0;
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+  QFutureWatcher<RefineJobResult> watcher;
 };
 
 /// Seconds an exact all-vertex descriptor computation would take, per shape, from the time of

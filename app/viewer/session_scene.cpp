@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// What the Session's state shows: D_GICS heatmaps, the render::Scene's quantities and style,
-// the overlays, the plotted signatures and the hover readout.
+// What the Session's state shows: the render::Scene's quantities and style, the overlays, the
+// plotted signatures and the hover readout (the heatmaps are session_heatmaps.cpp's).
 #include "session.h"
 
 #include "session_jobs.h"
@@ -45,23 +45,6 @@ bool same_markers(const std::vector<render::Marker>& a, const std::vector<render
 }
 
 }  // namespace
-
-void Session::recompute_heatmaps() {
-  state_.heatmap_max = 0.0f;
-  for (ViewerShape& s : state_.shapes) {
-    s.heatmap.resize(0);
-    if (!state_.source || !s.descriptors) continue;
-    try {
-      s.heatmap = distance_map(state_.source->signature, *s.descriptors);
-    } catch (const std::exception& e) {
-      emit error(QString::fromStdString("heatmap of " + s.name() + ": " + e.what()));
-      continue;
-    }
-    for (Eigen::Index i = 0; i < s.heatmap.size(); ++i)
-      if (std::isfinite(s.heatmap[i]))
-        state_.heatmap_max = std::max(state_.heatmap_max, static_cast<float>(s.heatmap[i]));
-  }
-}
 
 std::vector<PlottedSignature> Session::plotted() const {
   std::vector<PlottedSignature> out = state_.pinned;
@@ -116,7 +99,11 @@ QString Session::readout(std::size_t shape, int vertex, int face) const {
           QString("  soft map probability %1").arg(P(state_.soft_map->vertex, vertex), 0, 'g', 4);
   } else if (vertex < s.heatmap.size()) {
     text += QString("  D_GICS %1").arg(s.heatmap[vertex], 0, 'g', 5);
-  } else if (state_.source && !s.descriptors)
+    if (s.sampled)
+      text += s.heatmap_refined
+                  ? QString(" (map from %1 samples)").arg(s.sampled->samples.size())
+                  : QString(" (from %1 samples, refining)").arg(s.sampled->samples.size());
+  } else if (state_.source && !s.has_descriptors())
     text += QString("  D_GICS: descriptors %1").arg(to_string(s.descriptor_status));
   return text;
 }

@@ -12,6 +12,7 @@
 #include "gics/core/geodesic/source.h"
 #include "gics/core/mesh/mesh.h"
 #include "gics/core/signature/descriptors.h"
+#include "gics/core/signature/sampled_map.h"
 #include "gics/core/signature/signature.h"
 #include "gics/render/scene.h"
 
@@ -78,6 +79,13 @@ std::string format_duration(double seconds);
 /// Descriptor sets each shape keeps in memory for earlier parameters.
 constexpr std::size_t kDescriptorMemo = 4;
 
+/// A shape's descriptors for one set of parameters: all vertices', or its samples'.
+struct DescriptorMemo {
+  std::string key;  ///< Session::descriptor_key()
+  std::shared_ptr<const Descriptors> all;
+  std::shared_ptr<const SampledTarget> sampled;
+};
+
 /// One loaded shape and its quantities.
 struct ViewerShape {
   std::string path;  ///< the file it came from
@@ -86,13 +94,21 @@ struct ViewerShape {
   std::shared_ptr<render::ShapeView> view;       ///< what the renderer draws
   DescriptorStatus descriptor_status = DescriptorStatus::missing;
   std::shared_ptr<const Descriptors> descriptors;  ///< null unless ready: nothing partial
+  /// Instead of `descriptors` on big shapes (Session::map_samples_of()): farthest-point samples
+  /// and their descriptors. The heatmap is interpolated from them at once and refined in the
+  /// background. While the samples compute it holds a coarser first sampling (nested in the
+  /// final one), so a heatmap shows early; sampled_final says which.
+  std::shared_ptr<const SampledTarget> sampled;
+  bool sampled_final = false;
   std::string descriptor_error;
   double descriptor_fraction = 0.0;       ///< of the running job
   double descriptor_seconds_left = -1.0;  ///< its estimate (< 0: not known yet)
   /// Descriptors of earlier options, by cache key, so that going back to them is instant (the
   /// last kDescriptorMemo sets, the current one included).
-  std::vector<std::pair<std::string, std::shared_ptr<const Descriptors>>> descriptor_memo;
+  std::vector<DescriptorMemo> descriptor_memo;
   Eigen::VectorXd heatmap;  ///< D_GICS from the source to every vertex; empty when not known
+  /// false while a sampled heatmap is interpolated only (its refinement runs or waits)
+  bool heatmap_refined = true;
   /// Crest lines and the signature of each (the line as the source); null until the whole
   /// background job is done: nothing partial.
   std::shared_ptr<const CrestLines> crest_lines;
@@ -104,6 +120,8 @@ struct ViewerShape {
 
   std::uint64_t id() const { return view->id(); }
   const std::string& name() const { return view->name(); }
+  /// Whether the descriptors (all-vertex or the final samples') are there.
+  bool has_descriptors() const { return descriptors || (sampled && sampled_final); }
 };
 
 /// A signature kept in the plot (the current source's, or a pinned one).

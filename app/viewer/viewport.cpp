@@ -5,9 +5,11 @@
 
 #include "gics/render/context.h"
 
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
@@ -89,8 +91,14 @@ void Viewport::resizeEvent(QResizeEvent* event) {
 void Viewport::paintGL() {
   if (!renderer_) return;
   try {
+    QElapsedTimer timer;
+    timer.start();
     renderer_->draw(session_.scene(), frame_width(), frame_height(), defaultFramebufferObject(),
                     static_cast<float>(devicePixelRatioF()));
+    if (frame_timing_) {
+      context()->functions()->glFinish();
+      frame_ms_.push_back(static_cast<double>(timer.nsecsElapsed()) * 1e-6);
+    }
   } catch (const std::exception& e) {
     gl_error_ = e.what();
     emit gl_failed(gl_error_);

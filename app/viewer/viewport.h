@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace gics::viewer {
 
@@ -49,6 +50,10 @@ class Viewport : public QOpenGLWidget {
     return renderer_ ? renderer_->stats() : render::RenderStats{};
   }
   QString gl_error() const { return gl_error_; }
+  /// Frame timing (gics-viewer --log): each paint then waits for the GPU (glFinish) and its
+  /// milliseconds are kept in frame_ms().
+  void set_frame_timing(bool on) { frame_timing_ = on; }
+  const std::vector<double>& frame_ms() const { return frame_ms_; }
 
  signals:
   /// A short message for the status bar (e.g. a sketch click that missed every shape).
@@ -86,6 +91,8 @@ class Viewport : public QOpenGLWidget {
   std::size_t drag_cell_ = 0;
   QTimer hover_timer_;  // coalesces hover picks to one per frame
   QPoint hover_pos_;
+  bool frame_timing_ = false;
+  std::vector<double> frame_ms_;
 };
 
 }  // namespace gics::viewer

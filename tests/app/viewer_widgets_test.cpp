@@ -3,6 +3,7 @@
 // heatmaps, errors), sketched polylines, the parameters dock and the plot's CSV and SVG.
 #include "export_dialog.h"
 #include "gics/app/plot_export.h"
+#include "lazy_solver.h"
 #include "main_window.h"
 #include "parameters_dock.h"
 #include "session.h"
@@ -10,9 +11,11 @@
 #include "viewport.h"
 
 #include "gics/app/source_view.h"
+#include "gics/core/geodesic/heat_solver.h"
 #include "gics/core/mesh/mesh_build.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/mesh/procedural.h"
+#include "gics/core/signature/sampled_map.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -29,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 using namespace gics;
@@ -134,6 +138,96 @@ class ViewerWidgetsTest : public QObject {
     QCOMPARE(s.shapes.size(), std::size_t{1});
     QCOMPARE(s.scene.shapes.size(), std::size_t{1});
     QCOMPARE(s.shapes[0].heatmap[v], 0.0);
+  }
+
+  // The viewer's heat solvers prefactor on first use, i.e. in the first background job (31 s
+  // on a 711k-vertex mesh would otherwise freeze the window that loads it), and give the
+  // fields a HeatSolver gives, also when two threads ask first at once.
+  void heat_solvers_are_built_by_their_first_job() {
+    const Mesh mesh = procedural::torus(2.0, 0.7, 30, 12);
+    const auto lazy = viewer_solver(mesh, Method::heat);
+    QVERIFY(dynamic_cast<const LazySolver*>(lazy.get()));
+    QCOMPARE(lazy->method(), Method::heat);
+    QVERIFY(!dynamic_cast<const LazySolver*>(viewer_solver(mesh, Method::exact).get()));
+    const Eigen::VectorXd truth = HeatSolver(mesh).solve(Source::vertex(5)).values;
+    Eigen::VectorXd a, b;
+    std::thread first([&] { a = lazy->solve(Source::vertex(5)).values; });
+    std::thread second([&] { b = lazy->solve(Source::vertex(5)).values; });
+    first.join();
+    second.join();
+    QVERIFY((a.array() == truth.array()).all());
+    QVERIFY((b.array() == truth.array()).all());
+  }
+
+  // Big shapes (here: --map-samples 200 on spot's 2930 vertices) get their heatmap from samples:
+  // a coarse eighth of them shows first, the final samples' map is interpolated as soon as a
+  // source shows, and its refinement runs in the background and then replaces it, exactly the
+  // core's sampled map. A newer source drops an older source's refinement.
+  void big_shapes_get_sampled_heatmaps_refined_in_the_background() {
+    QTemporaryDir cache;
+    Session session;
+    session.set_cache_dir(cache.path().toStdString());
+    session.set_map_samples(200);
+    ViewerParams p;
+    p.samples = 16;
+    session.set_params(p);
+    QSignalSpy messages(&session, &Session::message);
+    QSignalSpy errors(&session, &Session::error);
+    QCOMPARE(session.load_files({kMeshes + "/spot.obj"}), 1);
+    const ViewerShape& shape = session.state().shapes[0];
+    QCOMPARE(session.map_samples_of(shape), 200);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    const auto said = [&](const QString& part) {
+      return std::any_of(messages.begin(), messages.end(), [&](const QList<QVariant>& m) {
+        return m.front().toString().contains(part);
+      });
+    };
+    QVERIFY(said("heatmap from its first 25 of 200 samples"));
+    QVERIFY(shape.sampled && shape.sampled_final && !shape.descriptors);
+    QCOMPARE(shape.sampled->samples.size(), std::size_t{200});
+    QCOMPARE(shape.descriptor_status, DescriptorStatus::ready);
+    QVERIFY(std::filesystem::exists(sampled_cache_path(session.cache_dir(), *shape.mesh,
+                                                       p.signature_options(), p.method, 200)));
+
+    // Two picks: the first one's refinement is dropped, the second's shows.
+    session.set_source(0, Source::vertex(10), "spot v:10");
+    session.wait_for_source();
+    QVERIFY(!shape.heatmap_refined);
+    session.set_source(0, Source::vertex(1000), "spot v:1000");
+    session.wait_for_source();
+    const Signature& signature = session.state().source->signature;
+    // At once: the interpolated map, and a refinement running.
+    QVERIFY(!shape.heatmap_refined);
+    QVERIFY(session.heatmaps_busy());
+    QVERIFY((shape.heatmap.array() ==
+             interpolated_distance_map(signature, *shape.sampled, *shape.mesh).array())
+                .all());
+    QVERIFY(session.readout(0, 5).contains("samples, refining"));
+    QTRY_VERIFY_WITH_TIMEOUT(!session.heatmaps_busy(), 60000);
+    QVERIFY(shape.heatmap_refined);
+    QCOMPARE(errors.count(), 0);
+    DescriptorOptions o;
+    o.signature = p.signature_options();
+    o.signature.components = false;
+    const Eigen::VectorXd expected =
+        sampled_distance_map(signature, *shape.sampled, *shape.solver, {.samples = 200}, o);
+    QVERIFY((shape.heatmap.array() == expected.array()).all());
+    QCOMPARE(shape.heatmap[1000], 0.0);  // the source's own vertex, refined
+    QVERIFY(said("heatmap of spot refined"));
+    QVERIFY(session.readout(0, 5).contains("map from 200 samples"));
+
+    // Other options and back: the samples come back from memory, the heatmap refines again.
+    ViewerParams other = p;
+    other.samples = 17;
+    session.set_params(other);
+    QVERIFY(!shape.sampled);
+    session.set_params(p);
+    QVERIFY(shape.sampled && shape.sampled_final);
+    QCOMPARE(shape.descriptor_status, DescriptorStatus::ready);
+    session.wait_for_source();
+    QTRY_VERIFY_WITH_TIMEOUT(!session.heatmaps_busy(), 60000);
+    QVERIFY(shape.heatmap_refined);
+    QVERIFY((shape.heatmap.array() == expected.array()).all());
   }
 
   // A pick is computed off the UI thread: nothing of it shows until it is done, and picks made

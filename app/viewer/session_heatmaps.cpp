@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+// The Session's D_GICS heatmaps: from all-vertex descriptors at once, or on big shapes from
+// their samples' (core/signature/sampled_map.h): interpolated at once, then refined in the
+// background (the descriptors of the best samples' cells and a descent to the best vertex;
+// seconds on refined_elephant), cancelled by the next source.
+#include "session.h"
+
+#include "session_jobs.h"
+
+#include <QElapsedTimer>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gics::viewer {
+namespace {
+
+/// The top of the heatmaps' shared colour scale: their largest finite value.
+float heatmap_max(const std::vector<ViewerShape>& shapes) {
+  float top = 0.0f;
+  for (const ViewerShape& s : shapes)
+    for (Eigen::Index i = 0; i < s.heatmap.size(); ++i)
+      if (std::isfinite(s.heatmap[i])) top = std::max(top, static_cast<float>(s.heatmap[i]));
+  return top;
+}
+
+}  // namespace
+
+void Session::recompute_heatmaps() {
+  ++heatmap_token_;
+  for (const auto& job : refine_jobs_) job->cancel->store(true);  // for another source
+  for (ViewerShape& s : state_.shapes) {
+    s.heatmap.resize(0);
+    s.heatmap_refined = true;
+    if (!state_.source || !(s.descriptors || s.sampled)) continue;
+    try {
+      if (s.descriptors) {
+        s.heatmap = distance_map(state_.source->signature, *s.descriptors);
+      } else {
+        s.heatmap = interpolated_distance_map(state_.source->signature, *s.sampled, *s.mesh);
+        s.heatmap_refined = false;
+      }
+    } catch (const std::exception& e) {
+      emit error(QString::fromStdString("heatmap of " + s.name() + ": " + e.what()));
+      s.heatmap.resize(0);
+    }
+  }
+  state_.heatmap_max = heatmap_max(state_.shapes);
+  start_refine_jobs();
+}
+
+void Session::start_refine_jobs() {
+  if (!state_.source) return;
+  for (ViewerShape& s : state_.shapes) {
+    // A coarse first sampling is not refined: its final samples come soon and replace it.
+    if (s.heatmap_refined || !s.sampled || !s.sampled_final || !s.solver) continue;
+    auto job = std::make_unique<RefineJob>();
+    job->shape_id = s.id();
+    job->token = heatmap_token_;
+    RefineJob* raw = job.get();
+    connect(&job->watcher, &QFutureWatcher<RefineJobResult>::finished, this,
+            [this, raw] { refine_job_finished(raw); });
+    DescriptorOptions options = descriptor_options(state_.params);
+    auto cancel = job->cancel;
+    options.progress = [cancel](double) { return !cancel->load(); };
+    job->watcher.setFuture(QtConcurrent::run(
+        &descriptor_pool_, [map = s.heatmap, signature = state_.source->signature,
+                            sampled = s.sampled, solver = s.solver, options]() mutable {
+          RefineJobResult result;
+          QElapsedTimer timer;
+          timer.start();
+          try {
+            SampledMapOptions o;
+            o.samples = static_cast<int>(sampled->samples.size());
+            refine_distance_map(map, signature, *sampled, *solver, o, options);
+            result.heatmap = std::move(map);
+          } catch (const Cancelled&) {
+            result.cancelled = true;
+          } catch (const std::exception& e) {
+            result.error = e.what();
+          }
+          result.seconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+          return result;
+        }));
+    refine_jobs_.push_back(std::move(job));
+  }
+}
+
+void Session::refine_job_finished(RefineJob* finished) {
+  auto it = std::find_if(refine_jobs_.begin(), refine_jobs_.end(),
+                         [finished](const auto& j) { return j.get() == finished; });
+  if (it == refine_jobs_.end()) return;
+  std::unique_ptr<RefineJob> job = std::move(*it);
+  refine_jobs_.erase(it);
+  RefineJobResult result = job->watcher.result();
+  ViewerShape* s = shape_by_id(job->shape_id);
+  // Only for the heatmap it was started from: a newer source or descriptors replaced it.
+  if (s && !result.cancelled && job->token == heatmap_token_ && !s->heatmap_refined &&
+      result.heatmap.size() == s->heatmap.size()) {
+    if (!result.error.empty()) {
+      emit error(
+          QString::fromStdString("refining the heatmap of " + s->name() + ": " + result.error));
+    } else {
+      s->heatmap = std::move(result.heatmap);
+      s->heatmap_refined = true;
+      state_.heatmap_max = heatmap_max(state_.shapes);
+      refresh_scene();
+      emit message(QString("heatmap of %1 refined around its best match (%2 s)")
+                       .arg(QString::fromStdString(s->name()))
+                       .arg(result.seconds, 0, 'f', 1));
+      emit changed();
+    }
+  }
+  if (refine_jobs_.empty()) emit heatmaps_refined();
+}
+
+}  // namespace gics::viewer
