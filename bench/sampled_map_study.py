@@ -20,7 +20,11 @@ Prints one row per N: hit rate, Spearman (median and 5th percentile), fields use
 bound for any smooth approximation, the Spearman of the full map with its own one-ring average.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/sampled_map_study.py [--sources 50]
-        [--samples 250 500 1000 2000 4000] [--k 3] [--refine 4] [--method heat]
+        [--samples 250 500 1000 2000 4000] [--k 3] [--refine 4] [--method heat] [--library]
+
+--library measures the library's own gics.SampledTarget instead (what `gics distance-map`, `gics
+render` and the viewer compute: the refine best cells, at most 2048 refined vertices, then the
+descent to an exact local minimum); Spearman is then of the refined map.
 """
 
 import argparse
@@ -98,9 +102,8 @@ def study(target_path, source_path, args):
     source_solver = gics.GeodesicSolver(source_mesh, method=args.method)
     rng = np.random.default_rng(21)
     picks = rng.choice(source_mesh.n_vertices, size=args.sources, replace=False)
-    maps = [np.asarray(gics.distance_map(gics.signature(source_solver, gics.vertex(int(v)),
-                                                        samples=100), full))
-            for v in picks]
+    signatures = [gics.signature(source_solver, gics.vertex(int(v)), samples=100) for v in picks]
+    maps = [np.asarray(gics.distance_map(sig, full)) for sig in signatures]
     graph = gics.GeodesicSolver(target, method="dijkstra")
     h = target.mean_edge_length
     # A bound for any smooth approximation: the full map against its own one-ring average.
@@ -116,8 +119,22 @@ def study(target_path, source_path, args):
     for n_samples in args.samples:
         if n_samples >= target.n_vertices:
             continue
-        samples, nearest, near_d = farthest_point_samples(graph, n_samples, args.k)
         hits, rhos, extra = 0, [], []
+        if args.library:
+            target_samples = gics.SampledTarget(solver, samples=n_samples, neighbours=args.k,
+                                                refine=args.refine)
+            for sig, m in zip(signatures, maps):
+                refined = np.asarray(target_samples.distance_map(sig))
+                rhos.append(spearman(refined, m))
+                extra.append(0)
+                truth, guess = int(np.argmin(m)), int(np.argmin(refined))
+                hits += np.asarray(graph.distance(gics.vertex(truth)))[guess] <= h * (1 + 1e-9)
+            rows.append((n_samples, hits / len(maps), float(np.median(rhos)),
+                         float(np.percentile(rhos, 5)), float("nan")))
+            print(f"  N={n_samples} (library): hit {hits / len(maps):.2f}, Spearman median "
+                  f"{np.median(rhos):.4f}", file=sys.stderr, flush=True)
+            continue
+        samples, nearest, near_d = farthest_point_samples(graph, n_samples, args.k)
         for m in maps:
             approx = sampled_map(m[samples], nearest, near_d)
             rhos.append(spearman(approx, m))
@@ -151,6 +168,8 @@ def main():
     parser.add_argument("--k", type=int, default=3)
     parser.add_argument("--refine", type=int, default=4)
     parser.add_argument("--method", default="heat")
+    parser.add_argument("--library", action="store_true",
+                        help="measure gics.SampledTarget (refined, with the descent)")
     parser.add_argument("--pairs", nargs="+", default=["man_6890:man", "refined_elephant:elephant"],
                         help="target:source mesh names in $GICS_DATA/single/cgal")
     args = parser.parse_args()

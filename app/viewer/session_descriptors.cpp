@@ -123,10 +123,12 @@ void Session::start_exact_estimate() {
     emit shapes_changed();
     if (!parts.isEmpty())
       emit exact_estimate_ready(
-          QString("Exact all-vertex descriptors (one exact field per vertex) would take %1 on %2 "
-                  "cores. Heat geodesics take seconds. Compute the exact ones now?")
+          QString("Exact descriptors (one exact field per vertex, or per sample on shapes of "
+                  "%3 vertices or more) would take %1 on %2 cores. Heat geodesics take seconds. "
+                  "Compute the exact ones now?")
               .arg(parts.join(", "))
-              .arg(max_descriptor_jobs_));
+              .arg(max_descriptor_jobs_)
+              .arg(kSampledMapFrom));
     start_exact_estimate();  // shapes opened while this one measured
   });
   const int threads = max_descriptor_jobs_;

@@ -16,6 +16,8 @@
 namespace gics::viewer {
 namespace {
 
+constexpr int kExactRefineVertices = 256;
+
 /// The top of the heatmaps' shared colour scale: their largest finite value.
 float heatmap_max(const std::vector<ViewerShape>& shapes) {
   float top = 0.0f;
@@ -73,6 +75,9 @@ void Session::start_refine_jobs() {
           try {
             SampledMapOptions o;
             o.samples = static_cast<int>(sampled->samples.size());
+            // An exact field costs ~200 heat ones (0.78 s on refined_elephant): 256 refined
+            // vertices and the descent, about 2 min a click there, instead of 15.
+            if (solver->method() == Method::exact) o.refine_vertices = kExactRefineVertices;
             refine_distance_map(map, signature, *sampled, *solver, o, options);
             result.heatmap = std::move(map);
           } catch (const Cancelled&) {

@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: MIT
 // A real session, timed (label slow: minutes): spot, bob, TOSCA's wolf0, CGAL's man_6890 and
-// refined_elephant (3k to 44k vertices) in one window, heat descriptors, a click, a parameter
+// refined_elephant (3k to 44k vertices; its heatmap from 2000 samples) in one window, heat
+// descriptors, a click and the sampled heatmap's refinement, a parameter
 // typed and taken back, exact descriptors declined after their estimate, and a cancel. It prints
 // the figures the README's viewer section quotes and checks that no work is lost on the way.
 #include "main_window.h"
 #include "session.h"
 #include "viewport.h"
+
+#include "gics/core/mesh/mesh_io.h"
+#include "gics/core/mesh/subdivision.h"
+#include "gics/core/signature/sampled_map.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -14,6 +19,8 @@
 #include <QTest>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 using namespace gics;
 using namespace gics::viewer;
@@ -71,6 +78,12 @@ class ViewerSessionTest : public QObject {
           static_cast<double>(click.nsecsElapsed()) * 1e-6);
     for (const ViewerShape& s : shapes)
       QCOMPARE(s.heatmap.size(), Eigen::Index{s.mesh->n_vertices()});
+    // refined_elephant's map is sampled: interpolated at once, refined in the background
+    QVERIFY(shapes.back().sampled && !shapes.back().heatmap_refined);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.heatmaps_busy(), 120000);
+    QVERIFY(shapes.back().heatmap_refined);
+    qInfo("click to the refined heatmap of refined_elephant: %.0f ms",
+          static_cast<double>(click.nsecsElapsed()) * 1e-6);
     // n = 99 and back: the first set comes back from memory at once
     ViewerParams p = session.state().params;
     p.samples = 99;
@@ -100,6 +113,78 @@ class ViewerSessionTest : public QObject {
     qInfo("exact descriptors of all shapes stopped %.0f ms after Cancel",
           static_cast<double>(cancel.nsecsElapsed()) * 1e-6);
     QVERIFY(cancel.elapsed() < 5000);
+  }
+
+  // A scan-sized mesh, made not shipped: refined_elephant Loop-subdivided twice (711,420
+  // vertices, 1.42M faces). It loads, renders, a mouse click picks its vertex, the heatmap shows
+  // from the first samples and then from all 2000, refined; memory stays within 4 GB.
+  void a_711k_vertex_mesh_loads_renders_picks_and_maps() {
+    const std::filesystem::path data =
+        std::filesystem::path(GICS_SOURCE_DIR) / ".." / "shared" / "data";
+    if (!std::filesystem::exists(data / "single" / "cgal" / "refined_elephant.off"))
+      QSKIP("the shared data folder is absent");
+    Mesh big = loop_subdivide(
+        load_mesh((data / "single" / "cgal" / "refined_elephant.off").string()).mesh, 2);
+    QCOMPARE(big.n_vertices(), 711420);
+    QTemporaryDir cache;
+    MainWindow window(false);
+    window.set_dialogs(false);
+    window.session().set_cache_dir(cache.path().toStdString());
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY(window.viewport().ready());
+    Session& session = window.session();
+    QElapsedTimer clock;
+    clock.start();
+    session.add_mesh(std::move(big), "elephant711k");
+    const double added = seconds(clock);
+    const ViewerShape& shape = session.state().shapes[0];
+    QCOMPARE(session.map_samples_of(shape), kSampledMapSamples);
+    // Frames: the first paints upload the mesh; then a repaint alone.
+    window.viewport().repaint();
+    QElapsedTimer frame;
+    frame.start();
+    window.viewport().repaint();
+    const double frame_ms = static_cast<double>(frame.nsecsElapsed()) * 1e-6;
+    // A click at the middle of the cell picks the vertex under it (through the pick buffer).
+    const QPoint middle(window.viewport().width() / 2, window.viewport().height() / 2);
+    QElapsedTimer pick;
+    pick.start();
+    const auto hit = window.viewport().pick_at(middle);
+    const double pick_ms = static_cast<double>(pick.nsecsElapsed()) * 1e-6;
+    QVERIFY(hit.has_value());
+    QTest::mouseClick(&window.viewport(), Qt::LeftButton, {}, middle);
+    session.wait_for_source();  // its field waits for the heat precompute the first job began
+    const double source = seconds(clock);
+    QVERIFY(session.state().source && session.state().source->vertex);
+    QCOMPARE(*session.state().source->vertex, static_cast<int>(hit->nearest_vertex));
+    QTRY_VERIFY_WITH_TIMEOUT(shape.heatmap.size() > 0, 300000);
+    const double first = seconds(clock);
+    QVERIFY(shape.sampled && !shape.sampled_final);  // the coarse samples' map
+    QTRY_VERIFY_WITH_TIMEOUT(shape.has_descriptors(), 600000);
+    const double all = seconds(clock);
+    QTRY_VERIFY_WITH_TIMEOUT(shape.heatmap_refined && !session.heatmaps_busy(), 600000);
+    const double refined = seconds(clock);
+    QCOMPARE(shape.heatmap[*session.state().source->vertex], 0.0);
+    const double peak_gb = peak_rss_gb();
+    qInfo(
+        "711k vertices: added %.1f s, frame %.0f ms, pick %.0f ms; source shown %.1f s, first "
+        "heatmap %.1f s, from 2000 samples %.1f s, refined %.1f s after the load; peak RSS "
+        "%.2f GB",
+        added, frame_ms, pick_ms, source, first, all, refined, peak_gb);
+    QVERIFY(peak_gb < 4.0);
+  }
+
+ private:
+  static double seconds(const QElapsedTimer& t) { return static_cast<double>(t.elapsed()) / 1e3; }
+  // The process's peak resident set (VmHWM), in GB.
+  static double peak_rss_gb() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+      if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1e6;  // kB
+    return 0.0;
   }
 };
 

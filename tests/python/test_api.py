@@ -278,6 +278,14 @@ def test_sampled_target_maps(spot, tmp_path):
         gics.SampledTarget(solver, samples=0)
     with pytest.raises(ValueError):
         t.distance_map(gics.signature(solver, gics.vertex(11), samples=8))
+    # A bounded refinement: at most refine_vertices exact vertices beyond the samples (and the
+    # descent's, none here); the rest a convex combination of sample values.
+    bounded = gics.SampledTarget(solver, samples=60, refine_vertices=40, descent_steps=0, n=16)
+    coarse = gics.SampledTarget(solver, samples=60, refine=0, n=16).distance_map(sig)
+    changed = np.nonzero(bounded.distance_map(sig) != coarse)[0]
+    assert 0 < len(changed) <= 40
+    with pytest.raises(ValueError):
+        gics.SampledTarget(solver, samples=60, refine_vertices=-1)
 
 
 def test_roc_and_princeton_curves():
@@ -434,3 +442,15 @@ def test_render_two_shapes(spot, small):
     assert np.mean((rgb[1][:, 0] > rgb[1][:, 2]) & (rgb[1][:, 1] > rgb[1][:, 2])) > 0.9
     opaque = render_or_skip(spot, 0, size=(64, 48), supersample=1)
     assert opaque.shape == (48, 64, 4) and np.all(opaque[..., 3] == 255)
+
+
+def test_render_heatmaps_of_big_shapes_from_samples(spot, tmp_path):
+    # map_samples=40 stands in for "auto" on a big mesh: the heatmap is the sampled map, whose
+    # samples' descriptors are cached under their own entry, and nothing else is computed.
+    image = render_or_skip([spot, spot], gics.vertex(3), method="heat", samples=16,
+                           map_samples=40, cache_dir=tmp_path, size=(96, 48), supersample=1)
+    assert image.shape == (48, 96, 4)
+    entries = sorted(p.name for p in tmp_path.glob("*.npy"))
+    assert entries and all(name.endswith("-s40.npy") for name in entries)
+    with pytest.raises(ValueError):
+        render_or_skip(spot, 0, map_samples="lots", size=(32, 32))
