@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The Session's D_GICS heatmaps: from all-vertex descriptors at once, or on big shapes from
 // their samples' (core/signature/sampled_map.h): interpolated at once, then refined in the
-// background (the descriptors of the best samples' cells and a descent to the best vertex;
+// background (the descriptors of the best samples' cells and descents to the best vertex;
 // seconds on refined_elephant), cancelled by the next source.
 #include "session.h"
 
@@ -76,7 +76,7 @@ void Session::start_refine_jobs() {
             SampledMapOptions o;
             o.samples = static_cast<int>(sampled->samples.size());
             // An exact field costs ~200 heat ones (0.78 s on refined_elephant): 256 refined
-            // vertices and the descent, about 2 min a click there, instead of 15.
+            // vertices and the descents, about 2 min a click there, instead of 15.
             if (solver->method() == Method::exact) o.refine_vertices = kExactRefineVertices;
             refine_distance_map(map, signature, *sampled, *solver, o, options);
             result.heatmap = std::move(map);

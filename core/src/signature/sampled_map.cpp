@@ -113,6 +113,7 @@ void check(const SampledMapOptions& o) {
   if (o.refine_cells < 0) throw InvalidArgument("sampled map: refine_cells must be >= 0");
   if (o.refine_vertices < 0) throw InvalidArgument("sampled map: refine_vertices must be >= 0");
   if (o.descent_steps < 0) throw InvalidArgument("sampled map: descent_steps must be >= 0");
+  if (o.descent_starts < 0) throw InvalidArgument("sampled map: descent_starts must be >= 0");
 }
 
 /// Whether `d` holds rows of this solver's mesh and method with these signature options.
@@ -318,25 +319,42 @@ void refine_distance_map(Eigen::VectorXd& map, const Signature& source, const Sa
   const Progress& progress = descriptor_options.progress;
   if (!refine.empty()) set_exact(refine, part_of(progress, 0.0, 0.9));
 
-  // Descent from the best computed vertex: to a better 1-ring neighbour while there is one.
-  if (options.descent_steps == 0) return;
+  // Descents, from the best computed vertex of each of the best cells: to a better 1-ring
+  // neighbour while there is one. Several starts, because equal discs leave the cells' rims
+  // out: a cell's own minimum may lie there, reached from its disc's best vertex.
+  if (options.descent_steps == 0 || options.descent_starts == 0) return;
   const Graph g = edge_graph(mesh);
-  int at = -1;
-  for (Eigen::Index v = 0; v < n; ++v)
-    if (exact[static_cast<size_t>(v)] && (at < 0 || map[v] < map[at])) at = static_cast<int>(v);
-  for (int step = 0; at >= 0 && step < options.descent_steps; ++step) {
-    if (progress && !progress(0.9 + 0.1 * step / options.descent_steps)) throw Cancelled();
-    std::vector<int> unknown;
-    for (int p = g.first[static_cast<size_t>(at)]; p < g.first[static_cast<size_t>(at) + 1]; ++p)
-      if (!exact[static_cast<size_t>(g.to[static_cast<size_t>(p)])])
-        unknown.push_back(g.to[static_cast<size_t>(p)]);
-    std::sort(unknown.begin(), unknown.end());
-    if (!unknown.empty()) set_exact(unknown, {});
-    int next = at;
-    for (int p = g.first[static_cast<size_t>(at)]; p < g.first[static_cast<size_t>(at) + 1]; ++p)
-      if (map[g.to[static_cast<size_t>(p)]] < map[next]) next = g.to[static_cast<size_t>(p)];
-    if (next == at) break;
-    at = next;
+  std::vector<int> best_of_cell(target.samples.size(), -1);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const int cell = target.nearest(v, 0);
+    if (cell < 0 || !best[static_cast<size_t>(cell)] || !exact[static_cast<size_t>(v)]) continue;
+    int& b = best_of_cell[static_cast<size_t>(cell)];
+    if (b < 0 || map[v] < map[b]) b = static_cast<int>(v);
+  }
+  std::vector<int> starts;
+  for (const int b : best_of_cell)
+    if (b >= 0) starts.push_back(b);
+  std::stable_sort(starts.begin(), starts.end(), [&](int a, int b) { return map[a] < map[b]; });
+  if (std::ssize(starts) > options.descent_starts)
+    starts.resize(static_cast<size_t>(options.descent_starts));
+  for (size_t start = 0; start < starts.size(); ++start) {
+    if (progress &&
+        !progress(0.9 + 0.1 * static_cast<double>(start) / static_cast<double>(starts.size())))
+      throw Cancelled();
+    int at = starts[start];
+    for (int step = 0; step < options.descent_steps; ++step) {
+      std::vector<int> unknown;
+      for (int p = g.first[static_cast<size_t>(at)]; p < g.first[static_cast<size_t>(at) + 1]; ++p)
+        if (!exact[static_cast<size_t>(g.to[static_cast<size_t>(p)])])
+          unknown.push_back(g.to[static_cast<size_t>(p)]);
+      std::sort(unknown.begin(), unknown.end());
+      if (!unknown.empty()) set_exact(unknown, {});
+      int next = at;
+      for (int p = g.first[static_cast<size_t>(at)]; p < g.first[static_cast<size_t>(at) + 1]; ++p)
+        if (map[g.to[static_cast<size_t>(p)]] < map[next]) next = g.to[static_cast<size_t>(p)];
+      if (next == at) break;
+      at = next;
+    }
   }
 }
 

@@ -5,7 +5,7 @@
 // with the descriptors of the vertices around the best samples. On refined_elephant (44k
 // vertices) 2000 samples put the best match within one edge of the full map's for 50 of 50
 // sources, with Spearman 0.996, from 12x fewer geodesic fields. The refinement is bounded
-// (refine_vertices, then a descent over the 1-ring), so that it costs the same few thousand
+// (refine_vertices, then descents over the 1-ring), so that it costs the same few thousand
 // fields on a 711k-vertex scan as on a 44k one.
 #pragma once
 
@@ -38,9 +38,14 @@ struct SampledMapOptions {
   /// meshes, cells of hundreds of vertices) those nearest their samples, i.e. equal discs
   /// about the best samples. On refined_elephant with 2000 samples 64 cells hold ~1400.
   int refine_vertices = 2048;
-  /// Then, from the best vertex computed, steps to a better 1-ring neighbour while there is
-  /// one (each step computes the unknown neighbours), at most this many.
+  /// Then descents: from the best computed vertex of each of the descent_starts best refined
+  /// cells, steps to a better 1-ring neighbour while there is one (each step computes the
+  /// unknown neighbours), at most descent_steps a descent. With the discs above a cell's own
+  /// minimum may lie on its rim: on refined_elephant with 1000 samples (cells of ~44, discs
+  /// of 32) one descent found the full map's best match for 42 of 50 sources, 8 for all 50
+  /// (docs/RESULTS.md §6).
   int descent_steps = 64;
+  int descent_starts = 8;
 };
 
 /// A target shape prepared once for sampled maps: its samples, every vertex's nearest samples
@@ -84,7 +89,7 @@ std::filesystem::path sampled_cache_path(const std::filesystem::path& cache_dir,
 /// D_GICS from `source` to every vertex of the target: exact at the samples and in the cells
 /// (vertices whose nearest sample it is) of the refine_cells samples of least distance, whose
 /// descriptors are computed now with `solver` (the target's, as given to sample_target), and
-/// along the descent from the best of them; elsewhere the weighted mean of the nearest
+/// along the descents from the best of them; elsewhere the weighted mean of the nearest
 /// samples' values, weights 1/d². +inf at vertices no sample reaches. Throws as
 /// distance_map() and compute_descriptors(). Equals refine_distance_map() of
 /// interpolated_distance_map().
@@ -98,8 +103,8 @@ Eigen::VectorXd sampled_distance_map(const Signature& source, const SampledTarge
 Eigen::VectorXd interpolated_distance_map(const Signature& source, const SampledTarget& target,
                                           const Mesh& mesh);
 
-/// Refines an interpolated map in place (the refine_cells, refine_vertices and descent_steps
-/// of `options`); its progress reports the refinement's fields, and a cancel throws
+/// Refines an interpolated map in place (the refine_cells, refine_vertices, descent_steps and
+/// descent_starts of `options`); its progress reports the refinement's fields, and a cancel throws
 /// Cancelled with `map` partly refined (every value still a valid estimate).
 void refine_distance_map(Eigen::VectorXd& map, const Signature& source, const SampledTarget& target,
                          const GeodesicSolver& solver, const SampledMapOptions& options = {},
