@@ -25,7 +25,10 @@ struct GeodesicOptions {
 
 void run(const GeodesicOptions& options, const WorkLimits& limits) {
   const Method method = parse_method(options.method);  // before loading: bad names fail fast
-  if (!options.out.empty()) check_output_file(options.out);
+  if (!options.out.empty()) {                          // before the solve, which can take minutes
+    check_output_file(options.out);
+    check_vector_path(options.out);
+  }
   check_source_files(options.sources);
   const BuiltMesh built = load_input_mesh(limits, options.mesh);
   const Mesh& mesh = built.mesh;

@@ -171,6 +171,15 @@ TEST(CliGeodesic, BadOutputLeavesNothing) {
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 
+TEST(CliGeodesic, AnOutputItCannotWriteIsRefusedBeforeTheWork) {
+  // A 655k-vertex exact solve ran 13 minutes before `-o d.txt` was refused. The name is now
+  // checked first: before the mesh is even read (here it does not exist).
+  const auto r = test::run_command(gics_geodesic("/no/such/mesh.off -s v:1 -o d.txt"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(lines_of(r.err), 1);
+  EXPECT_NE(r.err.find("unknown output format '.txt'"), std::string::npos) << r.err;
+}
+
 TEST(CliGeodesic, HelpNamesTheSourceSyntax) {
   const auto r = test::run_command(test::cli_path().string() + " geodesic --help");
   EXPECT_EQ(r.exit_code, 0);

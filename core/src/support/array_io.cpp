@@ -223,12 +223,17 @@ void write_csv(std::ostream& out, const Eigen::VectorXd& values) {
   if (!out) throw IoError("write error while writing .csv data");
 }
 
-void write_vector(const std::filesystem::path& path, const Eigen::VectorXd& values) {
+void check_vector_path(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".npy" && ext != ".csv")
     throw InvalidArgument(path.string() + ": unknown output format " +
                           (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
                           " (expected .npy or .csv)");
+}
+
+void write_vector(const std::filesystem::path& path, const Eigen::VectorXd& values) {
+  check_vector_path(path);
+  const std::string ext = lower_extension(path);
   write_file_atomically(path, [&](std::ostream& out) {
     if (ext == ".npy")
       write_npy(out, values);

@@ -42,5 +42,8 @@ std::string format_value(double value);
 /// write_file_atomically(): no partial file is ever left. Throws InvalidArgument for any other
 /// extension, IoError when the file cannot be written.
 void write_vector(const std::filesystem::path& path, const Eigen::VectorXd& values);
+/// Throws what write_vector() throws for an extension it cannot write: for checking an output
+/// name before the work that fills it.
+void check_vector_path(const std::filesystem::path& path);
 
 }  // namespace gics
