@@ -228,7 +228,9 @@ class Session : public QObject {
   void start_source_job(SourceRequest request);
   void source_job_finished();
   void recompute_source(std::function<void()> then);
-  void recompute_heatmaps();
+  /// The heatmaps of every shape, or of shape `only` (its descriptors arrived: the others keep
+  /// their maps and refinements).
+  void recompute_heatmaps(std::optional<std::uint64_t> only = std::nullopt);
   void refresh_scene();  // quantities and style into the render::Scene
   void refresh_overlays();
   ViewerShape* shape_by_id(std::uint64_t id);
@@ -237,8 +239,7 @@ class Session : public QObject {
   std::filesystem::path cache_dir_;
   std::vector<std::unique_ptr<DescriptorJob>> descriptor_jobs_;  // running, one per shape
   std::vector<std::unique_ptr<RefineJob>> refine_jobs_;          // running or cancelled
-  std::uint64_t heatmap_token_ = 0;  // bumped by every recompute_heatmaps()
-  int map_samples_ = -1;             // set_map_samples()
+  int map_samples_ = -1;                                         // set_map_samples()
   std::unique_ptr<SourceJob> source_job_;
   std::optional<SourceRequest> pending_source_;
   std::unique_ptr<CrestJob> crest_job_;

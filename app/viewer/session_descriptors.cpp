@@ -354,7 +354,7 @@ void Session::descriptor_job_finished(DescriptorJob* finished) {
                                   : QString("descriptors of %1 ready (%2 s)")
                                         .arg(QString::fromStdString(s->name()))
                                         .arg(seconds, 0, 'f', 1));
-      recompute_heatmaps();
+      recompute_heatmaps(s->id());
       refresh_scene();
       emit changed();
     } else {
@@ -366,7 +366,7 @@ void Session::descriptor_job_finished(DescriptorJob* finished) {
       }
       if (s->sampled) {  // the coarse first samples go with the job: nothing partial stays
         s->sampled.reset();
-        recompute_heatmaps();
+        recompute_heatmaps(s->id());
         refresh_scene();
         emit changed();
       }
@@ -388,7 +388,7 @@ void Session::coarse_samples_ready(std::uint64_t shape_id, std::uint64_t generat
                    .arg(QString::fromStdString(s->name()))
                    .arg(s->sampled->samples.size())
                    .arg(map_samples_of(*s)));
-  recompute_heatmaps();
+  recompute_heatmaps(s->id());
   refresh_scene();
   emit changed();
 }

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace gics::viewer {
 namespace {
@@ -29,10 +30,13 @@ float heatmap_max(const std::vector<ViewerShape>& shapes) {
 
 }  // namespace
 
-void Session::recompute_heatmaps() {
-  ++heatmap_token_;
-  for (const auto& job : refine_jobs_) job->cancel->store(true);  // for another source
+void Session::recompute_heatmaps(std::optional<std::uint64_t> only) {
   for (ViewerShape& s : state_.shapes) {
+    if (only && s.id() != *only) continue;
+    // A new map: the shape's running refinement is for the old one.
+    ++s.heatmap_token;
+    for (const auto& job : refine_jobs_)
+      if (job->shape_id == s.id()) job->cancel->store(true);
     s.heatmap.resize(0);
     s.heatmap_refined = true;
     if (!state_.source || !(s.descriptors || s.sampled)) continue;
@@ -57,9 +61,13 @@ void Session::start_refine_jobs() {
   for (ViewerShape& s : state_.shapes) {
     // A coarse first sampling is not refined: its final samples come soon and replace it.
     if (s.heatmap_refined || !s.sampled || !s.sampled_final || !s.solver) continue;
+    const bool running = std::any_of(refine_jobs_.begin(), refine_jobs_.end(), [&](const auto& j) {
+      return j->shape_id == s.id() && j->token == s.heatmap_token;
+    });
+    if (running) continue;
     auto job = std::make_unique<RefineJob>();
     job->shape_id = s.id();
-    job->token = heatmap_token_;
+    job->token = s.heatmap_token;
     RefineJob* raw = job.get();
     connect(&job->watcher, &QFutureWatcher<RefineJobResult>::finished, this,
             [this, raw] { refine_job_finished(raw); });
@@ -101,7 +109,7 @@ void Session::refine_job_finished(RefineJob* finished) {
   RefineJobResult result = job->watcher.result();
   ViewerShape* s = shape_by_id(job->shape_id);
   // Only for the heatmap it was started from: a newer source or descriptors replaced it.
-  if (s && !result.cancelled && job->token == heatmap_token_ && !s->heatmap_refined &&
+  if (s && !result.cancelled && job->token == s->heatmap_token && !s->heatmap_refined &&
       result.heatmap.size() == s->heatmap.size()) {
     if (!result.error.empty()) {
       emit error(

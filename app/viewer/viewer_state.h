@@ -109,6 +109,7 @@ struct ViewerShape {
   Eigen::VectorXd heatmap;  ///< D_GICS from the source to every vertex; empty when not known
   /// false while a sampled heatmap is interpolated only (its refinement runs or waits)
   bool heatmap_refined = true;
+  std::uint64_t heatmap_token = 0;  ///< bumped with each new heatmap (refinements carry it)
   /// Crest lines and the signature of each (the line as the source); null until the whole
   /// background job is done: nothing partial.
   std::shared_ptr<const CrestLines> crest_lines;

@@ -216,18 +216,30 @@ class ViewerWidgetsTest : public QObject {
     QVERIFY(said("heatmap of spot refined"));
     QVERIFY(session.readout(0, 5).contains("map from 200 samples"));
 
+    // Another shape's descriptors arriving leave spot's refined map alone (they restarted its
+    // refinement, seconds on a big shape, before).
+    const std::uint64_t token = shape.heatmap_token;
+    session.add_mesh(procedural::icosphere(1.0, 2), "small");  // 162 vertices: all-vertex
+    const ViewerShape& spot = session.state().shapes[0];       // the vector grew: `shape` is stale
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 60000);
+    QCOMPARE(session.state().shapes[1].heatmap.size(), Eigen::Index{162});
+    QCOMPARE(spot.heatmap_token, token);
+    QVERIFY(spot.heatmap_refined && !session.heatmaps_busy());
+    QVERIFY((spot.heatmap.array() == expected.array()).all());
+    session.close_shape(1);
+
     // Other options and back: the samples come back from memory, the heatmap refines again.
     ViewerParams other = p;
     other.samples = 17;
     session.set_params(other);
-    QVERIFY(!shape.sampled);
+    QVERIFY(!spot.sampled);
     session.set_params(p);
-    QVERIFY(shape.sampled && shape.sampled_final);
-    QCOMPARE(shape.descriptor_status, DescriptorStatus::ready);
+    QVERIFY(spot.sampled && spot.sampled_final);
+    QCOMPARE(spot.descriptor_status, DescriptorStatus::ready);
     session.wait_for_source();
     QTRY_VERIFY_WITH_TIMEOUT(!session.heatmaps_busy(), 60000);
-    QVERIFY(shape.heatmap_refined);
-    QVERIFY((shape.heatmap.array() == expected.array()).all());
+    QVERIFY(spot.heatmap_refined);
+    QVERIFY((spot.heatmap.array() == expected.array()).all());
   }
 
   // A pick is computed off the UI thread: nothing of it shows until it is done, and picks made
