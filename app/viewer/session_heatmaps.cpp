@@ -109,11 +109,12 @@ void Session::refine_job_finished(RefineJob* finished) {
   RefineJobResult result = job->watcher.result();
   ViewerShape* s = shape_by_id(job->shape_id);
   // Only for the heatmap it was started from: a newer source or descriptors replaced it.
-  if (s && !result.cancelled && job->token == s->heatmap_token && !s->heatmap_refined &&
-      result.heatmap.size() == s->heatmap.size()) {
-    if (!result.error.empty()) {
-      emit error(
-          QString::fromStdString("refining the heatmap of " + s->name() + ": " + result.error));
+  const bool current =
+      s && !result.cancelled && job->token == s->heatmap_token && !s->heatmap_refined;
+  if (current) {
+    if (!result.error.empty() || result.heatmap.size() != s->heatmap.size()) {
+      emit error(QString::fromStdString("refining the heatmap of " + s->name() + ": " +
+                                        (result.error.empty() ? "no map" : result.error)));
     } else {
       s->heatmap = std::move(result.heatmap);
       s->heatmap_refined = true;
