@@ -257,8 +257,8 @@ void Session::start_descriptor_job(ViewerShape& s) {
   const std::uint64_t id = s.id(), generation = generation_;
   job->watcher.setFuture(QtConcurrent::run(
       &descriptor_pool_,
-      [this, held = Held{s.mesh, s.solver}, options, dir = cache_dir_, cancel, progress, samples,
-       cached, id, generation]() -> DescriptorJobResult {
+      [this, held = Held{s.mesh, s.solver}, options, dir = cache_dir_, cancel, samples, cached, id,
+       generation]() -> DescriptorJobResult {
         DescriptorJobResult result;
         try {
           if (samples == 0) {
