@@ -49,62 +49,6 @@ std::vector<Signature> signatures_of(py::iterable items) {
   return out;
 }
 
-// Concatenates descriptors of disjoint vertex sets of one mesh, computed with the same options
-// and method, into one sorted by vertex: the rows are copied unchanged, so merging the blocks of
-// a shape gives the matrix that one all-vertex computation gives.
-Descriptors merge_descriptors(const std::vector<const Descriptors*>& parts) {
-  if (parts.empty()) throw InvalidArgument("merge_descriptors: no parts given");
-  const Descriptors& first = *parts.front();
-  const auto same_options = [](const SignatureOptions& a, const SignatureOptions& b) {
-    return a.samples == b.samples && a.ls == b.ls && a.normalized == b.normalized &&
-           a.sampling.name == b.sampling.name;
-  };
-  struct Row {
-    int vertex;
-    std::size_t part;
-    Eigen::Index row;
-  };
-  std::vector<Row> rows;
-  for (std::size_t p = 0; p < parts.size(); ++p) {
-    const Descriptors& d = *parts[p];
-    const std::string which = "merge_descriptors: part " + std::to_string(p);
-    if (d.mesh_checksum != first.mesh_checksum)
-      throw InvalidArgument(which + " describes another mesh (checksum " + d.mesh_checksum +
-                            ", part 0 has " + first.mesh_checksum + ")");
-    if (d.method != first.method)
-      throw InvalidArgument(which + " was computed with " + std::string(to_string(d.method)) +
-                            ", part 0 with " + std::string(to_string(first.method)));
-    if (!same_options(d.options, first.options) || d.unit_radii != first.unit_radii ||
-        d.lengths.cols() != first.lengths.cols())
-      throw InvalidArgument(which + " has other signature options than part 0");
-    for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(d.vertices.size()); ++k)
-      rows.push_back({d.vertices[static_cast<std::size_t>(k)], p, k});
-  }
-  std::sort(rows.begin(), rows.end(),
-            [](const Row& a, const Row& b) { return a.vertex < b.vertex; });
-  for (std::size_t i = 1; i < rows.size(); ++i)
-    if (rows[i].vertex == rows[i - 1].vertex)
-      throw InvalidArgument("merge_descriptors: vertex " + std::to_string(rows[i].vertex) +
-                            " is in parts " + std::to_string(rows[i - 1].part) + " and " +
-                            std::to_string(rows[i].part));
-  Descriptors out;
-  out.options = first.options;
-  out.method = first.method;
-  out.mesh_checksum = first.mesh_checksum;
-  out.unit_radii = first.unit_radii;
-  const auto n = static_cast<Eigen::Index>(rows.size());
-  out.lengths.resize(n, first.lengths.cols());
-  out.dmax.resize(n);
-  out.vertices.reserve(rows.size());
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Row& r = rows[static_cast<std::size_t>(i)];
-    out.vertices.push_back(r.vertex);
-    out.lengths.row(i) = parts[r.part]->lengths.row(r.row);
-    out.dmax[i] = parts[r.part]->dmax[r.row];
-  }
-  return out;
-}
-
 }  // namespace
 
 void bind_signature(py::module_& m) {

@@ -6,6 +6,7 @@
 #include "gics/core/support/error.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -126,38 +127,29 @@ bool describes(const Descriptors& d, const GeodesicSolver& solver, const Signatu
 /// Descriptors of `vertices` (ascending, not empty): the rows `known` has, the others computed.
 Descriptors describe(const GeodesicSolver& solver, const std::vector<int>& vertices,
                      const DescriptorOptions& options, const Descriptors* known) {
-  if (!known || !describes(*known, solver, options.signature) || known->vertices.empty())
+  if (!known || !describes(*known, solver, options.signature))
     return compute_descriptors(solver, vertices, options);
-  std::vector<int> from_known(vertices.size(), -1), missing;
-  for (size_t i = 0; i < vertices.size(); ++i) {
-    const auto it = std::lower_bound(known->vertices.begin(), known->vertices.end(), vertices[i]);
-    if (it != known->vertices.end() && *it == vertices[i])
-      from_known[i] = static_cast<int>(it - known->vertices.begin());
-    else
-      missing.push_back(vertices[i]);
-  }
-  Descriptors computed;
-  if (!missing.empty()) computed = compute_descriptors(solver, missing, options);
-  Descriptors out;
-  out.vertices = vertices;
-  out.options = known->options;
-  out.method = known->method;
-  out.mesh_checksum = known->mesh_checksum;
-  out.unit_radii = known->unit_radii;
-  out.lengths.resize(static_cast<Eigen::Index>(vertices.size()), known->lengths.cols());
-  out.dmax.resize(static_cast<Eigen::Index>(vertices.size()));
-  Eigen::Index next_computed = 0;
-  for (size_t i = 0; i < vertices.size(); ++i) {
-    const auto row = static_cast<Eigen::Index>(i);
-    if (from_known[i] >= 0) {
-      out.lengths.row(row) = known->lengths.row(from_known[i]);
-      out.dmax[row] = known->dmax[from_known[i]];
-    } else {
-      out.lengths.row(row) = computed.lengths.row(next_computed);
-      out.dmax[row] = computed.dmax[next_computed++];
+  Descriptors kept = *known;  // its rows among `vertices`
+  kept.vertices.clear();
+  std::vector<int> missing;
+  Eigen::Index row = 0;
+  for (const int v : vertices) {
+    const auto it = std::lower_bound(known->vertices.begin(), known->vertices.end(), v);
+    if (it == known->vertices.end() || *it != v) {
+      missing.push_back(v);
+      continue;
     }
+    const auto from = static_cast<Eigen::Index>(it - known->vertices.begin());
+    kept.vertices.push_back(v);
+    kept.lengths.row(row) = known->lengths.row(from);
+    kept.dmax[row++] = known->dmax[from];
   }
-  return out;
+  kept.lengths.conservativeResize(row, Eigen::NoChange);
+  kept.dmax.conservativeResize(row);
+  if (missing.empty()) return kept;
+  const Descriptors computed = compute_descriptors(solver, missing, options);
+  const std::array<const Descriptors*, 2> parts = {&kept, &computed};
+  return merge_descriptors(parts);
 }
 
 /// Progress of one part of a job: [lo, hi) of the whole.

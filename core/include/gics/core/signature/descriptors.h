@@ -47,6 +47,12 @@ Descriptors compute_descriptors(const GeodesicSolver& solver, std::span<const in
 /// so a vertex's own row is at distance 0. Throws InvalidArgument when the sample counts differ.
 Eigen::VectorXd distance_map(const Signature& source, const Descriptors& target);
 
+/// Concatenates descriptors of disjoint vertex sets of one mesh, computed with the same options
+/// and method, into one sorted by vertex: the rows are copied unchanged, so merging the blocks of
+/// a shape gives the matrix that one all-vertex computation gives. Throws InvalidArgument on
+/// no parts, parts of other meshes, methods or options, and a vertex in two parts.
+Descriptors merge_descriptors(std::span<const Descriptors* const> parts);
+
 /// Parses a vertex list "0,5,10-99" (ids and inclusive ranges) against a mesh of n vertices;
 /// returns ascending unique ids. Throws InvalidArgument quoting the bad item.
 std::vector<int> parse_vertex_list(std::string_view list, int n_vertices);
