@@ -4,8 +4,11 @@
 
 #include "gics/core/geodesic/geodesic.h"
 
+#include <Eigen/Core>
+
 #include <limits>
 #include <memory>
+#include <span>
 
 namespace gics {
 
@@ -37,6 +40,28 @@ class ExactField {
   /// +infinity where unreached or beyond max_radius. Throws InvalidArgument for a face out of
   /// range or barycentrics that are not finite, negative or do not sum to 1 (±1e-6).
   double distance_at(const SurfacePoint& p) const;
+
+  /// The total length of the exact level set {d = r} at each of `radii` (ascending, finite,
+  /// >= 0), one value a radius: 0 where it is empty (beyond the largest distance or
+  /// max_radius) or a point (r = 0 from a point source). Summed over faces in closed form:
+  /// inside a face the distance is the minimum of distance_at's candidates, so the level set is
+  /// made of arcs of the circles σ + |S − p| = r (point windows, corners, source points) and
+  /// pieces of the lines σ + n·p = r (line windows, a segment's sides). Each curve is cut where
+  /// it leaves the part of the face its candidate sees, where it crosses another candidate's
+  /// level curve and where another one's ends on its wedge or band; a piece counts, ρ·Δφ or
+  /// Δt, where its midpoint is below no other candidate (of candidates equal there to 1e-12,
+  /// as one pseudo-source's windows over two edges, the first counts it). A face is visited
+  /// only for the radii within its distance range, and the corners of vertices that are
+  /// neither pseudo-sources nor sources are left out, a path through them being never shorter
+  /// (all are kept when max_radius is finite, where windows stop).
+  /// Exact to rounding but in degenerate configurations: where a level circle touches an edge
+  /// the crossings are ill-conditioned (~1e-8 of r); where two candidates cross at a grazing
+  /// angle α the tie band spreads over ~1e-12·r/α; in the rare slivers (~1e-9 rad) between
+  /// windows that the solver leaves uncovered distance_at jumps, and so does its level set;
+  /// a level set running along an edge is counted in both its faces. 100 radii on 5k-vertex
+  /// TOSCA meshes cost 1.3–1.6× the solve_field() that made the field.
+  /// Throws InvalidArgument when a radius is not finite, is negative or is below the previous.
+  Eigen::VectorXd level_set_lengths(std::span<const double> radii) const;
 
   /// How many windows it keeps (48 bytes each).
   std::size_t window_count() const;
