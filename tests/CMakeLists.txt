@@ -90,6 +90,7 @@ gics_add_test(exact_isocontours_test SOURCES core/signature/exact_isocontours_te
 gics_add_test(sampled_map_test SOURCES core/signature/sampled_map_test.cpp)
 gics_add_test(isocontour_test SOURCES core/signature/isocontour_test.cpp)
 gics_add_test(signature_geodesic_test SOURCES core/signature/signature_geodesic_test.cpp)
+gics_add_test(signature_cone_test SOURCES core/signature/signature_cone_test.cpp)
 gics_add_test(signature_test SOURCES core/signature/signature_test.cpp)
 # core/baselines/
 gics_add_test(feature_cache_test SOURCES core/baselines/feature_cache_test.cpp)

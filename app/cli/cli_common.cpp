@@ -4,6 +4,9 @@
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/support/error.h"
 
+#include <cstdio>
+#include <string>
+
 namespace gics::cli {
 
 BuiltMesh load_input_mesh(const WorkLimits& limits, const std::string& path,
@@ -70,6 +73,17 @@ void add_signature_flags(CLI::App* cmd, SignatureFlags& flags) {
   cmd->add_flag(
       "--normalized", flags.normalized,
       "Divide radii and lengths by d_max (scale invariant; the paper uses absolute lengths)");
+  char chosen[32];
+  std::snprintf(chosen, sizeof chosen, "%g", kDefaultConeRadius);
+  std::string cone_help =
+      "Below C mean edge lengths, take the isocurve length as theta*r, theta the\n"
+      "source's cone angle (its angle sum), instead of the field's level-set polygon:\n"
+      "the surface's length, not the triangulation's. 0 = off (the paper's GICS); ";
+  cone_help += chosen;
+  cone_help +=
+      " is the\nvalue chosen for remeshed shapes (docs/RESULTS.md section 8). Point and vertex\n"
+      "sources (polylines and sets have no cone: their lengths are kept)";
+  cmd->add_option("--cone-radius", flags.cone_radius, cone_help)->capture_default_str();
   add_method_option(cmd, flags.method);
 }
 
@@ -93,6 +107,7 @@ SignatureOptions to_signature_options(const SignatureFlags& flags) {
   o.samples = flags.samples;
   o.ls = flags.ls;
   o.normalized = flags.normalized;
+  o.cone_radius = flags.cone_radius;
   try {
     o.sampling = parse_sampling(flags.sampling);
   } catch (const InvalidArgument& e) {

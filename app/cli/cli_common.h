@@ -48,11 +48,12 @@ struct SignatureFlags {
   std::string sampling = "x4";
   double ls = 2.0;
   bool normalized = false;
+  double cone_radius = 0.0;      ///< --cone-radius: the cone model below this many mean edges
   std::string method = "exact";  ///< descriptors and distance-map set "heat"
 };
 
-/// Adds --samples (1 to SignatureOptions::kMaxSamples), --sampling, --ls, --normalized and
-/// --method (flags.method its default).
+/// Adds --samples (1 to SignatureOptions::kMaxSamples), --sampling, --ls, --normalized,
+/// --cone-radius and --method (flags.method its default).
 void add_signature_flags(CLI::App* cmd, SignatureFlags& flags);
 
 /// Throws InvalidArgument on a bad sampling name ("x", "x2", "x4" or "pow:P") or n out of range.

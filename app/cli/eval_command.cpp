@@ -232,8 +232,10 @@ void add_eval_command(CLI::App& app, const WorkLimits& limits) {
   cmd->add_flag("--symmetric", c->symmetric,
                 "Also the symmetric variants, from <Mi>.sym.vts (a match or its mirror image "
                 "counts)");
-  cmd->add_option("-d,--descriptor", c->descriptors,
-                  "Descriptor, repeatable: gics:x4, gics:x2, gics:x, gics:xP, tevs, wks, hks, hog")
+  cmd->add_option(
+         "-d,--descriptor", c->descriptors,
+         "Descriptor, repeatable: gics:x4, gics:x2, gics:x, gics:xP, tevs, wks, hks, hog;\n"
+         "gics:x4r (gics:xPrC) adds the cone model below C = 1 mean edges (--cone-radius)")
       ->required();
   cmd->add_option("-m,--method", c->method, "Geodesic method: heat, exact, fmm, dijkstra")
       ->capture_default_str();

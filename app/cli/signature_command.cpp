@@ -50,6 +50,7 @@ std::string to_json_text(const Signature& s, const SignatureOptions& o, Method m
         {"sampling", o.sampling.name},
         {"ls", o.ls},
         {"normalized", o.normalized},
+        {"cone_radius", o.cone_radius},
         {"method", std::string(to_string(method))}}}};
   return j.dump(1) + "\n";
 }

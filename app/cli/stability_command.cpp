@@ -138,8 +138,10 @@ void add_stability_command(CLI::App& app, const WorkLimits& limits) {
       "max per low mesh and descriptor; also on stdout).");
   cmd->add_option("high", c->high, "High-resolution mesh")->required();
   cmd->add_option("low", c->lows, "Low-resolution meshes")->required();
-  cmd->add_option("-d,--descriptor", c->descriptors,
-                  "Descriptor, repeatable: gics:x4, gics:x2, gics:x, tevs, wks, hks, hog")
+  cmd->add_option(
+         "-d,--descriptor", c->descriptors,
+         "Descriptor, repeatable: gics:x4, gics:x2, gics:x, gics:xP, gics:x4r (gics:xPrC: the\n"
+         "cone model below C mean edges, --cone-radius), tevs, wks, hks, hog")
       ->required();
   cmd->add_option("-m,--method", c->method, "Geodesic method: heat, exact, fmm, dijkstra")
       ->capture_default_str();

@@ -78,6 +78,14 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
   cf->addRow("geodesics", method_);
   normalized_ = new QCheckBox("normalized by d_max");
   cf->addRow(normalized_);
+  cone_radius_ = spin(0.0, 16.0, 0.25, 2);
+  cone_radius_->setSpecialValueText("off");
+  cone_radius_->setSuffix(" mean edges");
+  cone_radius_->setToolTip(
+      "Below this radius the isocurve length is θ·r, θ the source's cone angle, instead of the "
+      "level-set polygon of the triangulation (issue 19; 1 is chosen for independently "
+      "remeshed shapes, docs/RESULTS.md §8). Off: the paper's GICS.");
+  cf->addRow("cone model below", cone_radius_);
   snap_ = new QCheckBox("click picks the nearest vertex");
   cf->addRow(snap_);
   matches_ = new QSpinBox;
@@ -152,8 +160,8 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
   connect(&debounce_, &QTimer::timeout, this, [this] { emit params_changed(params()); });
   for (QSpinBox* s : {samples_, matches_, contours_})
     connect(s, &QSpinBox::valueChanged, this, &ParametersWidget::on_edit);
-  for (QDoubleSpinBox* s : {exponent_, ls_, range_min_, range_max_, isoline_width_, curve_width_,
-                            crest_threshold_, crest_min_length_})
+  for (QDoubleSpinBox* s : {exponent_, ls_, cone_radius_, range_min_, range_max_, isoline_width_,
+                            curve_width_, crest_threshold_, crest_min_length_})
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParametersWidget::on_edit);
   for (QComboBox* c : {sampling_, method_, colormap_, curve_colormap_, crest_types_})
     connect(c, &QComboBox::currentIndexChanged, this, &ParametersWidget::on_edit);
@@ -187,33 +195,21 @@ void ParametersWidget::update_enabled() {
 }
 
 void ParametersWidget::set_params(const ViewerParams& p) {
-  const QSignalBlocker blockers[] = {QSignalBlocker(samples_),
-                                     QSignalBlocker(sampling_),
-                                     QSignalBlocker(exponent_),
-                                     QSignalBlocker(ls_),
-                                     QSignalBlocker(method_),
-                                     QSignalBlocker(normalized_),
-                                     QSignalBlocker(snap_),
-                                     QSignalBlocker(matches_),
-                                     QSignalBlocker(colormap_),
-                                     QSignalBlocker(curve_colormap_),
-                                     QSignalBlocker(auto_range_),
-                                     QSignalBlocker(range_min_),
-                                     QSignalBlocker(range_max_),
-                                     QSignalBlocker(contours_),
-                                     QSignalBlocker(isoline_width_),
-                                     QSignalBlocker(curve_width_),
-                                     QSignalBlocker(heatmap_),
-                                     QSignalBlocker(isolines_),
-                                     QSignalBlocker(curves_),
-                                     QSignalBlocker(markers_),
-                                     QSignalBlocker(overlays_),
-                                     QSignalBlocker(plot_overlay_),
-                                     QSignalBlocker(wireframe_),
-                                     QSignalBlocker(crest_lines_),
-                                     QSignalBlocker(crest_threshold_),
-                                     QSignalBlocker(crest_min_length_),
-                                     QSignalBlocker(crest_types_)};
+  const QSignalBlocker blockers[] = {
+      QSignalBlocker(samples_),          QSignalBlocker(sampling_),
+      QSignalBlocker(exponent_),         QSignalBlocker(ls_),
+      QSignalBlocker(method_),           QSignalBlocker(normalized_),
+      QSignalBlocker(cone_radius_),      QSignalBlocker(snap_),
+      QSignalBlocker(matches_),          QSignalBlocker(colormap_),
+      QSignalBlocker(curve_colormap_),   QSignalBlocker(auto_range_),
+      QSignalBlocker(range_min_),        QSignalBlocker(range_max_),
+      QSignalBlocker(contours_),         QSignalBlocker(isoline_width_),
+      QSignalBlocker(curve_width_),      QSignalBlocker(heatmap_),
+      QSignalBlocker(isolines_),         QSignalBlocker(curves_),
+      QSignalBlocker(markers_),          QSignalBlocker(overlays_),
+      QSignalBlocker(plot_overlay_),     QSignalBlocker(wireframe_),
+      QSignalBlocker(crest_lines_),      QSignalBlocker(crest_threshold_),
+      QSignalBlocker(crest_min_length_), QSignalBlocker(crest_types_)};
   samples_->setValue(p.samples);
   int sampling = 3;
   for (int i = 0; i < 3; ++i)
@@ -223,6 +219,7 @@ void ParametersWidget::set_params(const ViewerParams& p) {
   ls_->setValue(p.ls);
   method_->setCurrentIndex(method_->findData(static_cast<int>(p.method)));
   normalized_->setChecked(p.normalized);
+  cone_radius_->setValue(p.cone_radius);
   snap_->setChecked(p.snap_to_vertex);
   matches_->setValue(p.best_matches);
   colormap_->setCurrentIndex(static_cast<int>(p.colormap));
@@ -256,6 +253,7 @@ ViewerParams ParametersWidget::params() const {
   p.ls = ls_->value();
   p.method = static_cast<Method>(method_->currentData().toInt());
   p.normalized = normalized_->isChecked();
+  p.cone_radius = cone_radius_->value();
   p.snap_to_vertex = snap_->isChecked();
   p.best_matches = matches_->value();
   p.colormap = render::kColormaps[static_cast<std::size_t>(std::max(0, colormap_->currentIndex()))];

@@ -42,6 +42,7 @@ class ParametersWidget : public QWidget {
   QDoubleSpinBox* ls_;
   QComboBox* method_;
   QCheckBox* normalized_;
+  QDoubleSpinBox* cone_radius_;
   QCheckBox* snap_;
   QSpinBox* matches_;
   QComboBox* colormap_;

@@ -22,6 +22,7 @@ QVariantMap params_to_map(const ViewerParams& p) {
           {"colormap", text(render::colormap_name(p.colormap))},
           {"curve_colormap", text(render::colormap_name(p.curve_colormap))},
           {"normalized", p.normalized},
+          {"cone_radius", p.cone_radius},
           {"snap_to_vertex", p.snap_to_vertex},
           {"best_matches", p.best_matches},
           {"auto_range", p.auto_range},
@@ -58,6 +59,7 @@ ViewerParams params_from_map(const QVariantMap& m) {
   } catch (const std::exception&) {  // a hand-edited file: keep the defaults
   }
   p.normalized = get("normalized", p.normalized);
+  p.cone_radius = std::max(0.0, get("cone_radius", p.cone_radius));
   p.snap_to_vertex = get("snap_to_vertex", p.snap_to_vertex);
   p.best_matches = get("best_matches", p.best_matches);
   p.auto_range = get("auto_range", p.auto_range);

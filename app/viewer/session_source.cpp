@@ -25,7 +25,7 @@ SourceState compute_source_state(const Mesh& mesh, const GeodesicSolver& solver,
   s.source = source;
   const app::DrawnField field = app::solve_drawn_field(solver, source);
   s.field = field.values;
-  s.signature = signature(mesh, s.field, params.signature_options());
+  s.signature = source_signature(mesh, s.field, source, params.signature_options());
   const double scale = params.normalized ? s.signature.dmax : 1.0;  // curves in mesh units
   std::vector<double> radii;
   for (const double r : s.signature.radii) radii.push_back(r * scale);

@@ -14,12 +14,14 @@ SignatureOptions ViewerParams::signature_options() const {
   o.ls = ls;
   o.sampling = Sampling::power(sampling_exponent);
   o.normalized = normalized;
+  o.cone_radius = cone_radius;
   return o;
 }
 
 bool ViewerParams::computation_differs(const ViewerParams& other) const {
   return samples != other.samples || sampling_exponent != other.sampling_exponent ||
-         ls != other.ls || method != other.method || normalized != other.normalized;
+         ls != other.ls || method != other.method || normalized != other.normalized ||
+         cone_radius != other.cone_radius;
 }
 
 CrestLineOptions ViewerParams::crest_options() const {

@@ -35,6 +35,7 @@ struct ViewerParams {
   double ls = 2.0;                 ///< l_s, the sampling domain [0, l_s]
   Method method = Method::heat;    ///< geodesic method of fields and descriptors
   bool normalized = false;         ///< radii and lengths divided by d_max
+  double cone_radius = 0.0;        ///< the cone model below this many mean edges; 0 = off
   bool snap_to_vertex = true;      ///< a click picks the nearest vertex, else the surface point
   int best_matches = 5;            ///< markers on each shape at the k smallest D_GICS
   // style

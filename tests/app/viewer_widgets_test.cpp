@@ -6,6 +6,7 @@
 #include "lazy_solver.h"
 #include "main_window.h"
 #include "parameters_dock.h"
+#include "params_io.h"
 #include "session.h"
 #include "sketch.h"
 #include "viewport.h"
@@ -332,14 +333,57 @@ class ViewerWidgetsTest : public QObject {
     p.method = Method::fmm;
     p.colormap = render::Colormap::turbo;
     p.show_isolines = false;
+    p.cone_radius = 1.25;
     widget.set_params(p);
     const ViewerParams q = widget.params();
+    QCOMPARE(q.cone_radius, 1.25);
+    QCOMPARE(params_from_map(params_to_map(p)).cone_radius, 1.25);
+    ViewerParams no_cone = p;
+    no_cone.cone_radius = 0.0;
+    QVERIFY(no_cone.computation_differs(p));  // new descriptors, not a restyle
     QCOMPARE(q.samples, 37);
     QCOMPARE(q.sampling_exponent, 2.0);
     QCOMPARE(q.method, Method::fmm);
     QCOMPARE(q.colormap, render::Colormap::turbo);
     QVERIFY(!q.show_isolines);
     QVERIFY(!q.computation_differs(p));
+  }
+
+  void the_cone_model_reaches_the_signature_and_the_descriptors() {
+    QTemporaryDir cache;
+    Session session;
+    session.set_cache_dir(cache.path().toStdString());
+    ViewerParams p;
+    p.samples = 40;
+    p.cone_radius = 2.0;
+    session.set_params(p);
+    QCOMPARE(session.load_files({kMeshes + "/spot.obj"}), 1);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    const int v = 700;
+    const Mesh& spot = *session.state().shapes[0].mesh;
+    const SurfacePoint at = vertex_point(spot, v);
+    QSignalSpy errors(&session, &Session::error);
+    session.pick(0, at.face, at.bary, v);
+    session.wait_for_source();
+    QVERIFY2(errors.isEmpty(),
+             errors.isEmpty() ? "" : qPrintable(errors.front().front().toString()));
+    QVERIFY(session.state().source && session.state().source->vertex == v);
+    const Signature& s = session.state().source->signature;
+    const double theta = source_cone_angle(spot, Source::vertex(v));
+    const double limit = 2.0 * spot.mean_edge_length();
+    QVERIFY(s.radii[0] < limit);
+    for (Eigen::Index i = 0; i < s.radii.size() && s.radii[i] < limit; ++i)
+      QVERIFY2(std::abs(s.lengths[i] - theta * s.radii[i]) <= 1e-12 * theta * s.radii[i],
+               qPrintable(QString("%1 %2 %3 %4 %5 %6")
+                              .arg(i)
+                              .arg(s.lengths[i])
+                              .arg(s.radii[i])
+                              .arg(theta)
+                              .arg(s.radii.size())
+                              .arg(s.lengths.size())));
+    // The descriptors were computed with the model too: the source's own row is at 0.
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    QCOMPARE(session.state().shapes[0].heatmap[v], 0.0);
   }
 
   void the_wheel_over_the_dock_scrolls_instead_of_editing() {

@@ -454,3 +454,32 @@ def test_render_heatmaps_of_big_shapes_from_samples(spot, tmp_path):
     assert entries and all(name.endswith("-s40.npy") for name in entries)
     with pytest.raises(ValueError):
         render_or_skip(spot, 0, map_samples="lots", size=(32, 32))
+
+
+def test_cone_model(small):
+    # Issue 19: below cone_radius mean edges the length is theta*r, theta the source's angle sum;
+    # above it the paper's lengths, unchanged.
+    mesh, _ = small
+    solver = gics.GeodesicSolver(mesh, "heat")
+    plain = gics.signature(solver, 7, samples=40)
+    cone = gics.signature(solver, 7, samples=40, cone_radius=2.0)
+    below = plain.radii < 2.0 * mesh.mean_edge_length
+    assert 0 < below.sum() < 40
+    theta = cone.lengths[0] / cone.radii[0]
+    np.testing.assert_allclose(cone.lengths[below], theta * cone.radii[below], rtol=1e-12)
+    assert np.array_equal(cone.lengths[~below], plain.lengths[~below])
+    assert 0 < theta < 4 * np.pi  # an angle sum of a vertex of a closed mesh
+    # From a field the source is unknown: its cone angle must be given.
+    field = solver.distance(7)
+    with pytest.raises(gics.InvalidArgument, match="cone"):
+        gics.signature(mesh, field=field, samples=40, cone_radius=2.0)
+    given = gics.signature(mesh, field=field, samples=40, cone_radius=2.0, cone_angle=theta)
+    assert np.array_equal(given.lengths, cone.lengths)
+    # Descriptors and the "r" names.
+    desc = gics.descriptors(mesh, [7], samples=40, cone_radius=2.0)
+    assert desc.options["cone_radius"] == 2.0
+    np.testing.assert_array_equal(desc.lengths[0], cone.lengths.astype(np.float32))
+    assert gics.make_descriptor("gics:x4r").name == "gics:x4r1"
+    assert gics.GICS(samples=16, cone_radius=1.5).name == "gics:x4r1.5"
+    with pytest.raises(gics.InvalidArgument):
+        gics.signature(solver, 7, samples=40, cone_radius=-1.0)

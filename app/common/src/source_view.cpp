@@ -171,7 +171,7 @@ SourceView compute_source_view(const Mesh& mesh, const GeodesicSolver& solver, c
   view.field = field.values;
   SignatureOptions with_components = options;
   with_components.components = true;
-  view.signature = signature(mesh, view.field, with_components);
+  view.signature = source_signature(mesh, view.field, source, with_components);
   const Eigen::VectorXd& r = view.signature.radii;
   // Normalized signatures carry radii in units of d_max; the curves live in mesh units.
   const double scale = options.normalized ? view.signature.dmax : 1.0;

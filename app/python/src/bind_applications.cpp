@@ -87,11 +87,11 @@ void bind_applications(py::module_& m) {
   m.def(
       "compatibility_matrix",
       [](const PyMesh& a, const PyMesh& b, const std::string& kind, int samples, double ls,
-         py::handle sampling, bool normalized, const std::string& method, int threads,
-         py::object progress) {
+         py::handle sampling, bool normalized, double cone_radius, const std::string& method,
+         int threads, py::object progress) {
         CompatibilityOptions o;
         o.kind = parse_compatibility(kind);
-        o.signature = signature_options(samples, ls, sampling, normalized);
+        o.signature = signature_options(samples, ls, sampling, normalized, cone_radius);
         o.method = parse_method(method);
         o.threads = threads;
         return run_long(progress, [&](const Progress& p) {

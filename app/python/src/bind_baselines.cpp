@@ -105,9 +105,9 @@ through gics.WKS(...), gics.HKS(...), gics.HOG(...), gics.Tevs(...), gics.GICS(.
       py::arg("radius") = 0.0, "Tevs et al. 2011: isocontour lengths at small radii.");
   m.def(
       "GICS",
-      [](int samples, double ls, py::handle sampling, bool normalized) {
+      [](int samples, double ls, py::handle sampling, bool normalized, double cone_radius) {
         return std::shared_ptr<Descriptor>(
-            make_gics(signature_options(samples, ls, sampling, normalized)));
+            make_gics(signature_options(samples, ls, sampling, normalized, cone_radius)));
       },
       py::kw_only(), GICS_SIGNATURE_KWARGS,
       "GICS as a Descriptor: a row is the n lengths followed by d_max.");

@@ -40,8 +40,9 @@ void bind_render(py::module_& m) {
          py::object scale, bool transparent, bool overlays, std::string view, py::object camera,
          bool orthographic, std::string colormap, py::object range, std::string up,
          py::object isolines, float line_width, bool flat, int columns, bool own_scale, int best,
-         int samples, double ls, py::handle sampling, bool normalized, std::string method,
-         py::object cache_dir, py::object map_samples, std::string gl, py::object progress) {
+         int samples, double ls, py::handle sampling, bool normalized, double cone_radius,
+         std::string method, py::object cache_dir, py::object map_samples, std::string gl,
+         py::object progress) {
         cli::RenderSceneOptions o;
         o.map_samples = py::str(map_samples).cast<std::string>();
         o.show = layers_of(show);
@@ -58,7 +59,8 @@ void bind_render(py::module_& m) {
         o.flags.ls = ls;
         o.flags.normalized = normalized;
         o.flags.method = method;
-        const SignatureOptions checked = signature_options(samples, ls, sampling, normalized);
+        const SignatureOptions checked =
+            signature_options(samples, ls, sampling, normalized, cone_radius);
         o.flags.sampling = py::isinstance<py::str>(sampling)
                                ? sampling.cast<std::string>()
                                : "pow:" + std::to_string(checked.sampling.exponent);

@@ -37,15 +37,16 @@ big meshes: on refined_elephant (44k vertices) 2000 samples find the full map's 
 within one edge for 50 of 50 sources, from 12x fewer geodesic fields.)doc")
       .def(py::init([](py::handle mesh_or_solver, int samples, int neighbours, int refine,
                        int refine_vertices, int descent_steps, int descent_starts, int n, double ls,
-                       py::handle sampling, bool normalized, const std::string& method, int threads,
-                       py::object cache_dir, py::object progress) {
+                       py::handle sampling, bool normalized, double cone_radius,
+                       const std::string& method, int threads, py::object cache_dir,
+                       py::object progress) {
              const std::filesystem::path cache = cache_dir_of(cache_dir);
              auto t = std::make_shared<PySampledTarget>();
              t->solver = solver_of(mesh_or_solver, method);
              t->options = {samples,         neighbours,    refine,
                            refine_vertices, descent_steps, descent_starts};
              t->descriptor_options.signature =
-                 signature_options(n, ls, sampling, normalized, false);
+                 signature_options(n, ls, sampling, normalized, cone_radius, false);
              t->descriptor_options.threads = threads;
              t->target = run_long(progress, [&](const Progress& p) {
                DescriptorOptions o = t->descriptor_options;
@@ -57,8 +58,8 @@ within one edge for 50 of 50 sources, from 12x fewer geodesic fields.)doc")
            py::arg("mesh"), py::kw_only(), py::arg("samples") = 2000, py::arg("neighbours") = 3,
            py::arg("refine") = 64, py::arg("refine_vertices") = 2048, py::arg("descent_steps") = 64,
            py::arg("descent_starts") = 8, py::arg("n") = 100, py::arg("ls") = 2.0,
-           py::arg("sampling") = "x4", py::arg("normalized") = false, py::arg("method") = "heat",
-           py::arg("threads") = 0, py::arg("cache_dir") = py::none(),
+           py::arg("sampling") = "x4", py::arg("normalized") = false, py::arg("cone_radius") = 0.0,
+           py::arg("method") = "heat", py::arg("threads") = 0, py::arg("cache_dir") = py::none(),
            py::arg("progress") = py::none(),
            "Samples `mesh` (a Mesh or GeodesicSolver) and computes the samples' descriptors with\n"
            "n radii (the signature options of the sources to compare); cache_dir (a folder, or\n"

@@ -40,6 +40,7 @@ py::dict options_dict(const SignatureOptions& o) {
   d["ls"] = o.ls;
   d["sampling"] = o.sampling.name;
   d["normalized"] = o.normalized;
+  d["cone_radius"] = o.cone_radius;
   return d;
 }
 
@@ -68,15 +69,17 @@ void bind_signature(py::module_& m) {
   m.def(
       "signature",
       [](py::handle mesh_or_solver, py::object source, py::object field, int samples, double ls,
-         py::handle sampling, bool normalized, bool components, const std::string& method) {
-        const SignatureOptions o = signature_options(samples, ls, sampling, normalized, components);
+         py::handle sampling, bool normalized, double cone_radius, bool components,
+         const std::string& method, double cone_angle) {
+        const SignatureOptions o =
+            signature_options(samples, ls, sampling, normalized, cone_radius, components);
         if (source.is_none() == field.is_none())
           throw InvalidArgument("give either a source or a field (not both)");
         if (!field.is_none()) {
           const std::shared_ptr<PyMesh> mesh = mesh_of(mesh_or_solver);
           const Eigen::VectorXd f = field_of(*mesh, field);
           py::gil_scoped_release release;
-          return signature(*mesh, f, o);
+          return signature(*mesh, f, o, cone_angle);
         }
         const std::shared_ptr<BoundSolver> solver = solver_of(mesh_or_solver, method);
         const Source s = to_source(source);
@@ -84,17 +87,23 @@ void bind_signature(py::module_& m) {
         return signature(*solver->solver, s, o);
       },
       py::arg("mesh"), py::arg("source") = py::none(), py::kw_only(), py::arg("field") = py::none(),
-      GICS_SIGNATURE_KWARGS, py::arg("components") = true, py::arg("method") = "exact", R"doc(
+      GICS_SIGNATURE_KWARGS, py::arg("components") = true, py::arg("method") = "exact",
+      py::arg("cone_angle") = 0.0, R"doc(
 The GICS of a source (or of a given per-vertex field): isocontour lengths at n radii
 r_i = f(i l_s / n) d_max / f(l_s), f the sampling ("x", "x2", "x4", "pow:P" or an exponent).
 
 mesh: a gics.Mesh (a solver of `method` is made) or a gics.GeodesicSolver (its method is used).
-normalized=True divides radii and lengths by d_max (scale invariant; the paper does not).)doc");
+normalized=True divides radii and lengths by d_max (scale invariant; the paper does not).
+cone_radius=C > 0: below C mean edge lengths the length is theta*r, theta the source's cone angle
+(its angle sum), not the field's level-set polygon (the "r" variants, gics:x4r; issue 19). With
+field= the source is unknown: give its cone angle as cone_angle=.)doc");
 
   m.def(
       "signature_radii",
-      [](double dmax, int samples, double ls, py::handle sampling, bool normalized) {
-        return signature_radii(dmax, signature_options(samples, ls, sampling, normalized));
+      [](double dmax, int samples, double ls, py::handle sampling, bool normalized,
+         double cone_radius) {
+        return signature_radii(dmax,
+                               signature_options(samples, ls, sampling, normalized, cone_radius));
       },
       py::arg("dmax"), py::kw_only(), GICS_SIGNATURE_KWARGS,
       "The n radii of a signature for a given d_max.");
@@ -151,10 +160,10 @@ describes vertices[k]), `dmax` each row's d_max, `unit_radii` the radii for d_ma
   m.def(
       "descriptors",
       [](py::handle mesh_or_solver, py::object vertices, int samples, double ls,
-         py::handle sampling, bool normalized, const std::string& method, int threads,
-         py::object batch, py::object cache_dir, py::object progress) {
+         py::handle sampling, bool normalized, double cone_radius, const std::string& method,
+         int threads, py::object batch, py::object cache_dir, py::object progress) {
         DescriptorOptions o;
-        o.signature = signature_options(samples, ls, sampling, normalized, false);
+        o.signature = signature_options(samples, ls, sampling, normalized, cone_radius, false);
         o.threads = threads;
         const std::shared_ptr<BoundSolver> solver = solver_of(mesh_or_solver, method);
         // Cancellation is checked between batches: small ones where each source costs tens of
@@ -252,8 +261,10 @@ loop does not repeat its first point). closed=True gives (points, is_closed) pai
   m.def(
       "curve_signatures",
       [](py::handle mesh_or_solver, py::iterable curves, int samples, double ls,
-         py::handle sampling, bool normalized, const std::string& method, py::object progress) {
-        const SignatureOptions o = signature_options(samples, ls, sampling, normalized);
+         py::handle sampling, bool normalized, double cone_radius, const std::string& method,
+         py::object progress) {
+        const SignatureOptions o =
+            signature_options(samples, ls, sampling, normalized, cone_radius);
         const std::shared_ptr<BoundSolver> solver = solver_of(mesh_or_solver, method);
         std::vector<SurfacePolyline> lines;
         for (py::handle item : curves) {

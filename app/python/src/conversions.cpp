@@ -125,11 +125,12 @@ std::filesystem::path cache_dir_of(py::handle cache_dir) {
 }
 
 SignatureOptions signature_options(int samples, double ls, py::handle sampling, bool normalized,
-                                   bool components) {
+                                   double cone_radius, bool components) {
   SignatureOptions o;
   o.samples = samples;
   o.ls = ls;
   o.normalized = normalized;
+  o.cone_radius = cone_radius;
   o.components = components;
   if (py::isinstance<py::str>(sampling))
     o.sampling = parse_sampling(sampling.cast<std::string>());

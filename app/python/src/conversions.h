@@ -69,12 +69,12 @@ std::filesystem::path cache_dir_of(py::handle cache_dir);
 /// Signature options from the keyword arguments shared by signature(), descriptors(), ...:
 /// `sampling` is "x", "x2", "x4", "pow:P" or a positive number P.
 SignatureOptions signature_options(int samples, double ls, py::handle sampling, bool normalized,
-                                   bool components = true);
+                                   double cone_radius, bool components = true);
 
 /// Keyword arguments of the signature options, for the binding declarations.
 #define GICS_SIGNATURE_KWARGS                                                \
   py::arg("samples") = 100, py::arg("ls") = 2.0, py::arg("sampling") = "x4", \
-  py::arg("normalized") = false
+  py::arg("normalized") = false, py::arg("cone_radius") = 0.0
 
 /// A vector moved into a numpy array that owns it (no copy).
 template <class T>

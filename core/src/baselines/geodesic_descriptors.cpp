@@ -105,7 +105,15 @@ class Gics final : public Descriptor {
       : options_(std::move(options)), unit_radii_(signature_radii(1.0, options_)) {
     options_.components = false;
   }
-  std::string name() const override { return "gics:" + options_.sampling.name; }
+  std::string name() const override {
+    std::string name = "gics:" + options_.sampling.name;
+    if (options_.cone_radius > 0.0) {
+      char cone[32];
+      std::snprintf(cone, sizeof cone, "r%g", options_.cone_radius);
+      name += cone;
+    }
+    return name;
+  }
   int dimensions() const override { return options_.samples + 1; }
 
   FeatureMatrix compute(const Mesh& mesh, std::span<const int> vertices,

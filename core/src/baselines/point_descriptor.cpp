@@ -78,21 +78,35 @@ std::unique_ptr<Descriptor> make_descriptor(std::string_view name) {
   if (name == "tevs") return make_tevs();
   if (name == "gics") return make_gics();
   if (name.starts_with("gics:x")) {
-    const std::string_view p = name.substr(6);
-    double exponent = 1.0;
-    if (!p.empty()) {
-      const auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), exponent);
-      if (ec != std::errc() || ptr != p.data() + p.size() || !(exponent > 0)) exponent = -1.0;
+    // gics:xP, and gics:xPr[C]: the cone model below C mean edges (kDefaultConeRadius).
+    std::string_view p = name.substr(6), cone;
+    const std::size_t r = p.find('r');
+    bool valid = true;
+    if (r != std::string_view::npos) {
+      cone = p.substr(r + 1);
+      p = p.substr(0, r);
     }
-    if (exponent > 0) {
-      SignatureOptions options;
+    SignatureOptions options;
+    const auto number = [&](std::string_view text, double& value) {
+      const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (ec != std::errc() || ptr != text.data() + text.size() || !(value > 0)) valid = false;
+    };
+    double exponent = 1.0;
+    if (!p.empty()) number(p, exponent);
+    if (r != std::string_view::npos) {
+      options.cone_radius = kDefaultConeRadius;
+      if (!cone.empty()) number(cone, options.cone_radius);
+    }
+    if (valid && std::isfinite(exponent) && std::isfinite(options.cone_radius)) {
       options.sampling = Sampling::power(exponent);
       return make_gics(options);
     }
   }
   std::string message = "unknown descriptor '";
   message += name;
-  message += "' (expected wks, hks, hog, tevs, gics, gics:x, gics:x2, gics:x4 or gics:xP)";
+  message +=
+      "' (expected wks, hks, hog, tevs, gics, gics:x, gics:x2, gics:x4, gics:xP, gics:x4r or "
+      "gics:xPrC)";
   throw InvalidArgument(message);
 }
 

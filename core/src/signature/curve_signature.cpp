@@ -26,7 +26,7 @@ std::vector<Signature> curve_signatures(const GeodesicSolver& solver,
   std::vector<Signature> out(curves.size());
   solver.solve_many(sources,
                     [&](std::size_t i, DistanceField&& field) {
-                      out[i] = signature(solver.mesh(), field.values, options);
+                      out[i] = source_signature(solver.mesh(), field.values, sources[i], options);
                     },
                     {.progress = progress});
   return out;

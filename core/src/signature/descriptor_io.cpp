@@ -23,10 +23,13 @@ std::string fnv1a(const void* data, size_t bytes) {
 }
 
 nlohmann::json options_json(const SignatureOptions& o, Method method) {
-  return {
+  nlohmann::json j = {
       {"samples", o.samples},        {"ls", o.ls},
       {"sampling", o.sampling.name}, {"exponent", o.sampling.function ? 0.0 : o.sampling.exponent},
       {"normalized", o.normalized},  {"method", std::string(to_string(method))}};
+  // Only when set, so that the paper's signatures keep their sidecars and cache keys.
+  if (o.cone_radius > 0.0) j["cone_radius"] = o.cone_radius;
+  return j;
 }
 
 }  // namespace
@@ -79,6 +82,7 @@ Descriptors load_descriptors(const std::filesystem::path& npy) {
     d.options.samples = o.at("samples");
     d.options.ls = o.at("ls");
     d.options.normalized = o.at("normalized");
+    d.options.cone_radius = o.value("cone_radius", 0.0);
     d.options.components = false;
     // A user-given sampling function is not stored: its name and the radii it gave are.
     const double exponent = o.at("exponent");
@@ -106,8 +110,7 @@ Descriptors load_descriptors(const std::filesystem::path& npy) {
 bool descriptors_match(const Descriptors& d, const Mesh& mesh, const SignatureOptions& o,
                        Method method) {
   return d.mesh_checksum == mesh.checksum() && d.method == method &&
-         d.options.samples == o.samples && d.options.ls == o.ls &&
-         d.options.normalized == o.normalized && d.options.sampling.name == o.sampling.name &&
+         same_signature_options(d.options, o) &&
          static_cast<Eigen::Index>(d.vertices.size()) == mesh.n_vertices();
 }
 

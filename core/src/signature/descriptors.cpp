@@ -48,24 +48,27 @@ Descriptors compute_descriptors(const GeodesicSolver& solver, std::span<const in
   const auto rows = static_cast<Eigen::Index>(out.vertices.size());
   out.lengths.resize(rows, sig.samples);
   out.dmax.resize(rows);
+  const Eigen::VectorXd cone_angles =
+      sig.cone_radius > 0.0 ? vertex_angle_sums(mesh) : Eigen::VectorXd();
 
-  detail::parallel_batches(out.vertices.size(), static_cast<size_t>(std::max(1, options.batch)),
-                           options.threads, options.progress, [&](size_t first, size_t last) {
-                             std::vector<Source> sources;
-                             sources.reserve(last - first);
-                             for (size_t k = first; k < last; ++k)
-                               sources.push_back(Source::vertex(out.vertices[k]));
-                             // One worker per batch: the solver runs it on this thread.
-                             solver.solve_many(
-                                 sources,
-                                 [&](size_t i, DistanceField&& field) {
-                                   const auto row = static_cast<Eigen::Index>(first + i);
-                                   const Signature s = gics::signature(mesh, field.values, sig);
-                                   out.lengths.row(row) = s.lengths.transpose().cast<float>();
-                                   out.dmax[row] = s.dmax;
-                                 },
-                                 {.threads = 1});
-                           });
+  detail::parallel_batches(
+      out.vertices.size(), static_cast<size_t>(std::max(1, options.batch)), options.threads,
+      options.progress, [&](size_t first, size_t last) {
+        std::vector<Source> sources;
+        sources.reserve(last - first);
+        for (size_t k = first; k < last; ++k) sources.push_back(Source::vertex(out.vertices[k]));
+        // One worker per batch: the solver runs it on this thread.
+        solver.solve_many(sources,
+                          [&](size_t i, DistanceField&& field) {
+                            const auto row = static_cast<Eigen::Index>(first + i);
+                            const double cone =
+                                sig.cone_radius > 0.0 ? cone_angles[out.vertices[first + i]] : 0.0;
+                            const Signature s = gics::signature(mesh, field.values, sig, cone);
+                            out.lengths.row(row) = s.lengths.transpose().cast<float>();
+                            out.dmax[row] = s.dmax;
+                          },
+                          {.threads = 1});
+      });
   return out;
 }
 
@@ -135,10 +138,6 @@ std::vector<int> parse_vertex_list(std::string_view list, int n_vertices) {
 Descriptors merge_descriptors(std::span<const Descriptors* const> parts) {
   if (parts.empty()) throw InvalidArgument("merge_descriptors: no parts given");
   const Descriptors& first = *parts.front();
-  const auto same_options = [](const SignatureOptions& a, const SignatureOptions& b) {
-    return a.samples == b.samples && a.ls == b.ls && a.normalized == b.normalized &&
-           a.sampling.name == b.sampling.name;
-  };
   struct Row {
     int vertex;
     std::size_t part;
@@ -154,7 +153,7 @@ Descriptors merge_descriptors(std::span<const Descriptors* const> parts) {
     if (d.method != first.method)
       throw InvalidArgument(which + " was computed with " + std::string(to_string(d.method)) +
                             ", part 0 with " + std::string(to_string(first.method)));
-    if (!same_options(d.options, first.options) || d.unit_radii != first.unit_radii ||
+    if (!same_signature_options(d.options, first.options) || d.unit_radii != first.unit_radii ||
         d.lengths.cols() != first.lengths.cols())
       throw InvalidArgument(which + " has other signature options than part 0");
     for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(d.vertices.size()); ++k)

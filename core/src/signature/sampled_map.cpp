@@ -120,8 +120,7 @@ void check(const SampledMapOptions& o) {
 /// Whether `d` holds rows of this solver's mesh and method with these signature options.
 bool describes(const Descriptors& d, const GeodesicSolver& solver, const SignatureOptions& o) {
   return d.mesh_checksum == solver.mesh().checksum() && d.method == solver.method() &&
-         d.options.samples == o.samples && d.options.ls == o.ls &&
-         d.options.normalized == o.normalized && d.options.sampling.name == o.sampling.name;
+         same_signature_options(d.options, o);
 }
 
 /// Descriptors of `vertices` (ascending, not empty): the rows `known` has, the others computed.

@@ -4,10 +4,14 @@
 #include "gics/core/signature/isocontour.h"
 #include "gics/core/support/error.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <span>
+#include <variant>
 
 namespace gics {
 
@@ -54,6 +58,9 @@ Eigen::VectorXd signature_radii(double dmax, const SignatureOptions& options) {
     throw InvalidArgument("signature samples n = " + std::to_string(n) + " above the limit of " +
                           std::to_string(SignatureOptions::kMaxSamples));
   if (!(options.ls > 0)) throw InvalidArgument("l_s must be positive");
+  if (!(options.cone_radius >= 0.0) || !std::isfinite(options.cone_radius))
+    throw InvalidArgument("cone radius must be a finite number of mean edge lengths >= 0, got " +
+                          std::to_string(options.cone_radius));
   const double f_end = options.sampling(options.ls);
   if (!(f_end > 0) || !std::isfinite(f_end))
     throw InvalidArgument("sampling function " + options.sampling.name +
@@ -85,8 +92,76 @@ double largest_finite(const Eigen::VectorXd& field) {
 
 }  // namespace
 
-Signature signature(const Mesh& mesh, const Eigen::VectorXd& field,
-                    const SignatureOptions& options) {
+bool same_signature_options(const SignatureOptions& a, const SignatureOptions& b) {
+  return a.samples == b.samples && a.ls == b.ls && a.normalized == b.normalized &&
+         a.sampling.name == b.sampling.name && a.cone_radius == b.cone_radius;
+}
+
+Eigen::VectorXd vertex_angle_sums(const Mesh& mesh) {
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(mesh.n_vertices());
+  const Eigen::MatrixXd& V = mesh.V();
+  const Eigen::MatrixXi& F = mesh.F();
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d a = V.row(F(f, k)), b = V.row(F(f, (k + 1) % 3)),
+                            c = V.row(F(f, (k + 2) % 3));
+      // atan2 of |u × v| and u·v: accurate for angles near 0 and π, where acos is not.
+      const Eigen::Vector3d u = b - a, v = c - a;
+      theta[F(f, k)] += std::atan2(u.cross(v).norm(), u.dot(v));
+    }
+  return theta;
+}
+
+namespace {
+
+/// Whether the edge from a to b has a face on one side only.
+bool boundary_edge(const Mesh& mesh, int a, int b) {
+  const TriMesh& m = mesh.halfedges();
+  const auto h = m.find_halfedge(m.vertex_handle(static_cast<unsigned>(a)),
+                                 m.vertex_handle(static_cast<unsigned>(b)));
+  return h.is_valid() && m.is_boundary(m.edge_handle(h));
+}
+
+double vertex_angle_sum(const Mesh& mesh, int v) {
+  double theta = 0.0;
+  const Eigen::MatrixXd& V = mesh.V();
+  const TriMesh& m = mesh.halfedges();
+  for (const auto h : m.voh_range(m.vertex_handle(static_cast<unsigned>(v)))) {
+    if (m.is_boundary(h)) continue;
+    const Eigen::Vector3d a = V.row(v), b = V.row(m.to_vertex_handle(h).idx()),
+                          c = V.row(m.to_vertex_handle(m.next_halfedge_handle(h)).idx());
+    const Eigen::Vector3d u = b - a, w = c - a;
+    theta += std::atan2(u.cross(w).norm(), u.dot(w));
+  }
+  return theta;
+}
+
+}  // namespace
+
+double source_cone_angle(const Mesh& mesh, const Source& source) {
+  if (source.elements.size() != 1) return 0.0;
+  const SourceElement& e = source.elements.front();
+  if (const int* v = std::get_if<int>(&e)) return vertex_angle_sum(mesh, *v);
+  const SurfacePoint* p = std::get_if<SurfacePoint>(&e);
+  if (p == nullptr) return 0.0;  // a polyline
+  int zeros = 0, corner = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (p->bary[k] == 0.0) ++zeros;
+    if (p->bary[k] == 1.0) corner = k;
+  }
+  if (corner >= 0) return vertex_angle_sum(mesh, mesh.F()(p->face, corner));
+  if (zeros == 1) {
+    for (int k = 0; k < 3; ++k)
+      if (p->bary[k] == 0.0)
+        return boundary_edge(mesh, mesh.F()(p->face, (k + 1) % 3), mesh.F()(p->face, (k + 2) % 3))
+                   ? std::numbers::pi
+                   : 2.0 * std::numbers::pi;
+  }
+  return 2.0 * std::numbers::pi;
+}
+
+Signature signature(const Mesh& mesh, const Eigen::VectorXd& field, const SignatureOptions& options,
+                    double cone_angle) {
   Signature s;
   // Kept in s (in memory anyway), not in a local that lives across the calls below: GCC then
   // held the running maximum of the loop in memory too, a store-to-load chain per vertex
@@ -98,6 +173,14 @@ Signature signature(const Mesh& mesh, const Eigen::VectorXd& field,
       mesh, field, std::span<const double>(s.radii.data(), s.radii.size()), options.components);
   s.lengths = std::move(measures.lengths);
   s.components = std::move(measures.components);
+  if (options.cone_radius > 0.0) {
+    if (!(cone_angle > 0.0) || !std::isfinite(cone_angle))
+      throw InvalidArgument(
+          "signature: the cone model (cone_radius) needs a single point or vertex source");
+    const double limit = options.cone_radius * mesh.mean_edge_length();
+    for (Eigen::Index i = 0; i < s.radii.size() && s.radii[i] < limit; ++i)
+      s.lengths[i] = cone_angle * s.radii[i];
+  }
   if (options.normalized) {
     s.lengths /= s.dmax;
     s.radii /= s.dmax;
@@ -105,9 +188,18 @@ Signature signature(const Mesh& mesh, const Eigen::VectorXd& field,
   return s;
 }
 
+Signature source_signature(const Mesh& mesh, const Eigen::VectorXd& field, const Source& source,
+                           const SignatureOptions& options) {
+  const double cone = options.cone_radius > 0.0 ? source_cone_angle(mesh, source) : 0.0;
+  if (cone > 0.0) return signature(mesh, field, options, cone);
+  SignatureOptions without = options;
+  without.cone_radius = 0.0;
+  return signature(mesh, field, without);
+}
+
 Signature signature(const GeodesicSolver& solver, const Source& source,
                     const SignatureOptions& options) {
-  return signature(solver.mesh(), solver.solve(source).values, options);
+  return source_signature(solver.mesh(), solver.solve(source).values, source, options);
 }
 
 namespace {

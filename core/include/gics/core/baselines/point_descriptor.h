@@ -102,8 +102,11 @@ std::unique_ptr<Descriptor> make_tevs(TevsOptions options = {});
 std::unique_ptr<Descriptor> make_gics(SignatureOptions options = {});
 
 /// A descriptor by CLI name with default options: "wks", "hks", "hog", "tevs", "gics" (= x4),
-/// "gics:x", "gics:x2", "gics:x4" or "gics:xP" for any positive P. Throws InvalidArgument
-/// listing the valid names.
+/// "gics:x", "gics:x2", "gics:x4" or "gics:xP" for any positive P (the paper's GICS), and
+/// "gics:xPr" / "gics:xPrC": GICS with the cone model below C mean edge lengths
+/// (SignatureOptions::cone_radius; C = kDefaultConeRadius when omitted), the variant for
+/// independently remeshed shapes (docs/RESULTS.md §8). Throws InvalidArgument listing the
+/// valid names.
 std::unique_ptr<Descriptor> make_descriptor(std::string_view name);
 
 }  // namespace gics

@@ -16,8 +16,9 @@
 namespace gics {
 
 /// The signature of each curve, its field solved with `solver` (batched through solve_many).
-/// Throws InvalidArgument naming the curve when one is not a valid polyline on the solver's
-/// mesh, Cancelled when `progress` returns false.
+/// options.cone_radius does not apply: a curve has no cone (source_signature()). Throws
+/// InvalidArgument naming the curve when one is not a valid polyline on the solver's mesh,
+/// Cancelled when `progress` returns false.
 std::vector<Signature> curve_signatures(const GeodesicSolver& solver,
                                         std::span<const SurfacePolyline> curves,
                                         const SignatureOptions& options = {},

@@ -30,6 +30,10 @@ struct Sampling {
 /// ("sampling: unknown function 'x3' ...").
 Sampling parse_sampling(std::string_view name);
 
+/// The cone radius of the "r" variants (gics:x4r, --cone-radius without a value), in mean edge
+/// lengths: the one chosen on the remeshed-TOSCA study (docs/RESULTS.md §8).
+inline constexpr double kDefaultConeRadius = 1.0;
+
 struct SignatureOptions {
   /// The largest n accepted: a thousand times the paper's 100, far above any use, and small
   /// enough that n radii of every vertex of a large mesh are not asked for by a typo.
@@ -40,7 +44,26 @@ struct SignatureOptions {
   bool normalized = false;  ///< radii and lengths divided by d_max: scale invariant (off in
                             ///< the paper, whose lengths are absolute)
   bool components = true;   ///< also count the components at each radius
+  /// The cone model of the source's star (issue 19; 0 = off, the paper's GICS): at radii below
+  /// cone_radius mean edge lengths of the mesh, the length is θ·r, θ the source's cone angle
+  /// (source_cone_angle), instead of the level-set polygon of the field. θ·r is the exact
+  /// isocurve length of the polyhedral surface inside the source's star; the polygon of a
+  /// field's vertex values there is a chord polygon of the triangulation (and, for heat
+  /// geodesics, of the smoothed field), which changes when the shape is remeshed. Polylines
+  /// and sets have no cone and keep the field's lengths (source_signature()).
+  double cone_radius = 0.0;
 };
+
+/// Whether two option sets give the same signatures (n, l_s, f by name, normalization, cone).
+bool same_signature_options(const SignatureOptions& a, const SignatureOptions& b);
+
+/// The cone angle of a point source: a vertex's angle sum (2π on a flat interior vertex, the
+/// sector's angle on the boundary), 2π at a point inside a face or on an interior edge, π on a
+/// boundary edge. 0 for polylines and sets of several elements, which have no cone.
+double source_cone_angle(const Mesh& mesh, const Source& source);
+
+/// The #V angle sums of the vertices (sums of their corner angles).
+Eigen::VectorXd vertex_angle_sums(const Mesh& mesh);
 
 /// A signature: radii, lengths l(r_i), component counts c(r_i) and d_max of one source.
 struct Signature {
@@ -54,12 +77,20 @@ struct Signature {
 /// before anything is allocated), l_s <= 0, or an f that is not increasing or has f(l_s) <= 0.
 Eigen::VectorXd signature_radii(double dmax, const SignatureOptions& options = {});
 
-/// The signature of a distance field (#V values). Throws InvalidArgument when the field has
-/// no positive finite value.
+/// The signature of a distance field (#V values). `cone_angle` is the source's
+/// (source_cone_angle), read only when options.cone_radius > 0 (source_signature() finds it).
+/// Throws InvalidArgument when the field has no positive finite value, and for a cone model
+/// without a positive cone angle.
 Signature signature(const Mesh& mesh, const Eigen::VectorXd& field,
-                    const SignatureOptions& options = {});
+                    const SignatureOptions& options = {}, double cone_angle = 0.0);
 
-/// Solves the source's field with `solver`, then signature().
+/// The signature of `source`'s field: signature() with the source's cone angle, and without the
+/// cone model for sources that have none (polylines and sets: their level sets near the source
+/// are not circles). The one rule the library, the CLI, the viewer and Python share.
+Signature source_signature(const Mesh& mesh, const Eigen::VectorXd& field, const Source& source,
+                           const SignatureOptions& options = {});
+
+/// Solves the source's field with `solver`, then source_signature().
 Signature signature(const GeodesicSolver& solver, const Source& source,
                     const SignatureOptions& options = {});
 
