@@ -15,6 +15,7 @@
 #include "gics/core/geodesic/exact_solver.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/mesh/subdivision.h"
+#include "gics/core/signature/signature.h"
 
 #include <benchmark/benchmark.h>
 #include "cgal_mesh.h"
@@ -87,6 +88,31 @@ void BM_ExactSolveMany(benchmark::State& state, const std::string& name) {
                       {.threads = threads});
   });
   state.counters["peak_rss_MiB"] = gics::bench::peak_rss_mib();
+}
+
+/// solve_field() per source, and ExactField::level_set_lengths at the 100 x⁴ radii of the
+/// source's signature: what an exact-arc signature would cost on top of the field.
+void BM_ExactLevelSets(benchmark::State& state, const std::string& name) {
+  const Case& c = get_case(name);
+  const gics::ExactSolver solver(c.mesh);
+  std::vector<gics::ExactField> fields;
+  const double field_ms = gics::bench::ms_per_item(state, 1, [&] {
+    fields.clear();
+    for (std::size_t k = 0; k < 8 && k < c.sources.size(); ++k)
+      fields.push_back(solver.solve_field(c.sources[k]));
+  });
+  double lengths_ms = 0.0;
+  for (const gics::ExactField& f : fields) {
+    const double dmax = f.vertices().values.maxCoeff();
+    const Eigen::VectorXd radii = gics::signature_radii(dmax);
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(
+        f.level_set_lengths({radii.data(), static_cast<std::size_t>(radii.size())}));
+    lengths_ms += ms_since(t0);
+  }
+  state.counters["solve_field_ms"] = field_ms / static_cast<double>(fields.size());
+  state.counters["lengths_ms"] = lengths_ms / static_cast<double>(fields.size());
+  state.counters["ratio"] = lengths_ms / field_ms;
 }
 
 /// CGAL per source (tree built from scratch, as a one-source query needs), and the largest
@@ -173,6 +199,11 @@ int main(int argc, char** argv) {
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("Ratio/" + name).c_str(), BM_Ratio, name)->Iterations(1);
+    if (name == std::string("man_6890"))
+      benchmark::RegisterBenchmark(("ExactLevelSets/" + name).c_str(), BM_ExactLevelSets, name)
+          ->Iterations(1)
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
   }
   benchmark::RegisterBenchmark("ExactBig", BM_ExactBig)
       ->Arg(1)

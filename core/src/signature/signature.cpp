@@ -139,6 +139,7 @@ double vertex_angle_sum(const Mesh& mesh, int v) {
 }  // namespace
 
 double source_cone_angle(const Mesh& mesh, const Source& source) {
+  validate(source, mesh);  // ids and barycentrics are read below
   if (source.elements.size() != 1) return 0.0;
   const SourceElement& e = source.elements.front();
   if (const int* v = std::get_if<int>(&e)) return vertex_angle_sum(mesh, *v);

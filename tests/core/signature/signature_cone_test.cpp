@@ -150,6 +150,7 @@ TEST(SignatureCone, ConeAnglesOfPointSources) {
   const Source line = Source::polyline({{vertex_point(plane, 6), vertex_point(plane, 7)}});
   EXPECT_EQ(source_cone_angle(plane, line), 0.0);
   EXPECT_EQ(source_cone_angle(plane, Source{{6, 7}}), 0.0);
+  EXPECT_THROW(source_cone_angle(plane, Source::vertex(plane.n_vertices())), InvalidArgument);
 }
 
 TEST(SignatureCone, SourcesWithoutAConeKeepTheFieldsLengths) {
