@@ -20,6 +20,7 @@ import argparse
 import os
 import pathlib
 import sys
+import tempfile
 
 import numpy as np
 
@@ -91,7 +92,8 @@ def main():
     parser.add_argument("--pairs", type=int, default=0,
                         help="only every k-th pair, k chosen to keep this many (0: all)")
     parser.add_argument("--data", default=str(data / "tosca_5k_bcicp"))
-    parser.add_argument("--cache", default="/tmp/gics-remeshed-screen")
+    parser.add_argument("--cache", default=str(pathlib.Path(tempfile.gettempdir()) /
+                                                    "gics-remeshed-screen"))
     args = parser.parse_args()
     folder = pathlib.Path(args.data)
     v = screen.make_variant("base-cone1-x4" if args.cone else "base-x4")

@@ -25,6 +25,7 @@ import json
 import os
 import pathlib
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -224,7 +225,8 @@ def main():
     parser.add_argument("--queries", type=int, default=100)
     parser.add_argument("--classes", nargs="+", default=remeshed_study.CLASSES)
     parser.add_argument("--data", default=str(data / "tosca_5k_bcicp"))
-    parser.add_argument("--cache", default="/tmp/gics-remeshed-screen")
+    parser.add_argument("--cache", default=str(pathlib.Path(tempfile.gettempdir()) /
+                                                    "gics-remeshed-screen"))
     parser.add_argument("--json")
     args = parser.parse_args()
     folder = pathlib.Path(args.data)

@@ -97,18 +97,23 @@ bool same_signature_options(const SignatureOptions& a, const SignatureOptions& b
          a.sampling.name == b.sampling.name && a.cone_radius == b.cone_radius;
 }
 
+namespace {
+
+/// The angle at corner a of triangle abc: atan2 of |u × v| and u·v, accurate near 0 and π,
+/// where acos is not.
+double corner_angle(const Eigen::MatrixXd& V, int a, int b, int c) {
+  const Eigen::Vector3d p = V.row(a), u = V.row(b).transpose() - p, v = V.row(c).transpose() - p;
+  return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
+}  // namespace
+
 Eigen::VectorXd vertex_angle_sums(const Mesh& mesh) {
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(mesh.n_vertices());
-  const Eigen::MatrixXd& V = mesh.V();
   const Eigen::MatrixXi& F = mesh.F();
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d a = V.row(F(f, k)), b = V.row(F(f, (k + 1) % 3)),
-                            c = V.row(F(f, (k + 2) % 3));
-      // atan2 of |u × v| and u·v: accurate for angles near 0 and π, where acos is not.
-      const Eigen::Vector3d u = b - a, v = c - a;
-      theta[F(f, k)] += std::atan2(u.cross(v).norm(), u.dot(v));
-    }
+    for (int k = 0; k < 3; ++k)
+      theta[F(f, k)] += corner_angle(mesh.V(), F(f, k), F(f, (k + 1) % 3), F(f, (k + 2) % 3));
   return theta;
 }
 
@@ -122,17 +127,14 @@ bool boundary_edge(const Mesh& mesh, int a, int b) {
   return h.is_valid() && m.is_boundary(m.edge_handle(h));
 }
 
+/// vertex_angle_sums() of one vertex, from its own faces only.
 double vertex_angle_sum(const Mesh& mesh, int v) {
   double theta = 0.0;
-  const Eigen::MatrixXd& V = mesh.V();
   const TriMesh& m = mesh.halfedges();
-  for (const auto h : m.voh_range(m.vertex_handle(static_cast<unsigned>(v)))) {
-    if (m.is_boundary(h)) continue;
-    const Eigen::Vector3d a = V.row(v), b = V.row(m.to_vertex_handle(h).idx()),
-                          c = V.row(m.to_vertex_handle(m.next_halfedge_handle(h)).idx());
-    const Eigen::Vector3d u = b - a, w = c - a;
-    theta += std::atan2(u.cross(w).norm(), u.dot(w));
-  }
+  for (const auto h : m.voh_range(m.vertex_handle(static_cast<unsigned>(v))))
+    if (!m.is_boundary(h))
+      theta += corner_angle(mesh.V(), v, m.to_vertex_handle(h).idx(),
+                            m.to_vertex_handle(m.next_halfedge_handle(h)).idx());
   return theta;
 }
 
