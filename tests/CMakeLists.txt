@@ -178,6 +178,22 @@ add_test(NAME core_layers_self_test
          COMMAND ${CMAKE_COMMAND} -DSELF_TEST=${CMAKE_CURRENT_BINARY_DIR}/core_layers_fixture
                  -P ${PROJECT_SOURCE_DIR}/cmake/CheckCoreLayers.cmake)
 set_tests_properties(core_layers core_layers_self_test PROPERTIES LABELS fast)
+# Structure: the front ends (app/cli, app/viewer, app/python) share code only through
+# app/common/, and CLI11, Qt and pybind11 stay in their front end (app/README.md).
+add_test(NAME app_layers COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckAppLayers.cmake)
+add_test(NAME app_layers_self_test
+         COMMAND ${CMAKE_COMMAND} -DSELF_TEST=${CMAKE_CURRENT_BINARY_DIR}/app_layers_fixture
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckAppLayers.cmake)
+set_tests_properties(app_layers app_layers_self_test PROPERTIES LABELS fast)
+
+# Documentation: docs/reference/cli.md is generated from the help texts (scripts/gen-docs) and
+# fails here when a help text changed without it.
+if(Python3_EXECUTABLE AND NOT GICS_SANITIZE)
+  add_test(NAME docs_cli_reference
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/gen-docs --check --gics $<TARGET_FILE:gics>)
+  set_tests_properties(docs_cli_reference PROPERTIES LABELS fast)
+endif()
 
 # Style: the tree keeps .clang-format's layout (STYLE.md §7).
 add_test(NAME clang_format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format)
@@ -270,6 +286,20 @@ if(GICS_PYTHON)
            COMMAND ${CMAKE_BINARY_DIR}/app/python/gics-dataset descriptors --help)
   set_tests_properties(python_gics_dataset_entry_point PROPERTIES LABELS fast
                        PASS_REGULAR_EXPRESSION "--scheduler" ENVIRONMENT "${GICS_PYTHON_TEST_ENV}")
+  # Documentation (docs/): the site built with its docstring, reference and link checks, and
+  # the guide's code blocks run as a reader runs them. Not under the sanitizers: they test the
+  # documentation, which the plain build has already checked.
+  if(NOT GICS_SANITIZE)
+    add_test(NAME docs_site COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/build_site.py
+                                    --out ${CMAKE_BINARY_DIR}/docs)
+    set_tests_properties(docs_site PROPERTIES LABELS fast TIMEOUT 300 SKIP_RETURN_CODE 77
+                         ENVIRONMENT "${GICS_PYTHON_TEST_ENV}")
+    file(GLOB GICS_GUIDE_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/guide/*.md)
+    add_test(NAME docs_guide COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_guide.py
+                                     --build ${CMAKE_BINARY_DIR} --data ${GICS_DATA} ${GICS_GUIDE_PAGES})
+    set_tests_properties(docs_guide PROPERTIES LABELS fast TIMEOUT 900 ENVIRONMENT
+                         "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/docs_guide_cache")
+  endif()
   foreach(_example two_shapes geodesic_field)
     add_test(NAME python_example_${_example}
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/${_example}.py

@@ -1,22 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
+#include "progress_bar.h"
 
-#include "gics/core/mesh/mesh_io.h"
-#include "gics/core/support/error.h"
+#include "gics/app/target_map.h"
+#include "gics/core/signature/sampled_map.h"
 
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <string>
 
 namespace gics::cli {
-
-BuiltMesh load_input_mesh(const WorkLimits& limits, const std::string& path,
-                          const BuildOptions& options) {
-  return load_mesh(path, options, limits.read);
-}
-
-double descriptor_bytes(double rows, int samples) {
-  return rows * (8.0 * samples + 16.0);
-}
 
 CLI::Option* add_threads_option(CLI::App* cmd, int& threads) {
   return cmd
@@ -48,20 +42,7 @@ CLI::Option* add_source_option(CLI::App* cmd, std::vector<std::string>& specs) {
       ->take_all();
 }
 
-Source parse_sources(const std::vector<std::string>& specs, const Mesh& mesh) {
-  Source source;
-  for (const std::string& spec : specs)
-    for (SourceElement& element : parse_source(spec, mesh).elements)
-      source.elements.push_back(std::move(element));
-  return source;
-}
-
-void check_source_files(const std::vector<std::string>& specs) {
-  for (const std::string& spec : specs)
-    if (spec.starts_with("poly:") && spec.size() > 5) check_polyline_file(spec.substr(5));
-}
-
-void add_signature_flags(CLI::App* cmd, SignatureFlags& flags) {
+void add_signature_flags(CLI::App* cmd, app::SignatureFlags& flags) {
   cmd->add_option("-n,--samples", flags.samples,
                   "Number of radii n, 1 to " + std::to_string(SignatureOptions::kMaxSamples))
       ->capture_default_str();
@@ -102,19 +83,86 @@ CLI::Option* add_method_option(CLI::App* cmd, std::string& method) {
   return cmd->add_option("-m,--method", method, help)->capture_default_str();
 }
 
-SignatureOptions to_signature_options(const SignatureFlags& flags) {
-  SignatureOptions o;
-  o.samples = flags.samples;
-  o.ls = flags.ls;
-  o.normalized = flags.normalized;
-  o.cone_radius = flags.cone_radius;
-  try {
-    o.sampling = parse_sampling(flags.sampling);
-  } catch (const InvalidArgument& e) {
-    throw InvalidArgument(std::string("--") + e.what());  // "--sampling: ..."
-  }
-  signature_radii(1.0, o);  // validates n and l_s now, before any work
-  return o;
+void add_work_limit_options(CLI::App& app, app::WorkLimits& limits) {
+  app.add_option("--max-faces", limits.read.max_faces,
+                 "Refuse mesh files that declare more faces (or vertices) than this, before "
+                 "reading them")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--max-memory", limits.max_memory,
+                 "Refuse work whose estimated memory exceeds SIZE (e.g. 8G, 512M; default: half "
+                 "the physical memory), checked before the work starts")
+      ->transform(CLI::AsSizeValue(false));
+}
+
+// The help text below names the defaults.
+static_assert(kSampledMapFrom == 20'000 && kSampledMapSamples == 2'000,
+              "update the --map-samples help text");
+
+CLI::Option* add_map_samples_option(CLI::App* cmd, std::string& value) {
+  return cmd
+      ->add_option("--map-samples", value,
+                   "Vertices whose descriptors the map is computed from: auto (2000 "
+                   "farthest-point\nsamples on targets of 20000 vertices or more, else all), all, "
+                   "or a count. A\nsampled map is exact at the samples and around the 64 best, "
+                   "interpolated\nelsewhere (docs/RESULTS.md section 6)")
+      ->capture_default_str();
+}
+
+void add_render_scene_options(CLI::App* cmd, app::RenderSceneOptions& c) {
+  cmd->add_option("meshes", c.meshes, "Mesh files; the source lies on the first")->required();
+  cmd->add_option("--show", c.show,
+                  "Layers, comma-separated or repeated: field, signature-distance, isolines, "
+                  "curves, wireframe");
+  add_source_option(cmd, c.sources)->required(false);
+  cmd->add_option(
+      "--scalar", c.scalars,
+      "Colour each mesh by per-vertex values from a .npy (one file per mesh, in order), e.g. the\n"
+      "per-vertex output of 'gics stability'");
+  // The viewer's default: the heatmap needs every vertex's signature, ~100x slower with exact.
+  c.flags.method = "heat";
+  add_signature_flags(cmd, c.flags);
+  cmd->add_option("--colormap", c.colormap, "viridis, magma, coolwarm, turbo or grey")
+      ->capture_default_str();
+  cmd->add_option("--range", c.range,
+                  "MIN,MAX of the colour scale (default: the finite range, shared by all shapes)");
+  cmd->add_option("--up", c.up,
+                  "Axis of the meshes drawn upward: +x, -x, +y, -y, +z, -z, or auto: per mesh, +y\n"
+                  "or +z, whichever has the widest lowest 2% slab (shapes stand on their feet;\n"
+                  "+y for spot and bob, +z for TOSCA)")
+      ->capture_default_str();
+  cmd->add_option("--isolines", c.isolines,
+                  "Isocontours drawn: a count, at signature radii spread evenly in radius, or all\n"
+                  "(every signature radius)")
+      ->capture_default_str();
+  cmd->add_option("--line-width", c.line_width,
+                  "Width of isocontours and isolines in pixels (at 1280x720; exports scale it)")
+      ->capture_default_str();
+  cmd->add_flag("--flat", c.flat, "Flat shading");
+  cmd->add_option("--columns", c.columns, "Grid columns (default: the largest cells)");
+  cmd->add_flag("--own-scale", c.own_scale,
+                "Frame each shape in its own cell (per-cell cameras) instead of one shared scale");
+  cmd->add_option("--best", c.best, "Best matches marked on each shape for signature-distance")
+      ->capture_default_str();
+  cmd->add_option("--cache-dir", c.cache_dir, "Descriptor cache folder (default: the user cache)");
+  cmd->add_flag("--no-cache", c.no_cache,
+                "Compute descriptors without reading or writing the cache");
+  add_map_samples_option(cmd, c.map_samples);
+}
+
+app::RenderScene build_render_scene(const app::RenderSceneOptions& o,
+                                    const app::WorkLimits& limits) {
+  app::SceneInput input = app::load_scene_input(o, limits);
+  std::vector<std::string> labels;
+  for (const std::string& name : input.names)
+    labels.push_back(std::filesystem::path(name).filename().string());
+  // One bar a mesh, labelled with its file name; the first one makes Ctrl-C cancel.
+  const app::MeshProgress bars = [&labels](std::size_t mesh) -> Progress {
+    install_interrupt_handler();
+    auto bar = std::make_shared<ProgressBar>(labels[mesh]);
+    return [bar](double f) { return bar->update(f); };
+  };
+  return app::build_render_scene(o, std::move(input), limits, bars);
 }
 
 }  // namespace gics::cli

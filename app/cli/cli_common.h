@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: MIT
-// Options and parsing shared by several `gics` subcommands.
+// Command-line options shared by several `gics` subcommands (CLI11), each filling a value of the
+// shared layer (app/common/: gics::app), which does the checking and the work.
 #pragma once
 
-#include "work_limits.h"
-
-#include "gics/core/geodesic/geodesic.h"
-#include "gics/core/geodesic/source.h"
-#include "gics/core/signature/signature.h"
+#include "gics/app/render_scene.h"
+#include "gics/app/signature_flags.h"
+#include "gics/app/work_limits.h"
 
 #include <CLI/CLI.hpp>
 
@@ -15,13 +14,9 @@
 
 namespace gics::cli {
 
-/// load_mesh() with the run's --max-faces: every mesh the CLI reads goes through it.
-BuiltMesh load_input_mesh(const WorkLimits& limits, const std::string& path,
-                          const BuildOptions& options = {});
-
-/// Memory of a descriptor matrix of `rows` vertices and n samples: the float32 lengths, their
-/// row-major copy for the file, d_max and ids: rows × (8 n + 16) bytes.
-double descriptor_bytes(double rows, int samples);
+/// Adds --max-faces and --max-memory to the top-level app; with app.fallthrough() they may
+/// also follow the subcommand.
+void add_work_limit_options(CLI::App& app, app::WorkLimits& limits);
 
 /// Adds -j/--threads: 0 means one per core; more than four per core are capped (TBB's arena
 /// crashed at -j 70000); a negative count is a usage error.
@@ -35,28 +30,20 @@ CLI::Option* add_source_option(CLI::App* cmd, std::vector<std::string>& specs);
 /// meshes), heat for commands that solve one field per vertex of whole shapes.
 CLI::Option* add_method_option(CLI::App* cmd, std::string& method);
 
-/// The union of the parsed sources (a set source when there are several).
-Source parse_sources(const std::vector<std::string>& specs, const Mesh& mesh);
-
-/// Checks what can be checked of the sources without the mesh, before loading it: that each
-/// poly:FILE is a regular file within kMaxPolylineFileBytes. Throws IoError.
-void check_source_files(const std::vector<std::string>& specs);
-
-/// Signature and geodesic flags as typed on the command line.
-struct SignatureFlags {
-  int samples = 100;
-  std::string sampling = "x4";
-  double ls = 2.0;
-  bool normalized = false;
-  double cone_radius = 0.0;      ///< --cone-radius: the cone model below this many mean edges
-  std::string method = "exact";  ///< descriptors and distance-map set "heat"
-};
-
 /// Adds --samples (1 to SignatureOptions::kMaxSamples), --sampling, --ls, --normalized,
 /// --cone-radius and --method (flags.method its default).
-void add_signature_flags(CLI::App* cmd, SignatureFlags& flags);
+void add_signature_flags(CLI::App* cmd, app::SignatureFlags& flags);
 
-/// Throws InvalidArgument on a bad sampling name ("x", "x2", "x4" or "pow:P") or n out of range.
-SignatureOptions to_signature_options(const SignatureFlags& flags);
+/// Adds --map-samples (auto, all or a count; "auto" by default).
+CLI::Option* add_map_samples_option(CLI::App* cmd, std::string& value);
+
+/// Adds the options of app::RenderSceneOptions (`gics render` and `gics figure`), the mesh
+/// files and --show included.
+void add_render_scene_options(CLI::App* cmd, app::RenderSceneOptions& o);
+
+/// app::load_scene_input() then app::build_render_scene(), with a progress bar on stderr for
+/// each mesh's descriptors and Ctrl-C cancelling them.
+app::RenderScene build_render_scene(const app::RenderSceneOptions& o,
+                                    const app::WorkLimits& limits);
 
 }  // namespace gics::cli

@@ -2,8 +2,8 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "curve_files.h"
-#include "output_paths.h"
 
+#include "gics/app/output_paths.h"
 #include "gics/core/applications/crest_lines.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/support/error.h"
@@ -23,7 +23,7 @@ struct CrestLinesCommand {
   std::string out;
 };
 
-void run(const CrestLinesCommand& c, const WorkLimits& limits) {
+void run(const CrestLinesCommand& c, const app::WorkLimits& limits) {
   CrestLineOptions options;
   options.threshold = c.threshold;
   options.min_length = c.min_length;
@@ -33,8 +33,8 @@ void run(const CrestLinesCommand& c, const WorkLimits& limits) {
   else if (c.type != "both")
     throw InvalidArgument("--type '" + c.type + "': expected ridge, valley or both");
   check_curvature_options(options.curvature);
-  check_output_folder(c.out);
-  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
+  app::check_output_folder(c.out);
+  const Mesh mesh = app::load_input_mesh(limits, c.mesh).mesh;
   const CrestLines lines = crest_lines(mesh, options);
   write_crest_folder(c.out, lines);
   std::cout << lines.count(CrestType::ridge) << " ridges, " << lines.count(CrestType::valley)
@@ -43,7 +43,7 @@ void run(const CrestLinesCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_crest_lines_command(CLI::App& app, const WorkLimits& limits) {
+void add_crest_lines_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<CrestLinesCommand>();
   CLI::App* cmd = app.add_subcommand(
       "crest-lines",

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
-#include "output_paths.h"
 
+#include "gics/app/output_paths.h"
 #include "gics/core/mesh/decimation.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/support/atomic_file.h"
@@ -21,13 +21,13 @@ struct DecimateCommand {
   bool allow_flips = false;
 };
 
-void run(const DecimateCommand& c, const WorkLimits& limits) {
+void run(const DecimateCommand& c, const app::WorkLimits& limits) {
   const std::filesystem::path out = c.out;
   if (out.extension() != ".off")
     throw InvalidArgument("--out: " + c.out + " must end in .off (the mesh is written as OFF)");
-  check_output_file(out);
-  check_output_file(vertex_map_path(out));
-  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
+  app::check_output_file(out);
+  app::check_output_file(vertex_map_path(out));
+  const Mesh mesh = app::load_input_mesh(limits, c.mesh).mesh;
   const Decimation d = decimate(mesh, c.vertices, {.prevent_normal_flips = !c.allow_flips});
   // The mesh and its map together or not at all: a mesh without its map would be read by
   // `gics stability` against a stale map of an earlier run.
@@ -43,7 +43,7 @@ void run(const DecimateCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_decimate_command(CLI::App& app, const WorkLimits& limits) {
+void add_decimate_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<DecimateCommand>();
   CLI::App* cmd = app.add_subcommand(
       "decimate",

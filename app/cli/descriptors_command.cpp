@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
-#include "output_paths.h"
 #include "progress_bar.h"
 
+#include "gics/app/output_paths.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/descriptor_io.h"
 #include "gics/core/support/error.h"
@@ -18,27 +18,27 @@ namespace {
 struct DescriptorsCommand {
   std::string mesh;
   std::string vertices;
-  SignatureFlags flags;
+  app::SignatureFlags flags;
   int threads = 0;
   std::string out;
 };
 
-void run(const DescriptorsCommand& c, const WorkLimits& limits) {
+void run(const DescriptorsCommand& c, const app::WorkLimits& limits) {
   DescriptorOptions options;
-  options.signature = to_signature_options(c.flags);
+  options.signature = app::to_signature_options(c.flags);
   options.threads = c.threads;
   const Method method = parse_method(c.flags.method);
   if (std::filesystem::path(c.out).extension() != ".npy")
     throw InvalidArgument(c.out + ": descriptor files end in .npy");
-  check_output_file(c.out);
-  check_output_file(sidecar_path(c.out));
-  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
+  app::check_output_file(c.out);
+  app::check_output_file(sidecar_path(c.out));
+  const Mesh mesh = app::load_input_mesh(limits, c.mesh).mesh;
   const std::vector<int> vertices =
       c.vertices.empty() ? std::vector<int>{} : parse_vertex_list(c.vertices, mesh.n_vertices());
   const auto rows = static_cast<double>(vertices.empty() ? mesh.n_vertices() : vertices.size());
-  check_memory(limits, descriptor_bytes(rows, options.signature.samples),
-               "descriptors of " + std::to_string(static_cast<long long>(rows)) + " vertices x " +
-                   std::to_string(options.signature.samples) + " samples");
+  app::check_memory(limits, app::descriptor_bytes(rows, options.signature.samples),
+                    "descriptors of " + std::to_string(static_cast<long long>(rows)) +
+                        " vertices x " + std::to_string(options.signature.samples) + " samples");
   const auto solver = make_solver(mesh, method);
   install_interrupt_handler();
   Descriptors d;
@@ -52,7 +52,7 @@ void run(const DescriptorsCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_descriptors_command(CLI::App& app, const WorkLimits& limits) {
+void add_descriptors_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<DescriptorsCommand>();
   CLI::App* cmd = app.add_subcommand(
       "descriptors",

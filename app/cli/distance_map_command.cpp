@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
-#include "output_paths.h"
 #include "progress_bar.h"
-#include "target_map.h"
 
+#include "gics/app/output_paths.h"
+#include "gics/app/target_map.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/descriptor_io.h"
 #include "gics/core/signature/sampled_map.h"
@@ -23,7 +23,7 @@ struct DistanceMapCommand {
   std::string mesh;
   std::vector<std::string> sources;
   std::vector<std::string> targets;
-  SignatureFlags flags;
+  app::SignatureFlags flags;
   std::string out_dir = ".";
   std::string cache_dir;
   bool no_cache = false;
@@ -35,9 +35,9 @@ std::filesystem::path output_of(const DistanceMapCommand& c, const std::string& 
          (std::filesystem::path(target).stem().string() + ".npy");
 }
 
-void run(const DistanceMapCommand& c, const WorkLimits& limits) {
+void run(const DistanceMapCommand& c, const app::WorkLimits& limits) {
   DescriptorOptions options;
-  options.signature = to_signature_options(c.flags);
+  options.signature = app::to_signature_options(c.flags);
   const Method method = parse_method(c.flags.method);
   // Output names are the targets' file stems; refuse two targets that would overwrite each other.
   std::set<std::string> stems;
@@ -46,29 +46,30 @@ void run(const DistanceMapCommand& c, const WorkLimits& limits) {
       throw InvalidArgument("two targets are named '" + std::filesystem::path(t).stem().string() +
                             "': their outputs would collide in " + c.out_dir);
   if (!std::filesystem::is_directory(c.out_dir)) throw IoError(c.out_dir + ": no such folder");
-  for (const auto& t : c.targets) check_output_file(output_of(c, t));
-  check_source_files(c.sources);
-  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
-  const Source source = parse_sources(c.sources, mesh);
+  for (const auto& t : c.targets) app::check_output_file(output_of(c, t));
+  app::check_source_files(c.sources);
+  const Mesh mesh = app::load_input_mesh(limits, c.mesh).mesh;
+  const Source source = app::parse_sources(c.sources, mesh);
   const Signature s = signature(*make_solver(mesh, method), source, options.signature);
 
   install_interrupt_handler();
   const std::filesystem::path cache =
       c.cache_dir.empty() ? default_cache_dir() : std::filesystem::path(c.cache_dir);
   for (const auto& target_path : c.targets) {
-    const Mesh target = load_input_mesh(limits, target_path).mesh;
-    const int samples = map_samples_for(c.map_samples, target.n_vertices());
-    check_memory(limits, target_map_bytes(target.n_vertices(), samples, options.signature.samples),
-                 "descriptors of " + target_path + " (" + std::to_string(target.n_vertices()) +
-                     " vertices x " + std::to_string(options.signature.samples) + " samples)");
+    const Mesh target = app::load_input_mesh(limits, target_path).mesh;
+    const int samples = app::map_samples_for(c.map_samples, target.n_vertices());
+    app::check_memory(
+        limits, app::target_map_bytes(target.n_vertices(), samples, options.signature.samples),
+        "descriptors of " + target_path + " (" + std::to_string(target.n_vertices()) +
+            " vertices x " + std::to_string(options.signature.samples) + " samples)");
     const auto solver = make_solver(target, method);
     Eigen::VectorXd map;
     {
       const std::string name = std::filesystem::path(target_path).filename().string();
       ProgressBar bar(samples > 0 ? name + " (" + std::to_string(samples) + " samples)" : name);
       options.progress = bar.callback();
-      map = target_distance_map(s, *solver, options, samples,
-                                c.no_cache ? std::filesystem::path() : cache);
+      map = app::target_distance_map(s, *solver, options, samples,
+                                     c.no_cache ? std::filesystem::path() : cache);
     }
     if (samples > 0)
       std::cerr << "gics: " << target_path << ": sampled map from " << samples << " of "
@@ -79,7 +80,7 @@ void run(const DistanceMapCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_distance_map_command(CLI::App& app, const WorkLimits& limits) {
+void add_distance_map_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<DistanceMapCommand>();
   CLI::App* cmd = app.add_subcommand(
       "distance-map",

@@ -4,10 +4,10 @@
 // shape and pooled over all shapes, a JSON summary, and optional plots (scripts/plot-eval).
 #include "cli_common.h"
 #include "commands.h"
-#include "eval_outputs.h"
-#include "output_paths.h"
 #include "progress_bar.h"
 
+#include "gics/app/eval_outputs.h"
+#include "gics/app/output_paths.h"
 #include "gics/core/baselines/feature_cache.h"
 #include "gics/core/evaluation/evaluation.h"
 #include "gics/core/evaluation/ground_truth.h"
@@ -92,7 +92,7 @@ void plot(const fs::path& out) {
     throw Error("plotting failed (the results are in " + out.string() + "): " + command);
 }
 
-void run(const EvalCommand& c, const WorkLimits& limits) {
+void run(const EvalCommand& c, const app::WorkLimits& limits) {
   const auto start = Clock::now();
   if (c.gt != "identity" && c.gt != "vts")
     throw InvalidArgument("--gt: expected identity or vts, got '" + c.gt + "'");
@@ -117,24 +117,24 @@ void run(const EvalCommand& c, const WorkLimits& limits) {
                             "': their outputs would collide");
 
   const fs::path out = c.out;
-  check_output_folder(out);  // created only when the results are written
+  app::check_output_folder(out);  // created only when the results are written
 
   // Meshes, solvers and ground truth first, so bad input fails before any long work.
-  const Mesh reference = load_input_mesh(limits, c.reference).mesh;
+  const Mesh reference = app::load_input_mesh(limits, c.reference).mesh;
   std::vector<Mesh> targets;
   std::vector<Correspondence> gts;
   double negatives = 0;
   for (const std::string& s : c.shapes) {
-    targets.push_back(load_input_mesh(limits, s).mesh);
-    gts.push_back(eval_ground_truth({c.gt, c.gt_dir, c.symmetric, c.queries}, c.reference,
-                                    reference, s, targets.back()));
+    targets.push_back(app::load_input_mesh(limits, s).mesh);
+    gts.push_back(app::eval_ground_truth({c.gt, c.gt_dir, c.symmetric, c.queries}, c.reference,
+                                         reference, s, targets.back()));
     negatives += static_cast<double>(gts.back().size()) * c.negatives * (c.symmetric ? 2 : 1);
   }
-  check_memory(limits,
-               negatives * (kBytesPerNegative * static_cast<double>(descriptors.size()) +
-                            kBytesPerPooledNegative),
-               "ROC curves of " + std::to_string(static_cast<long long>(negatives)) +
-                   " negatives (--negatives " + std::to_string(c.negatives) + " per query)");
+  app::check_memory(limits,
+                    negatives * (kBytesPerNegative * static_cast<double>(descriptors.size()) +
+                                 kBytesPerPooledNegative),
+                    "ROC curves of " + std::to_string(static_cast<long long>(negatives)) +
+                        " negatives (--negatives " + std::to_string(c.negatives) + " per query)");
 
   install_interrupt_handler();
   const fs::path cache = c.no_cache            ? fs::path()
@@ -145,7 +145,7 @@ void run(const EvalCommand& c, const WorkLimits& limits) {
   for (const Mesh& t : targets) solvers.push_back(make_solver(t, method));
   const std::string ref_name = fs::path(c.reference).stem().string();
 
-  std::vector<EvalDescriptorResults> runs;
+  std::vector<app::EvalDescriptorResults> runs;
   for (const auto& descriptor : descriptors) {
     const auto d_start = Clock::now();
     const std::string name = descriptor->name();
@@ -190,7 +190,7 @@ void run(const EvalCommand& c, const WorkLimits& limits) {
   }
 
   // Everything is computed: only now write curves and summary (a cancelled run leaves none).
-  EvalRunInfo info;
+  app::EvalRunInfo info;
   info.reference = c.reference;
   info.shapes.assign(c.shapes.begin(), c.shapes.end());
   info.gt = c.gt;
@@ -199,7 +199,7 @@ void run(const EvalCommand& c, const WorkLimits& limits) {
   info.queries_requested = c.queries;
   info.negatives = c.negatives;
   info.seed = c.seed;
-  write_eval_outputs(out, info, runs, seconds_since(start));
+  app::write_eval_outputs(out, info, runs, seconds_since(start));
   if (c.plot)
     plot(out);
   else
@@ -210,7 +210,7 @@ void run(const EvalCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_eval_command(CLI::App& app, const WorkLimits& limits) {
+void add_eval_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<EvalCommand>();
   CLI::App* cmd = app.add_subcommand(
       "eval",

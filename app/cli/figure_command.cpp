@@ -3,8 +3,8 @@
 // the signature plot in its own panel, one colorbar, text at 8 pt for the given width and dpi.
 #include "cli_common.h"
 #include "commands.h"
-#include "render_scene.h"
 
+#include "gics/app/render_scene.h"
 #include "gics/core/support/error.h"
 #include "gics/render/context.h"
 #include "gics/render/renderer.h"
@@ -21,7 +21,7 @@ namespace gics::cli {
 namespace {
 
 struct FigureCommand {
-  RenderSceneOptions scene;
+  app::RenderSceneOptions scene;
   double width_mm = 170.0;
   double dpi = 300.0;
   double font_pt = 8.0;
@@ -50,30 +50,30 @@ float projected_aspect(const render::Scene& scene) {
   return y > 0.0f ? std::clamp(x / y, 0.5f, 2.0f) : 1.0f;
 }
 
-void run(const FigureCommand& c, const WorkLimits& limits) {
+void run(const FigureCommand& c, const app::WorkLimits& limits) {
   if (!(c.width_mm >= 10.0 && c.width_mm <= 2000.0))
     throw InvalidArgument("--width-mm must be 10 to 2000");
   if (!(c.dpi >= 50.0 && c.dpi <= 2400.0)) throw InvalidArgument("--dpi must be 50 to 2400");
   if (!(c.font_pt >= 4.0 && c.font_pt <= 24.0)) throw InvalidArgument("--font-pt must be 4 to 24");
   if (c.supersample < 1 || c.supersample > 4) throw InvalidArgument("--supersample must be 1 to 4");
-  check_render_outputs(c.out, c.plot_svg);
+  app::check_render_outputs(c.out, c.plot_svg);
   const std::filesystem::path out(c.out);
   const render::ContextBackend backend = render::parse_context_backend(c.gl);
   const int width = static_cast<int>(std::lround(c.width_mm / 25.4 * c.dpi));
-  if (width > kMaxImageSide)
+  if (width > app::kMaxImageSide)
     throw InvalidArgument("--width-mm at --dpi gives " + std::to_string(width) +
-                          " pixels, more than " + std::to_string(kMaxImageSide) +
+                          " pixels, more than " + std::to_string(app::kMaxImageSide) +
                           ": lower one of them");
   // The least height the layout below may choose: what is refused here is refused at once.
-  check_image_memory(limits, width, std::max(16, width / 12), c.supersample);
+  app::check_image_memory(limits, width, std::max(16, width / 12), c.supersample);
   // Text of font_pt points at the given resolution.
   const float scale = static_cast<float>(c.font_pt / 72.0 * c.dpi) / render::kFontPixels;
 
-  RenderSceneOptions options = c.scene;
+  app::RenderSceneOptions options = c.scene;
   if (options.columns == 0) options.columns = static_cast<int>(options.meshes.size());
-  RenderScene rendered = build_render_scene(options, limits);
+  app::RenderScene rendered = build_render_scene(options, limits);
   render::Scene& scene = rendered.scene;
-  frame_cameras(rendered, 1.0f, "", "", false);
+  app::frame_cameras(rendered, 1.0f, "", "", false);
   // The height at which each cell has the shapes' projected aspect (the cell's aspect falls as
   // the height grows).
   const float target = projected_aspect(scene);
@@ -85,19 +85,20 @@ void run(const FigureCommand& c, const WorkLimits& limits) {
         static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1));
     (aspect > target ? lo : hi) = mid;
   }
-  const int height = std::min(hi, kMaxImageSide);
-  check_image_memory(limits, width, height, c.supersample);
+  const int height = std::min(hi, app::kMaxImageSide);
+  app::check_image_memory(limits, width, height, c.supersample);
   const render::CellRect cell = render::Renderer::cell_rect(scene, width, height, 0, scale);
-  frame_cameras(rendered,
-                static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1)), "",
-                "", false);
+  app::frame_cameras(rendered,
+                     static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1)),
+                     "", "", false);
 
   const auto context = render::create_context(backend);
   render::Renderer renderer;
   const render::Image image =
       renderer.render_image(scene, {width, height, c.supersample, c.transparent, true, scale});
   render::write_png(image, out);
-  if (!c.plot_svg.empty()) write_plot_svg(rendered, c.plot_svg, 80.0, 55.0);  // a column's width
+  if (!c.plot_svg.empty())
+    app::write_plot_svg(rendered, c.plot_svg, 80.0, 55.0);  // a column's width
   std::cerr << "gics: wrote " << c.out << " (" << width << "x" << height << " px, " << c.width_mm
             << " mm at " << c.dpi << " dpi, " << context->backend_name() << ")"
             << (c.plot_svg.empty() ? "" : " and " + c.plot_svg) << "\n";
@@ -105,7 +106,7 @@ void run(const FigureCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_figure_command(CLI::App& app, const WorkLimits& limits) {
+void add_figure_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<FigureCommand>();
   CLI::App* cmd = app.add_subcommand(
       "figure",

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
-#include "output_paths.h"
 
+#include "gics/app/output_paths.h"
 #include "gics/core/geodesic/geodesic.h"
 #include "gics/core/geodesic/source.h"
 #include "gics/core/mesh/mesh_io.h"
@@ -23,16 +23,16 @@ struct GeodesicOptions {
   std::string out;
 };
 
-void run(const GeodesicOptions& options, const WorkLimits& limits) {
+void run(const GeodesicOptions& options, const app::WorkLimits& limits) {
   const Method method = parse_method(options.method);  // before loading: bad names fail fast
   if (!options.out.empty()) {                          // before the solve, which can take minutes
-    check_output_file(options.out);
+    app::check_output_file(options.out);
     check_vector_path(options.out);
   }
-  check_source_files(options.sources);
-  const BuiltMesh built = load_input_mesh(limits, options.mesh);
+  app::check_source_files(options.sources);
+  const BuiltMesh built = app::load_input_mesh(limits, options.mesh);
   const Mesh& mesh = built.mesh;
-  const Source source = parse_sources(options.sources, mesh);
+  const Source source = app::parse_sources(options.sources, mesh);
   const DistanceField field = make_solver(mesh, method)->solve(source);
   if (!options.out.empty()) {
     write_vector(options.out, field.values);
@@ -48,7 +48,7 @@ void run(const GeodesicOptions& options, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_geodesic_command(CLI::App& app, const WorkLimits& limits) {
+void add_geodesic_command(CLI::App& app, const app::WorkLimits& limits) {
   auto options = std::make_shared<GeodesicOptions>();
   CLI::App* cmd = app.add_subcommand(
       "geodesic",

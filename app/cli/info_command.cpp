@@ -86,7 +86,7 @@ void print_text(const std::string& path, const BuiltMesh& built, const Topology&
 
 }  // namespace
 
-void add_info_command(CLI::App& app, const WorkLimits& limits) {
+void add_info_command(CLI::App& app, const app::WorkLimits& limits) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand(
       "info",
@@ -102,7 +102,7 @@ void add_info_command(CLI::App& app, const WorkLimits& limits) {
   cmd->callback([options, &limits]() {
     BuildOptions build;
     build.repair = options->repair;
-    const BuiltMesh built = load_input_mesh(limits, options->path, build);
+    const BuiltMesh built = app::load_input_mesh(limits, options->path, build);
     const Topology t = topology(built.mesh);
     if (options->json)
       std::cout << to_json(options->path, built, t).dump(2) << '\n';

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
-#include "output_paths.h"
 
+#include "gics/app/output_paths.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/exact_isocontours.h"
 #include "gics/core/signature/isocontour.h"
@@ -62,23 +62,23 @@ void write_ply(std::ostream& out, const Isocontours& c, const std::string& what)
   }
 }
 
-void run(const IsocontoursCommand& c, const WorkLimits& limits) {
+void run(const IsocontoursCommand& c, const app::WorkLimits& limits) {
   const std::string ext = std::filesystem::path(c.out).extension().string();
   if (ext != ".obj" && ext != ".ply")
     throw InvalidArgument(c.out + ": isocontours are written as .obj or .ply");
   const Method method = parse_method(c.method);
-  check_output_file(c.out);
-  check_source_files(c.sources);
-  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
-  const Source source = parse_sources(c.sources, mesh);
+  app::check_output_file(c.out);
+  app::check_source_files(c.sources);
+  const Mesh mesh = app::load_input_mesh(limits, c.mesh).mesh;
+  const Source source = app::parse_sources(c.sources, mesh);
   // With exact geodesics the curves lie on the exact level set unless --linear asks for the
   // piecewise-linear one of the vertex values (the set the signature's lengths measure).
   Isocontours contours;
   std::string what = "piecewise-linear level set of the vertex distances";
   if (method == Method::exact && !c.linear) {
-    check_memory(limits, ExactSolver::estimated_field_bytes(mesh.n_vertices()),
-                 "exact isocontours on " + std::to_string(mesh.n_vertices()) +
-                     " vertices (every window of the solve is kept; --linear needs none)");
+    app::check_memory(limits, ExactSolver::estimated_field_bytes(mesh.n_vertices()),
+                      "exact isocontours on " + std::to_string(mesh.n_vertices()) +
+                          " vertices (every window of the solve is kept; --linear needs none)");
     ExactIsocontours exact =
         exact_isocontours(mesh, ExactSolver(mesh).solve_field(source), c.radius, c.subdivide);
     contours = std::move(exact.contours);
@@ -102,7 +102,7 @@ void run(const IsocontoursCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_isocontours_command(CLI::App& app, const WorkLimits& limits) {
+void add_isocontours_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<IsocontoursCommand>();
   CLI::App* cmd = app.add_subcommand(
       "isocontours",

@@ -2,9 +2,10 @@
 // `gics`: the command-line tool. Exit codes: 0 success, 1 bad input (one line on stderr),
 // 2 bad usage (CLI11's message), 3 internal error, 130 cancelled (Ctrl-C). A write error on
 // stdout (a full disk, /dev/full) is bad input too: exit 1.
+#include "cli_common.h"
 #include "commands.h"
-#include "work_limits.h"
 
+#include "gics/app/work_limits.h"
 #include "gics/core/support/error.h"
 #include "gics/core/support/progress.h"
 
@@ -60,7 +61,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // before the subcommands, which inherit it: top-level options after them
   app.set_version_flag("--version", "gics 0.1.0");
-  gics::cli::WorkLimits limits;
+  gics::app::WorkLimits limits;
   gics::cli::add_work_limit_options(app, limits);
   gics::cli::add_info_command(app, limits);
   gics::cli::add_geodesic_command(app, limits);

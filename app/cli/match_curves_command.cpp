@@ -2,9 +2,9 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "curve_files.h"
-#include "output_paths.h"
 #include "progress_bar.h"
 
+#include "gics/app/output_paths.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/curve_signature.h"
 #include "gics/core/support/array_io.h"
@@ -20,7 +20,7 @@ namespace {
 
 struct MatchCurvesCommand {
   std::string mesh_a, curves_a, mesh_b, curves_b;
-  SignatureFlags flags;
+  app::SignatureFlags flags;
   bool json = false;
   std::string out;
 };
@@ -32,12 +32,12 @@ std::vector<Signature> signatures_of(const Mesh& mesh, const CurveSet& set, Meth
   return curve_signatures(*solver, set.curves, options, bar.callback());
 }
 
-void run(const MatchCurvesCommand& c, const WorkLimits& limits) {
-  const SignatureOptions options = to_signature_options(c.flags);
+void run(const MatchCurvesCommand& c, const app::WorkLimits& limits) {
+  const SignatureOptions options = app::to_signature_options(c.flags);
   const Method method = parse_method(c.flags.method);
-  if (!c.out.empty()) check_output_file(c.out);
-  const Mesh a = load_input_mesh(limits, c.mesh_a).mesh;
-  const Mesh b = load_input_mesh(limits, c.mesh_b).mesh;
+  if (!c.out.empty()) app::check_output_file(c.out);
+  const Mesh a = app::load_input_mesh(limits, c.mesh_a).mesh;
+  const Mesh b = app::load_input_mesh(limits, c.mesh_b).mesh;
   const CurveSet ca = read_curves(c.curves_a, a), cb = read_curves(c.curves_b, b);
   install_interrupt_handler();
   const auto sa = signatures_of(a, ca, method, options, "curves A");
@@ -69,7 +69,7 @@ void run(const MatchCurvesCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_match_curves_command(CLI::App& app, const WorkLimits& limits) {
+void add_match_curves_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<MatchCurvesCommand>();
   CLI::App* cmd = app.add_subcommand(
       "match-curves",

@@ -2,8 +2,8 @@
 // `gics render`: the scene the viewer would show, rendered headless (EGL) into a PNG.
 #include "cli_common.h"
 #include "commands.h"
-#include "render_scene.h"
 
+#include "gics/app/render_scene.h"
 #include "gics/core/support/error.h"
 #include "gics/render/context.h"
 #include "gics/render/renderer.h"
@@ -16,7 +16,7 @@ namespace gics::cli {
 namespace {
 
 struct RenderCommand {
-  RenderSceneOptions scene;
+  app::RenderSceneOptions scene;
   std::string size = "1280x720";
   int supersample = 2;
   bool transparent = false;
@@ -30,34 +30,34 @@ struct RenderCommand {
   std::string out;
 };
 
-void run(const RenderCommand& c, const WorkLimits& limits) {
-  const auto [width, height] = parse_size(c.size);
+void run(const RenderCommand& c, const app::WorkLimits& limits) {
+  const auto [width, height] = app::parse_size(c.size);
   if (c.supersample < 1 || c.supersample > 8) throw InvalidArgument("--supersample must be 1 to 8");
-  check_image_memory(limits, width, height, c.supersample);
+  app::check_image_memory(limits, width, height, c.supersample);
   float scale = render::figure_scale(width, height);
   if (c.scale != "auto") {
-    scale = parse_floats(c.scale, 1, "--scale")[0];
+    scale = app::parse_floats(c.scale, 1, "--scale")[0];
     if (!(scale >= 0.1f && scale <= 20.0f))
       throw InvalidArgument("--scale '" + c.scale + "': expected auto or 0.1 to 20");
   }
   const render::ContextBackend backend = render::parse_context_backend(c.gl);
-  check_render_outputs(c.out, c.plot_svg);
+  app::check_render_outputs(c.out, c.plot_svg);
   const std::filesystem::path out(c.out);
 
-  RenderScene rendered = build_render_scene(c.scene, limits);
+  app::RenderScene rendered = build_render_scene(c.scene, limits);
   render::Scene& scene = rendered.scene;
   scene.overlays.enabled = !c.no_overlays;
   const render::CellRect cell = render::Renderer::cell_rect(scene, width, height, 0, scale);
-  frame_cameras(rendered,
-                static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1)),
-                c.view, c.camera, c.orthographic);
+  app::frame_cameras(rendered,
+                     static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1)),
+                     c.view, c.camera, c.orthographic);
 
   const auto context = render::create_context(backend);
   render::Renderer renderer;
   render::ExportOptions options{width, height, c.supersample, c.transparent, !c.no_overlays, scale};
   const render::Image image = renderer.render_image(scene, options);
   render::write_png(image, out);
-  if (!c.plot_svg.empty()) write_plot_svg(rendered, c.plot_svg, 120.0, 80.0);
+  if (!c.plot_svg.empty()) app::write_plot_svg(rendered, c.plot_svg, 120.0, 80.0);
   std::cerr << "gics: wrote " << c.out << " (" << width << "x" << height << ", "
             << context->backend_name() << ")" << (c.plot_svg.empty() ? "" : " and " + c.plot_svg)
             << "\n";
@@ -65,7 +65,7 @@ void run(const RenderCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_render_command(CLI::App& app, const WorkLimits& limits) {
+void add_render_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<RenderCommand>();
   CLI::App* cmd = app.add_subcommand(
       "render",
@@ -76,9 +76,9 @@ void add_render_command(CLI::App& app, const WorkLimits& limits) {
       "camera turned so the source faces the viewer. The signature plot, colorbar and shape\n"
       "names are drawn in panels beside the shapes, never over them. See also 'gics figure'.");
   add_render_scene_options(cmd, c->scene);
-  cmd->add_option(
-         "--size", c->size,
-         "Image size WIDTHxHEIGHT, at most " + std::to_string(kMaxImageSide) + " pixels a side")
+  cmd->add_option("--size", c->size,
+                  "Image size WIDTHxHEIGHT, at most " + std::to_string(app::kMaxImageSide) +
+                      " pixels a side")
       ->capture_default_str();
   cmd->add_option("--supersample", c->supersample, "Render at this multiple and average down (1-8)")
       ->capture_default_str();

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
-#include "output_paths.h"
 
+#include "gics/app/output_paths.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/support/array_io.h"
 #include "gics/core/support/atomic_file.h"
@@ -19,7 +19,7 @@ namespace {
 struct SignatureCommand {
   std::string mesh;
   std::vector<std::string> sources;
-  SignatureFlags flags;
+  app::SignatureFlags flags;
   std::string out;
   bool json = false;
 };
@@ -55,13 +55,13 @@ std::string to_json_text(const Signature& s, const SignatureOptions& o, Method m
   return j.dump(1) + "\n";
 }
 
-void run(const SignatureCommand& c, const WorkLimits& limits) {
-  const SignatureOptions options = to_signature_options(c.flags);
+void run(const SignatureCommand& c, const app::WorkLimits& limits) {
+  const SignatureOptions options = app::to_signature_options(c.flags);
   const Method method = parse_method(c.flags.method);
-  if (!c.out.empty()) check_output_file(c.out);
-  check_source_files(c.sources);
-  const Mesh mesh = load_input_mesh(limits, c.mesh).mesh;
-  const Source source = parse_sources(c.sources, mesh);
+  if (!c.out.empty()) app::check_output_file(c.out);
+  app::check_source_files(c.sources);
+  const Mesh mesh = app::load_input_mesh(limits, c.mesh).mesh;
+  const Source source = app::parse_sources(c.sources, mesh);
   const Signature s = signature(*make_solver(mesh, method), source, options);
   const std::string text = c.json ? to_json_text(s, options, method) : to_csv(s);
   if (c.out.empty())
@@ -72,7 +72,7 @@ void run(const SignatureCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_signature_command(CLI::App& app, const WorkLimits& limits) {
+void add_signature_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<SignatureCommand>();
   CLI::App* cmd = app.add_subcommand(
       "signature",

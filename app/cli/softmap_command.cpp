@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
-#include "output_paths.h"
 #include "progress_bar.h"
 
+#include "gics/app/output_paths.h"
 #include "gics/core/applications/soft_map.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/support/array_io.h"
@@ -20,7 +20,7 @@ namespace {
 
 struct SoftmapCommand {
   std::string source, target, compat = "gics", out;
-  SignatureFlags flags;
+  app::SignatureFlags flags;
   SoftMapOptions options;
   std::vector<std::string> landmarks;
   int threads = 0;
@@ -42,22 +42,23 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 /// kernel, its convolutions and the probabilities) at once.
 constexpr double kSoftMapBytesPerPair = 64.0;
 
-void run(SoftmapCommand& c, const WorkLimits& limits) {
+void run(SoftmapCommand& c, const app::WorkLimits& limits) {
   const auto ext = std::filesystem::path(c.out).extension();
   if (ext != ".npy") throw InvalidArgument(c.out + ": the soft map is written as .npy");
   if (c.options.max_vertices < 1) throw InvalidArgument("--max-vertices must be >= 1");
-  check_output_file(c.out);
+  app::check_output_file(c.out);
   CompatibilityOptions co{.kind = parse_compatibility(c.compat),
-                          .signature = to_signature_options(c.flags),
+                          .signature = app::to_signature_options(c.flags),
                           .method = parse_method(c.flags.method),
                           .threads = c.threads};
   for (const auto& l : c.landmarks) c.options.landmarks.push_back(parse_landmark(l));
-  const Mesh a = load_input_mesh(limits, c.source).mesh;
-  const Mesh b = load_input_mesh(limits, c.target).mesh;
+  const Mesh a = app::load_input_mesh(limits, c.source).mesh;
+  const Mesh b = app::load_input_mesh(limits, c.target).mesh;
   check_soft_map_size(a, b, c.options.max_vertices);
-  check_memory(limits, kSoftMapBytesPerPair * static_cast<double>(a.n_vertices()) * b.n_vertices(),
-               "a soft map of " + std::to_string(a.n_vertices()) + " x " +
-                   std::to_string(b.n_vertices()) + " vertices");
+  app::check_memory(limits,
+                    kSoftMapBytesPerPair * static_cast<double>(a.n_vertices()) * b.n_vertices(),
+                    "a soft map of " + std::to_string(a.n_vertices()) + " x " +
+                        std::to_string(b.n_vertices()) + " vertices");
   install_interrupt_handler();
   const auto start = std::chrono::steady_clock::now();
   Eigen::MatrixXd C;
@@ -86,7 +87,7 @@ void run(SoftmapCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_softmap_command(CLI::App& app, const WorkLimits& limits) {
+void add_softmap_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<SoftmapCommand>();
   CLI::App* cmd = app.add_subcommand(
       "softmap",

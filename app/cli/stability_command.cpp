@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.h"
 #include "commands.h"
-#include "output_paths.h"
 #include "progress_bar.h"
 
+#include "gics/app/output_paths.h"
 #include "gics/core/evaluation/ground_truth.h"
 #include "gics/core/evaluation/stability.h"
 #include "gics/core/mesh/decimation.h"
@@ -41,7 +41,7 @@ std::string folder_name(std::string name) {
   return name;
 }
 
-void run(const StabilityCommand& c, const WorkLimits& limits) {
+void run(const StabilityCommand& c, const app::WorkLimits& limits) {
   const Method method = parse_method(c.method);
   std::vector<std::unique_ptr<Descriptor>> descriptors;
   for (const std::string& name : c.descriptors) descriptors.push_back(make_descriptor(name));
@@ -51,13 +51,13 @@ void run(const StabilityCommand& c, const WorkLimits& limits) {
       throw InvalidArgument("two low-res meshes are named '" + fs::path(s).stem().string() +
                             "': their outputs would collide");
   const fs::path out = c.out;
-  check_output_folder(out);  // created when the first result is written
-  const Mesh high = load_input_mesh(limits, c.high).mesh;
+  app::check_output_folder(out);  // created when the first result is written
+  const Mesh high = app::load_input_mesh(limits, c.high).mesh;
   std::vector<Mesh> lows;
   std::vector<std::vector<int>> maps;
   std::vector<std::string> map_sources;
   for (const std::string& s : c.lows) {
-    lows.push_back(load_input_mesh(limits, s).mesh);
+    lows.push_back(app::load_input_mesh(limits, s).mesh);
     const fs::path vmap = vertex_map_path(s);
     if (!c.nearest && fs::exists(vmap)) {
       maps.push_back(read_vts(vmap, high.n_vertices()));
@@ -92,7 +92,7 @@ void run(const StabilityCommand& c, const WorkLimits& limits) {
                       {.threads = c.threads, .progress = bar.callback()});
       }
       const fs::path npy = fs::path(low_name + "_" + folder_name(descriptor->name()) + ".npy");
-      create_output_folder(out);
+      app::create_output_folder(out);
       write_vector(out / npy, r.normalized);
       const auto median = [](Eigen::VectorXd v) {
         std::sort(v.data(), v.data() + v.size());
@@ -117,7 +117,7 @@ void run(const StabilityCommand& c, const WorkLimits& limits) {
                                   {"high_vertices", high.n_vertices()},
                                   {"method", std::string(to_string(method))},
                                   {"results", results}};
-  create_output_folder(out);  // also when there was nothing to compare
+  app::create_output_folder(out);  // also when there was nothing to compare
   write_file_atomically(out / "stability.json",
                         [&](std::ostream& o) { o << summary.dump(1) << '\n'; });
   std::cout << summary.dump(1) << '\n';
@@ -125,7 +125,7 @@ void run(const StabilityCommand& c, const WorkLimits& limits) {
 
 }  // namespace
 
-void add_stability_command(CLI::App& app, const WorkLimits& limits) {
+void add_stability_command(CLI::App& app, const app::WorkLimits& limits) {
   auto c = std::make_shared<StabilityCommand>();
   CLI::App* cmd = app.add_subcommand(
       "stability",

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-# The `gics` Python package: the _gics extension (pybind11) over gics_core, gics_render and the
-# scene of `gics render`, and the pure-Python layer in gics/. Assembled in build/python/gics/ so
+# The `gics` Python package: the _gics extension (pybind11) over gics_core, gics_render and
+# gics_app (the front ends' shared layer: the scene of `gics render`, the outputs of `gics
+# eval`), and the pure-Python layer in gics/. Assembled in build/python/gics/ so
 # that PYTHONPATH=build/python imports it from the build; `cmake --install` puts it into
 # PREFIX/${GICS_PYTHON_INSTALL_DIR}.
 set(GICS_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "Where the built gics package is")
@@ -22,7 +23,7 @@ pybind11_add_module(_gics MODULE NO_EXTRAS
   src/module.cpp
   src/python_call.cpp
 )
-target_link_libraries(_gics PRIVATE gics::core gics::render gics::app gics_scene)
+target_link_libraries(_gics PRIVATE gics::core gics::render gics::app)
 gics_target_options(_gics)
 set_target_properties(_gics PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GICS_PYTHON_DIR}/gics)
 

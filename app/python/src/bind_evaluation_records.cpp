@@ -7,8 +7,7 @@
 #include "evaluation_dicts.h"
 #include "python_call.h"
 
-#include "eval_outputs.h"
-
+#include "gics/app/eval_outputs.h"
 #include "gics/core/evaluation/evaluation.h"
 #include "gics/core/support/error.h"
 
@@ -203,7 +202,7 @@ that together hold queries 0, 1, ... in order. Returns what evaluate() returns.)
       [](const std::string& gt, const std::string& gt_dir, bool symmetric, int queries,
          const std::filesystem::path& reference_path, const PyMesh& reference,
          const std::filesystem::path& target_path, const PyMesh& target) {
-        return cli::eval_ground_truth({gt, gt_dir, symmetric, queries}, reference_path, reference,
+        return app::eval_ground_truth({gt, gt_dir, symmetric, queries}, reference_path, reference,
                                       target_path, target);
       },
       py::arg("gt"), py::arg("gt_dir"), py::arg("symmetric"), py::arg("queries"),
@@ -214,7 +213,7 @@ that together hold queries 0, 1, ... in order. Returns what evaluate() returns.)
       [](const std::filesystem::path& out, const std::string& run_json, py::list descriptors,
          double total_seconds, const std::string& extra_json) {
         const nlohmann::json j = parse_json(run_json, "run");
-        cli::EvalRunInfo run;
+        app::EvalRunInfo run;
         run.reference = j.at("reference").get<std::string>();
         for (const auto& s : j.at("shapes")) run.shapes.emplace_back(s.get<std::string>());
         run.gt = j.at("gt").get<std::string>();
@@ -223,10 +222,10 @@ that together hold queries 0, 1, ... in order. Returns what evaluate() returns.)
         run.queries_requested = j.at("queries_requested").get<int>();
         run.negatives = j.at("negatives").get<int>();
         run.seed = j.at("seed").get<std::uint64_t>();
-        std::vector<cli::EvalDescriptorResults> results;
+        std::vector<app::EvalDescriptorResults> results;
         for (py::handle item : descriptors) {
           const auto d = py::cast<py::dict>(item);
-          cli::EvalDescriptorResults r;
+          app::EvalDescriptorResults r;
           r.name = py::cast<std::string>(d["name"]);
           const auto counts = py::cast<std::vector<int>>(d["target_vertices"]);
           const auto shapes = py::cast<py::list>(d["records"]);
@@ -245,7 +244,7 @@ that together hold queries 0, 1, ... in order. Returns what evaluate() returns.)
         }
         const nlohmann::json extra = parse_json(extra_json, "extra");
         py::gil_scoped_release release;
-        cli::write_eval_outputs(out, run, results, total_seconds, extra);
+        app::write_eval_outputs(out, run, results, total_seconds, extra);
       },
       py::arg("out"), py::arg("run"), py::arg("descriptors"), py::arg("total_seconds"),
       py::arg("extra") = "null",

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
-// gics.render(): the scene of `gics render` (render_scene.h), headless, into an RGBA array.
+// gics.render(): the scene of `gics render` (gics/app/render_scene.h), headless, into an RGBA
+// array.
 #include "bindings.h"
 #include "conversions.h"
 #include "python_call.h"
 
+#include "gics/app/render_scene.h"
 #include "gics/core/support/error.h"
 #include "gics/render/context.h"
 #include "gics/render/renderer.h"
-#include "render_scene.h"
 
 #include <pybind11/stl.h>
 
@@ -43,7 +44,7 @@ void bind_render(py::module_& m) {
          int samples, double ls, py::handle sampling, bool normalized, double cone_radius,
          std::string method, py::object cache_dir, py::object map_samples, std::string gl,
          py::object progress) {
-        cli::RenderSceneOptions o;
+        app::RenderSceneOptions o;
         o.map_samples = py::str(map_samples).cast<std::string>();
         o.show = layers_of(show);
         o.colormap = colormap;
@@ -71,12 +72,12 @@ void bind_render(py::module_& m) {
           o.cache_dir = py::str(cache_dir).cast<std::string>();
 
         const auto [width, height] = size;
-        if (width < 1 || height < 1 || width > cli::kMaxImageSide || height > cli::kMaxImageSide)
+        if (width < 1 || height < 1 || width > app::kMaxImageSide || height > app::kMaxImageSide)
           throw InvalidArgument("size must be (width, height), each 1 to " +
-                                std::to_string(cli::kMaxImageSide) + " pixels");
+                                std::to_string(app::kMaxImageSide) + " pixels");
         if (supersample < 1 || supersample > 8) throw InvalidArgument("supersample must be 1 to 8");
-        const cli::WorkLimits limits;
-        cli::check_image_memory(limits, width, height, supersample);
+        const app::WorkLimits limits;
+        app::check_image_memory(limits, width, height, supersample);
         float pixel_scale = render::figure_scale(width, height);
         if (!scale.is_none() &&
             !(py::isinstance<py::str>(scale) && scale.cast<std::string>() == "auto")) {
@@ -88,7 +89,7 @@ void bind_render(py::module_& m) {
         if (!camera.is_none()) camera_text = join_floats(camera.cast<std::vector<double>>());
         const render::ContextBackend backend = render::parse_context_backend(gl);
 
-        cli::SceneInput input;
+        app::SceneInput input;
         std::vector<std::shared_ptr<PyMesh>> meshes;
         if (py::isinstance<PyMesh>(meshes_in))
           meshes.push_back(meshes_in.cast<std::shared_ptr<PyMesh>>());
@@ -121,12 +122,19 @@ void bind_render(py::module_& m) {
         }
 
         std::vector<std::uint8_t> rgba = run_long(progress, [&](const Progress& p) {
-          cli::RenderScene rendered = cli::build_render_scene(o, std::move(input), limits, p);
+          // The descriptors' progress over all meshes: mesh i covers [i/n, (i+1)/n].
+          const double n = static_cast<double>(input.meshes.size());
+          const app::MeshProgress per_mesh = [&p, n](std::size_t i) -> Progress {
+            if (!p) return {};
+            return [&p, i, n](double f) { return p((static_cast<double>(i) + f) / n); };
+          };
+          app::RenderScene rendered =
+              app::build_render_scene(o, std::move(input), limits, per_mesh);
           render::Scene& scene = rendered.scene;
           scene.overlays.enabled = overlays;
           const render::CellRect cell =
               render::Renderer::cell_rect(scene, width, height, 0, pixel_scale);
-          cli::frame_cameras(
+          app::frame_cameras(
               rendered,
               static_cast<float>(cell.width) / static_cast<float>(std::max(cell.height, 1)), view,
               camera_text, orthographic);

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Output paths checked right after parsing, before any work: a run that would fail to write
-// its result fails at once, not after minutes of computing (softmap spent 12.7 s before "no
-// such folder"). The writes themselves go through write_file_atomically().
+// Output paths checked before any work (by the CLI right after parsing): a run that would fail
+// to write its result fails at once, not after minutes of computing (softmap spent 12.7 s
+// before "no such folder"). The writes themselves go through write_file_atomically().
 #pragma once
 
 #include <filesystem>
 
-namespace gics::cli {
+namespace gics::app {
 
 /// Throws IoError unless `path` can be written as a file: not a folder, and (unless it is an
 /// existing file, device or FIFO, or a link to one) in an existing folder that we may write in
@@ -21,4 +21,4 @@ void check_output_folder(const std::filesystem::path& path);
 /// that a run that fails earlier leaves no empty folder. Throws IoError.
 void create_output_folder(const std::filesystem::path& path);
 
-}  // namespace gics::cli
+}  // namespace gics::app

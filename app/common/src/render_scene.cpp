@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: MIT
-#include "render_scene.h"
-#include "target_map.h"
+#include "gics/app/render_scene.h"
 
-#include "output_paths.h"
-#include "progress_bar.h"
-
+#include "gics/app/output_paths.h"
 #include "gics/app/source_view.h"
+#include "gics/app/target_map.h"
+
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/descriptor_io.h"
 #include "gics/core/signature/descriptors.h"
@@ -18,7 +17,7 @@
 #include <memory>
 #include <sstream>
 
-namespace gics::cli {
+namespace gics::app {
 namespace {
 
 const std::set<std::string> kLayers = {"field", "signature-distance", "isolines", "curves",
@@ -138,48 +137,7 @@ void check_render_outputs(const std::string& png, const std::string& plot_svg) {
   if (!plot_svg.empty()) check_output_file(plot_svg);
 }
 
-void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& c) {
-  cmd->add_option("meshes", c.meshes, "Mesh files; the source lies on the first")->required();
-  cmd->add_option("--show", c.show,
-                  "Layers, comma-separated or repeated: field, signature-distance, isolines, "
-                  "curves, wireframe");
-  add_source_option(cmd, c.sources)->required(false);
-  cmd->add_option(
-      "--scalar", c.scalars,
-      "Colour each mesh by per-vertex values from a .npy (one file per mesh, in order), e.g. the\n"
-      "per-vertex output of 'gics stability'");
-  // The viewer's default: the heatmap needs every vertex's signature, ~100x slower with exact.
-  c.flags.method = "heat";
-  add_signature_flags(cmd, c.flags);
-  cmd->add_option("--colormap", c.colormap, "viridis, magma, coolwarm, turbo or grey")
-      ->capture_default_str();
-  cmd->add_option("--range", c.range,
-                  "MIN,MAX of the colour scale (default: the finite range, shared by all shapes)");
-  cmd->add_option("--up", c.up,
-                  "Axis of the meshes drawn upward: +x, -x, +y, -y, +z, -z, or auto: per mesh, +y\n"
-                  "or +z, whichever has the widest lowest 2% slab (shapes stand on their feet;\n"
-                  "+y for spot and bob, +z for TOSCA)")
-      ->capture_default_str();
-  cmd->add_option("--isolines", c.isolines,
-                  "Isocontours drawn: a count, at signature radii spread evenly in radius, or all\n"
-                  "(every signature radius)")
-      ->capture_default_str();
-  cmd->add_option("--line-width", c.line_width,
-                  "Width of isocontours and isolines in pixels (at 1280x720; exports scale it)")
-      ->capture_default_str();
-  cmd->add_flag("--flat", c.flat, "Flat shading");
-  cmd->add_option("--columns", c.columns, "Grid columns (default: the largest cells)");
-  cmd->add_flag("--own-scale", c.own_scale,
-                "Frame each shape in its own cell (per-cell cameras) instead of one shared scale");
-  cmd->add_option("--best", c.best, "Best matches marked on each shape for signature-distance")
-      ->capture_default_str();
-  cmd->add_option("--cache-dir", c.cache_dir, "Descriptor cache folder (default: the user cache)");
-  cmd->add_flag("--no-cache", c.no_cache,
-                "Compute descriptors without reading or writing the cache");
-  add_map_samples_option(cmd, c.map_samples);
-}
-
-RenderScene build_render_scene(const RenderSceneOptions& c, const WorkLimits& limits) {
+SceneInput load_scene_input(const RenderSceneOptions& c, const WorkLimits& limits) {
   check_scene_options(c);  // before the meshes are read
   if (!c.scalars.empty() && c.scalars.size() != c.meshes.size())
     throw InvalidArgument("--scalar: give one file per mesh (" + std::to_string(c.meshes.size()) +
@@ -203,11 +161,11 @@ RenderScene build_render_scene(const RenderSceneOptions& c, const WorkLimits& li
     input.source = parse_sources(c.sources, input.meshes[0]);
     input.source_label = c.sources.size() == 1 ? c.sources[0] : "(source set)";
   }
-  return build_render_scene(c, std::move(input), limits);
+  return input;
 }
 
 RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
-                               const WorkLimits& limits, const Progress& progress) {
+                               const WorkLimits& limits, const MeshProgress& progress) {
   check_scene_options(c);
   const render::Colormap colormap = render::parse_colormap(c.colormap);
   const std::vector<Mesh>& meshes = input.meshes;
@@ -259,7 +217,7 @@ RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
         throw InvalidArgument("scalars of " + input.names[i] + ": " + std::to_string(v.size()) +
                               " values for " + std::to_string(meshes[i].n_vertices()) +
                               " vertices");
-      scene.shapes[i]->set_scalar(app::to_float(v));
+      scene.shapes[i]->set_scalar(to_float(v));
       fields.push_back(std::move(v));
     }
     scene.overlays.colorbar_label = input.scalar_label;
@@ -268,11 +226,9 @@ RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
     const Source& source = *input.source;
     validate(source, meshes[0]);
     const auto solver = make_solver(meshes[0], method);
-    const app::SourceView view =
-        app::compute_source_view(meshes[0], *solver, source, options, isolines);
+    const SourceView view = compute_source_view(meshes[0], *solver, source, options, isolines);
     render::ShapeView& shape = *scene.shapes[0];
-    out.facing =
-        render::up_rotation(shape.up) * app::source_normal(meshes[0], source).cast<float>();
+    out.facing = render::up_rotation(shape.up) * source_normal(meshes[0], source).cast<float>();
     shape.set_markers(view.markers);
     const char* unit = options.normalized ? "" : " (mesh units)";
     if (layers.contains("curves")) {
@@ -280,14 +236,14 @@ RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
       scene.overlays.plot_marks = view.plot_marks;
     }
     if (layers.contains("field")) {
-      shape.set_scalar(app::to_float(view.field));
+      shape.set_scalar(to_float(view.field));
       fields.assign(1, view.field);
       scene.overlays.colorbar_label = std::string("geodesic distance") + unit;
     }
     if (layers.contains("isolines")) {
       // Isolines live on the field; without the field layer the surface keeps its base colour.
       if (!layers.contains("field")) {
-        shape.set_scalar(app::to_float(view.field));
+        shape.set_scalar(to_float(view.field));
         scene.scalar.colors = false;
       }
       scene.scalar.isolines = true;
@@ -295,7 +251,6 @@ RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
         scene.scalar.isoline_levels.push_back(static_cast<float>(view.contour_radii[i]));
     }
     if (layers.contains("signature-distance")) {
-      if (!progress) install_interrupt_handler();
       fields.clear();
       DescriptorOptions d_options;
       d_options.signature = options;
@@ -304,22 +259,14 @@ RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
       for (std::size_t i = 0; i < meshes.size(); ++i) {
         const auto target_solver = make_solver(meshes[i], method);
         const std::filesystem::path target_cache = c.no_cache ? std::filesystem::path() : cache;
-        Eigen::VectorXd distances;
-        if (progress) {
-          const double n = static_cast<double>(meshes.size());
-          d_options.progress = [&progress, i, n](double f) {
-            return progress((static_cast<double>(i) + f) / n);
-          };
-          distances = target_distance_map(view.signature, *target_solver, d_options, map_samples[i],
-                                          target_cache);
-        } else {
-          ProgressBar bar(std::filesystem::path(input.names[i]).filename().string());
-          d_options.progress = bar.callback();
-          distances = target_distance_map(view.signature, *target_solver, d_options, map_samples[i],
-                                          target_cache);
-        }
-        scene.shapes[i]->set_scalar(app::to_float(distances));
-        std::vector<render::Marker> markers = app::best_match_markers(meshes[i], distances, c.best);
+        Progress mesh_progress = progress ? progress(i) : Progress();
+        d_options.progress = mesh_progress;
+        Eigen::VectorXd distances = target_distance_map(view.signature, *target_solver, d_options,
+                                                        map_samples[i], target_cache);
+        d_options.progress = nullptr;
+        mesh_progress = nullptr;  // the mesh is done: a bar finishes its line
+        scene.shapes[i]->set_scalar(to_float(distances));
+        std::vector<render::Marker> markers = best_match_markers(meshes[i], distances, c.best);
         if (i == 0) markers.insert(markers.end(), view.markers.begin(), view.markers.end());
         scene.shapes[i]->set_markers(std::move(markers));
         fields.push_back(std::move(distances));
@@ -329,16 +276,16 @@ RenderScene build_render_scene(const RenderSceneOptions& c, SceneInput input,
     scene.overlays.plot = true;
     scene.overlays.plot_title =
         "GICS signature of " + scene.shapes[0]->name() + " " + input.source_label;
-    scene.overlays.plot_x_label = app::radius_axis_label(options.normalized);
-    scene.overlays.plot_y_label = app::length_axis_label(options.normalized);
-    scene.overlays.plot_series = {app::signature_series(view.signature, "")};
+    scene.overlays.plot_x_label = radius_axis_label(options.normalized);
+    scene.overlays.plot_y_label = length_axis_label(options.normalized);
+    scene.overlays.plot_series = {signature_series(view.signature, "")};
     out.plot.title = scene.overlays.plot_title;
     out.plot.x_label = scene.overlays.plot_x_label;
     out.plot.y_label = scene.overlays.plot_y_label;
     out.plot.marks = scene.overlays.plot_marks;
   }
   scene.scalar.min = 0.0f;
-  scene.scalar.max = static_cast<float>(app::finite_max(fields));
+  scene.scalar.max = static_cast<float>(finite_max(fields));
   if (!fields.empty()) {
     // Fields from files may be negative: span their finite range.
     double lo = 0.0;
@@ -389,12 +336,12 @@ void write_plot_svg(const RenderScene& scene, const std::filesystem::path& path,
                     double height_mm) {
   if (scene.scene.overlays.plot_series.empty())
     throw InvalidArgument("--plot-svg needs a --source: there is no signature to plot");
-  app::PlotSvgOptions o = scene.plot;
+  PlotSvgOptions o = scene.plot;
   o.width = width_mm;
   o.height = height_mm;
   o.millimetres = true;
-  const std::string svg = app::plot_svg(scene.scene.overlays.plot_series, o);
+  const std::string svg = plot_svg(scene.scene.overlays.plot_series, o);
   write_file_atomically(path, [&](std::ostream& out) { out << svg; });
 }
 
-}  // namespace gics::cli
+}  // namespace gics::app

@@ -1,27 +1,25 @@
 // SPDX-License-Identifier: MIT
-// Limits on what one `gics` run may read and compute: the top-level --max-faces and
-// --max-memory options, and the memory estimates that commands check against them before
-// their long work starts (a typo such as -n 100000000 is refused at once, with the amount
-// of memory it would need, instead of running for minutes and dying of bad_alloc).
+// Limits on what one run may read and compute, and the memory estimates that work is checked
+// against before it starts (a typo such as -n 100000000 is refused at once, with the amount
+// of memory it would need, instead of running for minutes and dying of bad_alloc). The CLI
+// sets them from --max-faces and --max-memory; the Python package uses the defaults.
 #pragma once
 
 #include "gics/core/mesh/mesh_io.h"
 
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <string>
 
-namespace gics::cli {
+namespace gics::app {
 
 struct WorkLimits {
   ReadLimits read;               ///< --max-faces: faces (and vertices) a mesh file may declare
   std::uint64_t max_memory = 0;  ///< --max-memory in bytes; 0: half the physical memory
 };
 
-/// Adds --max-faces and --max-memory to the top-level app; with app.fallthrough() they may
-/// also follow the subcommand.
-void add_work_limit_options(CLI::App& app, WorkLimits& limits);
+/// load_mesh() within `limits.read`: every mesh a front end reads from a file goes through it.
+BuiltMesh load_input_mesh(const WorkLimits& limits, const std::string& path,
+                          const BuildOptions& options = {});
 
 /// The memory a run may plan for: --max-memory, else half the physical memory.
 std::uint64_t memory_budget(const WorkLimits& limits);
@@ -31,7 +29,11 @@ std::uint64_t memory_budget(const WorkLimits& limits);
 /// says how much would be needed and how much is allowed.
 void check_memory(const WorkLimits& limits, double bytes, const std::string& what);
 
+/// Memory of a descriptor matrix of `rows` vertices and n samples: the float32 lengths, their
+/// row-major copy for the file, d_max and ids: rows × (8 n + 16) bytes.
+double descriptor_bytes(double rows, int samples);
+
 /// "3.2 GiB", "512 MiB", "12 KiB".
 std::string format_bytes(double bytes);
 
-}  // namespace gics::cli
+}  // namespace gics::app

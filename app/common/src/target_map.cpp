@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "target_map.h"
+#include "gics/app/target_map.h"
 
-#include "cli_common.h"
+#include "gics/app/work_limits.h"
 
 #include "gics/core/signature/descriptor_io.h"
 #include "gics/core/signature/sampled_map.h"
@@ -9,21 +9,7 @@
 
 #include <algorithm>
 
-namespace gics::cli {
-
-// The help text below names the defaults.
-static_assert(kSampledMapFrom == 20'000 && kSampledMapSamples == 2'000,
-              "update the --map-samples help text");
-
-CLI::Option* add_map_samples_option(CLI::App* cmd, std::string& value) {
-  return cmd
-      ->add_option("--map-samples", value,
-                   "Vertices whose descriptors the map is computed from: auto (2000 "
-                   "farthest-point\nsamples on targets of 20000 vertices or more, else all), all, "
-                   "or a count. A\nsampled map is exact at the samples and around the 64 best, "
-                   "interpolated\nelsewhere (docs/RESULTS.md section 6)")
-      ->capture_default_str();
-}
+namespace gics::app {
 
 int map_samples_for(const std::string& value, int n_vertices) {
   if (value == "auto") return default_map_samples(n_vertices);
@@ -66,4 +52,4 @@ Eigen::VectorXd target_distance_map(const Signature& source, const GeodesicSolve
   return sampled_distance_map(source, t, solver, sampled, options);
 }
 
-}  // namespace gics::cli
+}  // namespace gics::app

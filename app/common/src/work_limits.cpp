@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "work_limits.h"
+#include "gics/app/work_limits.h"
 
 #include "gics/core/support/error.h"
 
@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-namespace gics::cli {
+namespace gics::app {
 namespace {
 
 std::uint64_t physical_memory() {
@@ -18,16 +18,9 @@ std::uint64_t physical_memory() {
 
 }  // namespace
 
-void add_work_limit_options(CLI::App& app, WorkLimits& limits) {
-  app.add_option("--max-faces", limits.read.max_faces,
-                 "Refuse mesh files that declare more faces (or vertices) than this, before "
-                 "reading them")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--max-memory", limits.max_memory,
-                 "Refuse work whose estimated memory exceeds SIZE (e.g. 8G, 512M; default: half "
-                 "the physical memory), checked before the work starts")
-      ->transform(CLI::AsSizeValue(false));
+BuiltMesh load_input_mesh(const WorkLimits& limits, const std::string& path,
+                          const BuildOptions& options) {
+  return load_mesh(path, options, limits.read);
 }
 
 std::uint64_t memory_budget(const WorkLimits& limits) {
@@ -44,6 +37,10 @@ void check_memory(const WorkLimits& limits, double bytes, const std::string& wha
       ")");
 }
 
+double descriptor_bytes(double rows, int samples) {
+  return rows * (8.0 * samples + 16.0);
+}
+
 std::string format_bytes(double bytes) {
   const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
   int unit = 0;
@@ -54,4 +51,4 @@ std::string format_bytes(double bytes) {
   return text;
 }
 
-}  // namespace gics::cli
+}  // namespace gics::app

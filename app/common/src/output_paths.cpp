@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "output_paths.h"
+#include "gics/app/output_paths.h"
 
 #include "gics/core/support/error.h"
 
@@ -9,7 +9,7 @@
 
 #include <unistd.h>
 
-namespace gics::cli {
+namespace gics::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -69,4 +69,4 @@ void create_output_folder(const fs::path& path) {
     throw IoError(path.string() + ": cannot create the output folder");
 }
 
-}  // namespace gics::cli
+}  // namespace gics::app

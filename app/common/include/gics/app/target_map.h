@@ -1,23 +1,18 @@
 // SPDX-License-Identifier: MIT
-// D_GICS maps onto a target shape as `gics distance-map` and `gics render` compute them: from
-// all-vertex descriptors (cached), or on big targets from farthest-point samples
-// (core/signature/sampled_map.h), chosen by --map-samples.
+// D_GICS maps onto a target shape as `gics distance-map`, `gics render` and gics.render()
+// compute them: from all-vertex descriptors (cached), or on big targets from farthest-point
+// samples (core/signature/sampled_map.h), chosen by the CLI's --map-samples.
 #pragma once
 
 #include "gics/core/geodesic/geodesic.h"
 #include "gics/core/signature/descriptors.h"
-
-#include <CLI/CLI.hpp>
 
 #include <Eigen/Core>
 
 #include <filesystem>
 #include <string>
 
-namespace gics::cli {
-
-/// Adds --map-samples (auto, all or a count; "auto" by default).
-CLI::Option* add_map_samples_option(CLI::App* cmd, std::string& value);
+namespace gics::app {
 
 /// The samples --map-samples `value` gives a target of `n_vertices`: 0 for every vertex (the
 /// full map). Throws InvalidArgument on a bad value.
@@ -33,4 +28,4 @@ Eigen::VectorXd target_distance_map(const Signature& source, const GeodesicSolve
 /// Bytes the descriptors of a target map hold: all vertices' rows, or the samples'.
 double target_map_bytes(int n_vertices, int samples, int signature_samples);
 
-}  // namespace gics::cli
+}  // namespace gics::app

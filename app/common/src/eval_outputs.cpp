@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "eval_outputs.h"
+#include "gics/app/eval_outputs.h"
 
-#include "cli_common.h"
-#include "output_paths.h"
+#include "gics/app/output_paths.h"
 
 #include "gics/core/support/array_io.h"
 #include "gics/core/support/atomic_file.h"
@@ -12,7 +11,7 @@
 #include <cmath>
 #include <system_error>
 
-namespace gics::cli {
+namespace gics::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -253,4 +252,4 @@ void write_eval_outputs(const fs::path& out, const EvalRunInfo& run,
                         [&](std::ostream& o) { o << summary.dump(1) << '\n'; });
 }
 
-}  // namespace gics::cli
+}  // namespace gics::app

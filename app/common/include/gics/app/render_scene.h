@@ -1,21 +1,26 @@
 // SPDX-License-Identifier: MIT
-// The scene `gics render` and `gics figure` draw: meshes upright in a grid, a source's field or
-// descriptor-distance maps, legible isocontours, markers, the signature plot, cameras framed on
-// the shapes and turned to the source. Shared so both commands draw the same picture.
+// The scene `gics render`, `gics figure` and gics.render() draw: meshes upright in a grid, a
+// source's field or descriptor-distance maps, legible isocontours, markers, the signature plot,
+// cameras framed on the shapes and turned to the source. Shared so that they draw the same
+// picture.
 #pragma once
 
-#include "cli_common.h"
-
 #include "gics/app/plot_export.h"
+#include "gics/app/signature_flags.h"
+#include "gics/app/work_limits.h"
+
+#include "gics/core/support/progress.h"
 #include "gics/render/scene.h"
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
-namespace gics::cli {
+namespace gics::app {
 
 struct RenderSceneOptions {
   std::vector<std::string> meshes;
@@ -37,16 +42,9 @@ struct RenderSceneOptions {
   std::string map_samples = "auto";  ///< signature-distance maps: auto, all or a count
 };
 
-/// Adds the options of RenderSceneOptions, the mesh files and --show included.
-void add_render_scene_options(CLI::App* cmd, RenderSceneOptions& o);
-
-/// Throws InvalidArgument unless `png` ends in .png and `plot_svg` (when given) in .svg, IoError
-/// unless both can be written (check_output_file()): checked before any work.
-void check_render_outputs(const std::string& png, const std::string& plot_svg);
-
 struct RenderScene {
   render::Scene scene;
-  app::PlotSvgOptions plot;  ///< the signature plot's labels and marks, for --plot-svg
+  PlotSvgOptions plot;  ///< the signature plot's labels and marks, for --plot-svg
   /// The source's surface normal turned upright with the first shape (zero: no source).
   Eigen::Vector3f facing = Eigen::Vector3f::Zero();
 };
@@ -61,16 +59,22 @@ struct SceneInput {
   std::string source_label;              ///< how the plot title names the source
 };
 
-/// Loads the meshes (within `limits`), the scalars and the sources of `o`, then the overload
-/// below. Descriptor progress goes to a bar on stderr, and Ctrl-C cancels.
-RenderScene build_render_scene(const RenderSceneOptions& o, const WorkLimits& limits);
+/// Checks the options of `o` that need no mesh, then loads its meshes (within `limits`), its
+/// scalars (.npy, one per mesh) and its sources (on the first mesh). Throws InvalidArgument,
+/// IoError and what load_input_mesh() throws.
+SceneInput load_scene_input(const RenderSceneOptions& o, const WorkLimits& limits);
+
+/// The progress of one mesh's descriptors, `mesh` its index in SceneInput::meshes: called once
+/// per mesh, just before its descriptors are computed; the callback it returns is dropped when
+/// they are done. An empty MeshProgress, or an empty callback, reports nothing.
+using MeshProgress = std::function<Progress(std::size_t mesh)>;
 
 /// Solves the source and descriptors as the layers of `o` ask and builds the scene (cameras not
-/// fitted: see frame_cameras); o.meshes, o.scalars and o.sources are not read. `progress`, when
-/// given, receives the fraction of the descriptors done (all meshes) instead of a bar on stderr.
-/// Throws InvalidArgument on bad options or descriptors that would not fit in memory.
+/// fitted: see frame_cameras); o.meshes, o.scalars and o.sources are not read. Throws
+/// InvalidArgument on bad options or descriptors that would not fit in memory, Cancelled when a
+/// progress callback returns false.
 RenderScene build_render_scene(const RenderSceneOptions& o, SceneInput input,
-                               const WorkLimits& limits, const Progress& progress = {});
+                               const WorkLimits& limits, const MeshProgress& progress = {});
 
 /// Fits the cameras for cells of `cell_aspect`: `view` (a standard view) or `camera`
 /// ("az,el,dist") when given, else facing the source on the first shape when there is one,
@@ -89,11 +93,16 @@ inline constexpr int kMaxImageSide = 16384;
 /// "WIDTHxHEIGHT", each 1 to kMaxImageSide; throws InvalidArgument.
 std::pair<int, int> parse_size(const std::string& text);
 
+/// Throws InvalidArgument unless `png` ends in .png and `plot_svg` (when given) in .svg, IoError
+/// unless both can be written (check_output_file()): checked before any work.
+void check_render_outputs(const std::string& png, const std::string& plot_svg);
+
 /// Throws InvalidArgument when an image of width x height pixels rendered at `supersample`
 /// would not fit in the memory `limits` allow (4 bytes a pixel, the supersampled frame twice).
 void check_image_memory(const WorkLimits& limits, int width, int height, int supersample);
+
 /// `count` comma-separated numbers; throws InvalidArgument naming `flag`.
 std::vector<float> parse_floats(const std::string& text, std::size_t count,
                                 const std::string& flag);
 
-}  // namespace gics::cli
+}  // namespace gics::app

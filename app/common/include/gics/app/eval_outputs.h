@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace gics::cli {
+namespace gics::app {
 
 /// How the query pairs are found: --gt, --gt-dir, --symmetric, --queries.
 struct GroundTruthSpec {
@@ -67,4 +67,4 @@ void write_eval_outputs(const std::filesystem::path& out, const EvalRunInfo& run
                         const std::vector<EvalDescriptorResults>& descriptors, double total_seconds,
                         const nlohmann::json& extra = nullptr);
 
-}  // namespace gics::cli
+}  // namespace gics::app
