@@ -49,7 +49,7 @@ for summary in eval_cli/summary.json eval_dataset/summary.json; do
 import json, sys
 def strip(v):
     if isinstance(v, dict):
-        return {k: strip(x) for k, x in v.items() if "seconds" not in k and k != "dataset"}
+        return {k: strip(x) for k, x in v.items() if "seconds" not in k and "time" not in k and k != "dataset"}
     if isinstance(v, list):
         return [strip(x) for x in v]
     return v
@@ -57,6 +57,6 @@ path = sys.argv[1]
 json.dump(strip(json.load(open(path))), open(path + ".stripped", "w"), indent=1, sort_keys=True)
 EOF
 done
-find . -path ./cache -prune -o -type f ! -name summary.json -print | grep -v '/\.blocks/' | sort |
+find . -path ./cache -prune -o -type f ! -name summary.json ! -name SHA256SUMS -print | grep -v '/\.blocks/' | sort |
   xargs sha256sum > SHA256SUMS
 wc -l < SHA256SUMS
