@@ -6,6 +6,10 @@ add_library(gics_viewer_lib STATIC
   export_dialog.cpp
   lazy_solver.cpp
   main_window.cpp
+  main_window_docks.cpp
+  main_window_export.cpp
+  main_window_files.cpp
+  main_window_menus.cpp
   parameters_dock.cpp
   params_io.cpp
   plot_widget.cpp

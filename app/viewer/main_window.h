@@ -2,6 +2,7 @@
 // The viewer's main window: menus, the viewport, the shape list, parameters and signature plot
 // docks, the status bar with the descriptor progress and its Cancel button, drag and drop,
 // settings, error reporting and the scripted steps of the command line.
+// Defined in main_window.cpp and main_window_menus.cpp, _docks.cpp, _files.cpp, _export.cpp.
 #pragma once
 
 #include "session.h"
