@@ -26,6 +26,7 @@
 # In CMake, a part's CMakeLists.txt (and common's target in app/CMakeLists.txt) may link
 # CLI11, Qt or pybind11 only where its rule names them.
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/GicsRuleCheck.cmake)
 
 set(GICS_APP_PARTS common cli viewer python)
 set(GICS_APP_VOCABULARY core render common CLI11 Qt pybind11)
@@ -205,19 +206,7 @@ if(DEFINED SELF_TEST)
       "app/stray.cpp: in no part of app/"
       "app/common: its CMake links CLI11, which its rule does not name"
       "app/python: its CMake links Qt, which its rule does not name")
-  set(failures 0)
-  foreach(v IN LISTS expected)
-    if(NOT v IN_LIST found)
-      message("not reported: ${v}")
-      math(EXPR failures "${failures} + 1")
-    endif()
-  endforeach()
-  foreach(v IN LISTS found)
-    if(NOT v IN_LIST expected)
-      message("reported wrongly: ${v}")
-      math(EXPR failures "${failures} + 1")
-    endif()
-  endforeach()
+  gics_count_report_errors(expected found failures)
   # The same tree without its violations passes.
   file(WRITE "${SELF_TEST}/app/viewer/README.md" "Viewer.\n\nMay include: `core`, `render`, `common`, `Qt`.\n")
   file(WRITE "${SELF_TEST}/app/common/src/scene.cpp" "#include \"gics/app/scene.h\"\n")

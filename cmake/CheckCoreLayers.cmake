@@ -16,6 +16,7 @@
 # folders, render/ or app/ headers, GL and Qt headers (DESIGN.md §1), a tests/core/ folder
 # that mirrors no folder of the core, and a tests/core/ test file that no target builds.
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/GicsRuleCheck.cmake)
 
 # gics_check_core_layers(ROOT OUT_VIOLATIONS): the list of violations in ROOT's core/.
 function(gics_check_core_layers root out)
@@ -164,19 +165,7 @@ if(DEFINED SELF_TEST)
       "core/src/stray.cpp: in no folder of the core"
       "tests/core/old: mirrors no folder of the core"
       "tests/core/low/forgotten_test.cpp: built by no gics_add_test() in tests/CMakeLists.txt")
-  set(failures 0)
-  foreach(v IN LISTS expected)
-    if(NOT v IN_LIST found)
-      message("not reported: ${v}")
-      math(EXPR failures "${failures} + 1")
-    endif()
-  endforeach()
-  foreach(v IN LISTS found)
-    if(NOT v IN_LIST expected)
-      message("reported wrongly: ${v}")
-      math(EXPR failures "${failures} + 1")
-    endif()
-  endforeach()
+  gics_count_report_errors(expected found failures)
   # The same tree without its violations passes.
   file(REMOVE "${SELF_TEST}/core/src/low/a.cpp" "${SELF_TEST}/core/src/mid/b.cpp"
        "${SELF_TEST}/core/src/high/secret.h" "${SELF_TEST}/core/src/high/c.cpp"
