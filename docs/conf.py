@@ -23,3 +23,14 @@ autodoc_typehints = "signature"
 html_theme = "alabaster"
 html_title = "GICS Studio"
 html_static_path = []
+
+
+def _plain_bars(app, what, name, obj, options, lines):
+    """Docstrings are plain text for help(): |x| is an absolute value there, not a
+    reStructuredText substitution."""
+    for i, line in enumerate(lines):
+        lines[i] = line.replace("|", "\\|")
+
+
+def setup(app):
+    app.connect("autodoc-process-docstring", _plain_bars)

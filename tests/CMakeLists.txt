@@ -287,7 +287,7 @@ if(GICS_PYTHON)
   set_tests_properties(python_gics_dataset_entry_point PROPERTIES LABELS fast
                        PASS_REGULAR_EXPRESSION "--scheduler" ENVIRONMENT "${GICS_PYTHON_TEST_ENV}")
   # Documentation (docs/): the site built with its docstring, reference and link checks, and
-  # the guide's code blocks run as a reader runs them. Not under the sanitizers: they test the
+  # the code blocks of the guide and the README's tour run as a reader runs them. Not under the sanitizers: they test the
   # documentation, which the plain build has already checked.
   if(NOT GICS_SANITIZE)
     add_test(NAME docs_site COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/build_site.py
@@ -296,7 +296,8 @@ if(GICS_PYTHON)
                          ENVIRONMENT "${GICS_PYTHON_TEST_ENV}")
     file(GLOB GICS_GUIDE_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/guide/*.md)
     add_test(NAME docs_guide COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_guide.py
-                                     --build ${CMAKE_BINARY_DIR} --data ${GICS_DATA} ${GICS_GUIDE_PAGES})
+                                     --build ${CMAKE_BINARY_DIR} --data ${GICS_DATA}
+                                     ${PROJECT_SOURCE_DIR}/README.md ${GICS_GUIDE_PAGES})
     set_tests_properties(docs_guide PROPERTIES LABELS fast TIMEOUT 900 ENVIRONMENT
                          "GICS_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/docs_guide_cache")
   endif()

@@ -2,12 +2,13 @@
 # SPDX-License-Identifier: MIT
 """Runs the code blocks of the user guide as a reader would (ctest: docs_guide).
 
-    run_guide.py --build build [--data ../shared/data] docs/guide/*.md
+    run_guide.py --build build [--data ../shared/data] README.md docs/guide/*.md
 
 Fenced blocks marked `sh` run with `bash -euo pipefail` (under xvfb-run when they start
-gics-viewer), blocks marked `python` as scripts of their own; blocks marked `text` are shown,
-not run. Each page runs in order in a scratch folder laid out like the repository root
-(resources/, examples/ and scripts/ there, ../shared/data beside it when the corpus is given),
+gics-viewer), blocks marked `python` as scripts of their own; blocks marked `text`, and blocks
+right after a line `<!-- not run: REASON -->`, are shown, not run. Each page runs in order in a
+scratch folder laid out like the repository root (resources/, examples/, scripts/ and the
+build there, ../shared/data beside it when the corpus is given),
 with build/app and build/app/viewer on PATH and the built package on PYTHONPATH, so that
 `gics signature resources/meshes/spot.obj ...` works as written. A block that needs the corpus
 (../shared/data) is skipped with a message when it is absent. A failing block fails the test,
@@ -27,35 +28,43 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 FENCE = re.compile(r"^```(\w*)\s*$")
 
 
+NOT_RUN = re.compile(r"^<!-- not run: .+ -->\s*$")
+
+
 def blocks(path):
-    """(line, language, code) of every fenced block of the page."""
-    out, language, start, code = [], None, 0, []
+    """(line, language, code) of every fenced block of the page; a block right after a line
+    `<!-- not run: REASON -->` counts as text."""
+    out, language, start, code, previous = [], None, 0, [], ""
     for number, line in enumerate(open(path, encoding="utf-8"), 1):
         m = FENCE.match(line.rstrip("\n"))
         if language is None and m:
             language, start, code = m.group(1) or "text", number, []
+            if NOT_RUN.match(previous):
+                language = "text"
         elif language is not None and line.rstrip("\n") == "```":
             out.append((start, language, "".join(code)))
             language = None
         elif language is not None:
             code.append(line)
+        previous = line
     return out
 
 
-def scratch(data):
+def scratch(data, build):
     top = tempfile.mkdtemp(prefix="gics-guide-")
     repo = os.path.join(top, "repo")
     os.mkdir(repo)
     for name in ("resources", "examples", "scripts"):
         os.symlink(os.path.join(ROOT, name), os.path.join(repo, name))
+    os.symlink(build, os.path.join(repo, "build"))  # README.md writes build/app/gics
     if data and os.path.isdir(data):
         os.mkdir(os.path.join(top, "shared"))
         os.symlink(os.path.abspath(data), os.path.join(top, "shared", "data"))
     return top, repo
 
 
-def run_page(page, env, data, timeout):
-    top, repo = scratch(data)
+def run_page(page, env, data, build, timeout):
+    top, repo = scratch(data, build)
     failures = ran = skipped = 0
     try:
         for line, language, code in blocks(page):
@@ -115,8 +124,11 @@ def main():
 
     build = os.path.abspath(args.build)
     env = dict(os.environ)
+    # `python3` in a block is the interpreter the package was built for (this one), not
+    # whichever comes first on PATH (pyenv's, without numpy).
     env["PATH"] = os.pathsep.join(
-        [os.path.join(build, "app"), os.path.join(build, "app", "viewer"), env.get("PATH", "")])
+        [os.path.join(build, "app"), os.path.join(build, "app", "viewer"),
+         os.path.dirname(sys.executable), env.get("PATH", "")])
     env["PYTHONPATH"] = os.path.join(build, "python")
     env["MPLBACKEND"] = "Agg"
     env.setdefault("GICS_CACHE_DIR", os.path.join(build, "tests", "docs_guide_cache"))
@@ -124,7 +136,7 @@ def main():
 
     totals = [0, 0, 0]
     for page in args.pages:
-        for i, n in enumerate(run_page(os.path.abspath(page), env, args.data, args.timeout)):
+        for i, n in enumerate(run_page(os.path.abspath(page), env, args.data, build, args.timeout)):
             totals[i] += n
     ran, skipped, failed = totals
     print(f"{ran - failed} passed, {failed} failed, {skipped} skipped")

@@ -43,15 +43,18 @@ EOF
 PYTHONPATH="$build/python" /usr/bin/python3 -m gics.dataset eval --reference "$spot" \
   --shapes "$spot" -d gics:x4 --queries 40 --workers 1 -o eval_dataset >/dev/null 2>&1
 
-# summary.json records the seconds each part took: everything else must be equal.
+# summary.json records the seconds each part took and the meshes' paths: everything else must
+# be equal.
 for summary in eval_cli/summary.json eval_dataset/summary.json; do
-  /usr/bin/python3 - "$summary" <<'EOF'
+  /usr/bin/python3 - "$summary" "$root" <<'EOF'
 import json, sys
 def strip(v):
     if isinstance(v, dict):
         return {k: strip(x) for k, x in v.items() if "seconds" not in k and "time" not in k and k != "dataset"}
     if isinstance(v, list):
         return [strip(x) for x in v]
+    if isinstance(v, str):
+        return v.replace(sys.argv[2], "<checkout>")  # the meshes' paths name the checkout
     return v
 path = sys.argv[1]
 json.dump(strip(json.load(open(path))), open(path + ".stripped", "w"), indent=1, sort_keys=True)

@@ -163,6 +163,13 @@ def _eval(args):
 
 
 def main(argv=None):
+    """Runs `python3 -m gics.dataset descriptors|eval ...` (or gics-dataset) on `argv`.
+
+    argv: the arguments after the program name, as a list of strings (default: sys.argv[1:]);
+    `main(["descriptors", "--help"])` lists the options. Returns the exit status: 0 when every
+    shape completed, 1 when one failed (named on stderr and in OUT/summary.json), 2 on a usage
+    error, 130 when interrupted.
+    """
     args = _parser().parse_args(argv)
     if args.workers is not None and args.workers < 1:
         print("gics.dataset: --workers must be at least 1", file=sys.stderr)
