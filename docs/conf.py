@@ -21,6 +21,7 @@ autodoc_member_order = "bysource"
 autodoc_typehints = "signature"
 
 html_theme = "alabaster"
+html_theme_options = {"page_width": "1240px", "sidebar_width": "230px"}  # commands fit a line
 html_title = "GICS Studio"
 html_static_path = []
 
@@ -32,5 +33,12 @@ def _plain_bars(app, what, name, obj, options, lines):
         lines[i] = line.replace("|", "\\|")
 
 
+def _no_pybind_base(app, name, obj, options, bases):
+    """Every bound class derives from pybind11_object: an implementation detail, not a base
+    a reader can use."""
+    bases[:] = [b for b in bases if getattr(b, "__name__", "") != "pybind11_object"]
+
+
 def setup(app):
     app.connect("autodoc-process-docstring", _plain_bars)
+    app.connect("autodoc-process-bases", _no_pybind_base)
