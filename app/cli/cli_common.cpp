@@ -2,7 +2,6 @@
 #include "cli_common.h"
 #include "progress_bar.h"
 
-#include "gics/app/target_map.h"
 #include "gics/core/signature/sampled_map.h"
 
 #include <cstdio>
@@ -83,13 +82,13 @@ CLI::Option* add_method_option(CLI::App* cmd, std::string& method) {
   return cmd->add_option("-m,--method", method, help)->capture_default_str();
 }
 
-void add_work_limit_options(CLI::App& app, app::WorkLimits& limits) {
-  app.add_option("--max-faces", limits.read.max_faces,
+void add_work_limit_options(CLI::App& top, app::WorkLimits& limits) {
+  top.add_option("--max-faces", limits.read.max_faces,
                  "Refuse mesh files that declare more faces (or vertices) than this, before "
                  "reading them")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--max-memory", limits.max_memory,
+  top.add_option("--max-memory", limits.max_memory,
                  "Refuse work whose estimated memory exceeds SIZE (e.g. 8G, 512M; default: half "
                  "the physical memory), checked before the work starts")
       ->transform(CLI::AsSizeValue(false));

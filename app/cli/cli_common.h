@@ -14,9 +14,9 @@
 
 namespace gics::cli {
 
-/// Adds --max-faces and --max-memory to the top-level app; with app.fallthrough() they may
+/// Adds --max-faces and --max-memory to the top-level app; with top.fallthrough() they may
 /// also follow the subcommand.
-void add_work_limit_options(CLI::App& app, app::WorkLimits& limits);
+void add_work_limit_options(CLI::App& top, app::WorkLimits& limits);
 
 /// Adds -j/--threads: 0 means one per core; more than four per core are capped (TBB's arena
 /// crashed at -j 70000); a negative count is a usage error.
