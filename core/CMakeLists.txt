@@ -2,7 +2,7 @@
 add_library(gics_core STATIC
   # support/: errors, progress, atomic files, .npy arrays, hashing, text lines, parallel batches
   src/support/array_io.cpp src/support/atomic_file.cpp src/support/error.cpp
-  src/support/parallel_batches.cpp src/support/text_lines.cpp
+  src/support/parallel_batches.cpp src/support/regular_file.cpp src/support/text_lines.cpp
   # mesh/: the mesh, building and checking it, readers, writer, topology, procedural, decimation
   src/mesh/decimation.cpp src/mesh/mesh.cpp src/mesh/mesh_build.cpp src/mesh/mesh_io.cpp
   src/mesh/subdivision.cpp

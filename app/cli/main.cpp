@@ -4,6 +4,7 @@
 // stdout (a full disk, /dev/full) is bad input too: exit 1.
 #include "cli_common.h"
 #include "commands.h"
+#include "progress_bar.h"
 
 #include "gics/app/work_limits.h"
 #include "gics/core/support/error.h"
@@ -62,6 +63,10 @@ int main(int argc, char** argv) {
   app.fallthrough();  // before the subcommands, which inherit it: top-level options after them
   app.set_version_flag("--version", "gics 0.1.0");
   gics::app::WorkLimits limits;
+  // Every mesh read polls Ctrl-C. Before a command installs the handler, Ctrl-C ends the
+  // process (the default action); after (distance-map reads its targets then), a read in
+  // progress stops with Cancelled.
+  limits.read.progress = [](double) { return !gics::cli::interrupted(); };
   gics::cli::add_work_limit_options(app, limits);
   gics::cli::add_info_command(app, limits);
   gics::cli::add_geodesic_command(app, limits);

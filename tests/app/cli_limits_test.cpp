@@ -6,7 +6,9 @@
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -104,7 +106,7 @@ TEST(CliLimits, ARepeatedVertexListIsNotExpandedRepeatedly) {
   const auto r =
       run_command(address_space_cap(2000000) +
                   gics("descriptors " + big.string() + " --vertices \"$(cat " + file.string() +
-                       ")\" -n 1000 --max-memory 1M -o " + out.string()));
+                       ")\" -n 1000 --max-memory 100M -o " + out.string()));
   expect_refused(r, "descriptors of 100000 vertices x 1000 samples would need about 764 MiB");
   EXPECT_FALSE(fs::exists(out));
 }
@@ -185,6 +187,40 @@ TEST(CliLimits, NegativeThreadCountsAreAUsageError) {
               "--threads: -j -1: expected 0 (one per core) or more");
   }
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliLimits, MeshFilesMustBeRegularFiles) {
+  // A link to /dev/zero reached 1.8 GB in 8 s; a FIFO blocked until killed. `timeout` turns
+  // a regression into exit 124 instead of a hung test, the address-space cap into a failure.
+  const fs::path zero = test::temp_dir() / "z.off";
+  fs::create_symlink("/dev/zero", zero);
+  const fs::path fifo = test::temp_dir() / "p.off";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::pair<fs::path, std::string> cases[] = {
+      {zero, "not a regular file (a character device)"}, {fifo, "not a regular file (a FIFO)"}};
+  for (const auto& [path, kind] : cases) {
+    for (const std::string& command :
+         {"info " + path.string(), "geodesic " + path.string() + " -s v:0",
+          "distance-map " + torus().string() + " -s v:0 --no-cache -t " + path.string() +
+              " --out-dir " + test::temp_dir().string()}) {
+      const auto start = std::chrono::steady_clock::now();
+      const auto r = run_command(address_space_cap(4000000) + "timeout 10 " + gics(command));
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      expect_refused(r, path.string() + ": " + kind);
+      EXPECT_LT(seconds, 5.0) << command;
+    }
+  }
+}
+
+TEST(CliLimits, AMeshFileLargerThanTheMemoryBudgetIsRefusedUnread) {
+  // Read whole into memory, a mesh file may not exceed --max-memory: the torus's 15 KiB do.
+  const auto size = fs::file_size(torus());
+  ASSERT_GT(size, 10u << 10);
+  expect_refused(run_command(gics("info " + torus().string() + " --max-memory 10K")),
+                 torus().string() + ", read whole into memory, would need about");
+  const auto fits = run_command(gics("info " + torus().string() + " --max-memory 1M"));
+  EXPECT_EQ(fits.exit_code, 0) << fits.err;
 }
 
 TEST(CliLimits, MaxFacesReachesTheReadersBeforeOrAfterTheCommand) {

@@ -4,6 +4,7 @@
 #include "gics/core/support/error.h"
 
 #include <cstdio>
+#include <filesystem>
 
 #include <unistd.h>
 
@@ -20,7 +21,22 @@ std::uint64_t physical_memory() {
 
 BuiltMesh load_input_mesh(const WorkLimits& limits, const std::string& path,
                           const BuildOptions& options) {
-  return load_mesh(path, options, limits.read);
+  // The whole file is read into memory: no more of it than the memory budget. A file within
+  // the face limit's bound of bytes but above the budget is refused here, naming --max-memory
+  // (its size from stat(), which never opens it: a FIFO cannot block), and the reader is given
+  // the budget as its bound for what it opens; a file above the face limit's bound is left to
+  // the reader, whose message names that limit.
+  ReadLimits read = limits.read;
+  const std::uint64_t budget = memory_budget(limits);
+  if (read.byte_limit() > budget) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec || size <= read.byte_limit()) {
+      if (!ec) check_memory(limits, static_cast<double>(size), path + ", read whole into memory,");
+      read.max_bytes = budget;
+    }
+  }
+  return load_mesh(path, options, read);
 }
 
 std::uint64_t memory_budget(const WorkLimits& limits) {
@@ -33,7 +49,9 @@ void check_memory(const WorkLimits& limits, double bytes, const std::string& wha
   throw InvalidArgument(
       what + " would need about " + format_bytes(bytes) + " of memory, more than the " +
       format_bytes(static_cast<double>(budget)) + " allowed (" +
-      (limits.max_memory > 0 ? "--max-memory" : "half the physical memory; see --max-memory") +
+      (limits.max_memory > 0          ? limits.memory_option
+       : limits.memory_option.empty() ? std::string("half the physical memory")
+                                      : "half the physical memory; see " + limits.memory_option) +
       ")");
 }
 

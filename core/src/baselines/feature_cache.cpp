@@ -6,11 +6,11 @@
 #include "gics/core/support/atomic_file.h"
 #include "gics/core/support/error.h"
 #include "support/fnv1a.h"
+#include "support/regular_file.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <fstream>
 
 namespace gics {
 namespace {
@@ -37,8 +37,9 @@ FeatureMatrix load_entry(const std::filesystem::path& npy, const nlohmann::json&
   std::error_code ec;
   if (!std::filesystem::exists(npy, ec)) return {};
   try {
-    std::ifstream in(sidecar_path(npy));
-    const nlohmann::json meta = nlohmann::json::parse(in);
+    // Read as a regular file, or not at all: a FIFO left in the cache must not block.
+    const nlohmann::json meta =
+        nlohmann::json::parse(detail::read_file(sidecar_path(npy).string()));
     if (meta.at("key") != key) return {};
     FeatureMatrix rows = read_npy_f4_matrix(npy);
     if (rows.rows() != n_vertices || rows.cols() != key.at("dimensions").get<int>() ||

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "gics/core/evaluation/ground_truth.h"
 
+#include "support/regular_file.h"
 #include "support/text_lines.h"
 
 #include "gics/core/support/error.h"
@@ -37,7 +38,8 @@ Correspondence identity_correspondence(int reference_vertices, int target_vertic
 }
 
 std::vector<int> read_vts(const std::filesystem::path& path, int n_vertices) {
-  if (!std::filesystem::is_regular_file(path)) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {  // anything else but a regular file: read_file()
     std::string message = path.string();
     message += ": ground-truth file not found";
     throw IoError(message);

@@ -2,6 +2,7 @@
 #include "gics/core/geodesic/source.h"
 
 #include "gics/core/support/error.h"
+#include "support/regular_file.h"
 #include "support/text_lines.h"
 
 #include <algorithm>

@@ -13,6 +13,9 @@ double ByteCursor::number(int size, bool integer, bool is_signed) {
     throw FormatError(path_ + ": truncated: the file ends at byte " +
                       std::to_string(base_ + data_.size()) +
                       " before the data its header declares");
+  poll_.step([this] {
+    return static_cast<double>(base_ + pos_) / static_cast<double>(base_ + data_.size());
+  });
   unsigned char raw[8] = {};
   std::memcpy(raw, data_.data() + pos_, static_cast<size_t>(size));
   pos_ += static_cast<size_t>(size);
@@ -51,6 +54,9 @@ void TokenCursor::skip_space() {
 }
 
 std::string_view TokenCursor::next() {
+  poll_.step([this] {
+    return static_cast<double>(base_ + pos_) / static_cast<double>(base_ + text_.size());
+  });
   skip_space();
   const size_t start = pos_;
   while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;

@@ -3,6 +3,8 @@
 // checks the bytes left first and throws FormatError naming the file and the position.
 #pragma once
 
+#include "support/progress_poll.h"
+
 #include <string>
 #include <string_view>
 
@@ -21,6 +23,9 @@ class ByteCursor {
   long long remaining() const { return static_cast<long long>(data_.size() - pos_); }
   /// Offset of data_[0] in the file, for messages.
   void set_base(size_t base) { base_ = base; }
+  /// Polls `progress` every ProgressPoll::kPeriod numbers with the fraction of the file read
+  /// (its end taken as the end of the data); it must outlive this cursor.
+  void set_progress(const Progress* progress) { poll_ = ProgressPoll(progress); }
 
  private:
   const std::string& path_;
@@ -28,6 +33,7 @@ class ByteCursor {
   bool big_endian_;
   size_t pos_ = 0;
   size_t base_ = 0;
+  ProgressPoll poll_;
 };
 
 /// Splits text into whitespace-separated tokens, counting lines.
@@ -35,17 +41,27 @@ class TokenCursor {
  public:
   TokenCursor(std::string_view text, long long first_line) : text_(text), line_(first_line) {}
 
-  /// The next token, or an empty view at the end of the text.
+  /// The next token, or an empty view at the end of the text. Throws Cancelled when the
+  /// progress returns false.
   std::string_view next();
   /// Skips whitespace, so that line() is the line of the next token.
   void skip_space();
   long long line() const { return line_; }
   long long remaining() const { return static_cast<long long>(text_.size() - pos_); }
+  /// Polls `progress` every ProgressPoll::kPeriod tokens with the fraction of the file read,
+  /// text_[0] being byte `base` of the file and its end the file's; `progress` must outlive
+  /// this cursor.
+  void set_progress(const Progress* progress, size_t base) {
+    poll_ = ProgressPoll(progress);
+    base_ = base;
+  }
 
  private:
   std::string_view text_;
   size_t pos_ = 0;
   long long line_;
+  size_t base_ = 0;
+  ProgressPoll poll_;
 };
 
 }  // namespace gics::detail

@@ -4,13 +4,51 @@
 #include "gics/core/support/atomic_file.h"
 #include "gics/core/support/error.h"
 #include "readers.h"
-#include "support/text_lines.h"
+#include "support/regular_file.h"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <limits>
 
 namespace gics {
+namespace {
+
+/// Throws IoError when `file` is larger than `limits` allow, saying by how much and what bound.
+void check_size(const std::string& name, const detail::RegularFile& file,
+                const ReadLimits& limits) {
+  const std::uint64_t bound = limits.byte_limit();
+  if (file.size() <= bound) return;
+  std::string message = name + ": the file is " + detail::format_size(file.size()) + " (" +
+                        std::to_string(file.size()) + " bytes), more than the ";
+  if (limits.max_bytes > 0)
+    message += detail::format_size(bound) + " (" + std::to_string(bound) +
+               " bytes) allowed for a mesh file";
+  else
+    message += detail::format_size(bound) + " a mesh of at most " +
+               std::to_string(limits.max_faces) + " faces can take (" +
+               std::to_string(ReadLimits::kBytesPerFace) + " bytes a face; raise the face limit)";
+  throw IoError(message);
+}
+
+/// The soup of a file's `text` by the reader of its extension `ext` (lower case).
+PolygonSoup parse(const std::string& name, const std::string& ext, const std::string& text,
+                  const ReadLimits& limits) {
+  if (ext == ".off") return detail::read_off(name, text, limits);
+  if (ext == ".obj") return detail::read_obj(name, text, limits);
+  if (ext == ".ply") return detail::read_ply(name, text, limits);
+  return detail::read_stl(name, text, limits);
+}
+
+}  // namespace
+
+std::uint64_t ReadLimits::byte_limit() const {
+  if (max_bytes > 0) return max_bytes;
+  if (max_faces <= 0) return 0;
+  const auto faces = static_cast<std::uint64_t>(max_faces);
+  constexpr std::uint64_t most = std::numeric_limits<std::uint64_t>::max();
+  return faces > most / kBytesPerFace ? most : faces * kBytesPerFace;
+}
 
 PolygonSoup read_polygon_soup(const std::filesystem::path& path, const ReadLimits& limits) {
   const std::string name = path.string();
@@ -19,11 +57,24 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& path, const ReadLimit
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
     throw IoError(name + ": unknown mesh format '" + ext + "' (supported: .off .obj .ply .stl)");
-  const std::string text = detail::read_file(name);
-  if (ext == ".off") return detail::read_off(name, text, limits);
-  if (ext == ".obj") return detail::read_obj(name, text, limits);
-  if (ext == ".ply") return detail::read_ply(name, text, limits);
-  return detail::read_stl(name, text, limits);
+  detail::RegularFile file(name);
+  check_size(name, file, limits);
+  if (!limits.progress) return parse(name, ext, file.read_all(), limits);
+
+  // Reading takes the fraction up to kReadFraction, parsing the rest; never backwards (binary
+  // OFF may parse twice, once in each byte order).
+  const Progress reading = [&limits](double f) {
+    return limits.progress(ReadLimits::kReadFraction * f);
+  };
+  const std::string text = file.read_all(&reading, ReadLimits::kChunkBytes);
+  ReadLimits parsing = limits;
+  parsing.progress = [&limits, last = 0.0](double f) mutable {
+    last = std::max(last, f);
+    return limits.progress(ReadLimits::kReadFraction + (1.0 - ReadLimits::kReadFraction) * last);
+  };
+  PolygonSoup soup = parse(name, ext, text, parsing);
+  if (!limits.progress(1.0)) throw Cancelled();
+  return soup;
 }
 
 BuiltMesh load_mesh(const std::filesystem::path& path, const BuildOptions& options,

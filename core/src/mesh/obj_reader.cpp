@@ -5,7 +5,7 @@
 
 namespace gics::detail {
 PolygonSoup read_obj(const std::string& path, const std::string& text, const ReadLimits& limits) {
-  TextLines lines(text);
+  TextLines lines(text, &limits.progress);
   PolygonSoup soup;
   std::vector<long long> face_lines;
   while (lines.next()) {

@@ -38,9 +38,10 @@ OffCounts read_counts(const std::string& path, std::string_view data, bool big_e
 }
 
 PolygonSoup read_data(const std::string& path, std::string_view data, size_t offset,
-                      bool big_endian, int vertex_floats) {
+                      bool big_endian, int vertex_floats, const Progress& progress) {
   ByteCursor bytes(path, data, big_endian);
   bytes.set_base(offset);
+  bytes.set_progress(&progress);
   const auto nv = static_cast<long long>(bytes.number(4, true, true));
   const auto nf = static_cast<long long>(bytes.number(4, true, true));
   bytes.number(4, true, true);
@@ -105,14 +106,14 @@ PolygonSoup read_off_binary(const std::string& path, std::string_view data, size
                         " vertices and " + std::to_string(c->faces) +
                         " faces, more than the limit of " + std::to_string(limits.max_faces) +
                         " (see --max-faces)");
-  if (!big_fits) return read_data(path, data, offset, false, vertex_floats);
+  if (!big_fits) return read_data(path, data, offset, false, vertex_floats, limits.progress);
   try {
-    return read_data(path, data, offset, true, vertex_floats);
+    return read_data(path, data, offset, true, vertex_floats, limits.progress);
   } catch (const FormatError&) {
     if (!little_fits) throw;
     const std::exception_ptr big_endian_error = std::current_exception();
     try {
-      return read_data(path, data, offset, false, vertex_floats);
+      return read_data(path, data, offset, false, vertex_floats, limits.progress);
     } catch (const FormatError&) {
       std::rethrow_exception(big_endian_error);  // the specified order's message
     }

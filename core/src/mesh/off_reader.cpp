@@ -20,7 +20,7 @@ int binary_vertex_floats(std::string_view keyword) {
 }  // namespace
 
 PolygonSoup read_off(const std::string& path, const std::string& text, const ReadLimits& limits) {
-  TextLines lines(text);
+  TextLines lines(text, &limits.progress);
   if (!lines.next()) throw FormatError(path + ": empty file (expected an OFF header)");
   const std::string_view keyword = lines.tokens()[0];
   if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF")

@@ -7,6 +7,7 @@
 #include "gics/core/support/error.h"
 #include "readers.h"
 #include "support/checked_count.h"
+#include "support/progress_poll.h"
 #include "support/text_lines.h"
 
 #include <algorithm>
@@ -80,7 +81,7 @@ std::string quoted(std::string_view token) {
   return text;
 }
 
-PlyHeader parse_header(const std::string& path, std::string_view text) {
+PlyHeader parse_header(const std::string& path, std::string_view text, const Progress& progress) {
   if (text.substr(0, 3) != "ply" || (text.size() > 3 && text[3] != '\n' && text[3] != '\r'))
     throw FormatError(path + ": not a PLY file (no 'ply' magic)");
   PlyHeader header;
@@ -88,8 +89,10 @@ PlyHeader parse_header(const std::string& path, std::string_view text) {
   std::map<std::string, long long> element_lines;
   size_t pos = 0;
   long long line = 0;
+  ProgressPoll poll(&progress);  // a header of a billion comment lines is a long read too
   while (true) {
     if (pos >= text.size()) throw FormatError(path + ": truncated PLY header (no end_header)");
+    poll.step([&] { return static_cast<double>(pos) / static_cast<double>(text.size()); });
     size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
     const std::string_view raw = text.substr(pos, end - pos);
@@ -183,12 +186,16 @@ long long min_record_bytes(const PlyElement& element, PlyFormat format, int corn
 class PlyValues {
  public:
   PlyValues(const std::string& path, std::string_view data, PlyFormat format, long long line,
-            size_t offset)
+            size_t offset, const Progress& progress)
       : path_(path),
         format_(format),
         bytes_(path, data, format == PlyFormat::binary_big_endian),
         tokens_(data, line) {
     bytes_.set_base(offset);
+    if (format == PlyFormat::ascii)
+      tokens_.set_progress(&progress, offset);
+    else
+      bytes_.set_progress(&progress);
   }
 
   /// The next number as a double (coordinates).
@@ -251,7 +258,7 @@ class PlyValues {
 }  // namespace
 
 PolygonSoup read_ply(const std::string& path, const std::string& text, const ReadLimits& limits) {
-  const PlyHeader header = parse_header(path, text);
+  const PlyHeader header = parse_header(path, text, limits.progress);
   const PlyElement* vertices = nullptr;
   const PlyElement* faces = nullptr;
   for (const PlyElement& e : header.elements) {
@@ -299,7 +306,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& text, const Rea
         " bytes, but the file has " + std::to_string(available) + " after its header");
 
   PlyValues values(path, std::string_view(text).substr(header.data_offset), header.format,
-                   header.data_line, header.data_offset);
+                   header.data_line, header.data_offset, limits.progress);
   PolygonSoup soup;
   soup.points.reserve(static_cast<size_t>(vertices->count));
   soup.polygons.reserve(static_cast<size_t>(faces->count));

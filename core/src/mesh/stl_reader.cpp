@@ -67,7 +67,7 @@ long long check_ascii_stl(const std::string& path, const std::string& text,
   enum class Expect { solid, facet_or_end, outer_loop, vertex, endloop, endfacet };
   static const char* const kExpected[] = {
       "'solid'", "'facet' or 'endsolid'", "'outer loop'", "'vertex'", "'endloop'", "'endfacet'"};
-  TextLines lines(text);
+  TextLines lines(text, &limits.progress);
   Expect expect = Expect::solid;
   int vertices = 0;
   long long facets = 0;

@@ -5,12 +5,12 @@
 #include "gics/core/support/atomic_file.h"
 #include "gics/core/support/error.h"
 #include "support/fnv1a.h"
+#include "support/regular_file.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 
 namespace gics {
 namespace {
@@ -63,11 +63,15 @@ void save_descriptors(const std::filesystem::path& npy, const Descriptors& d) {
 
 Descriptors load_descriptors(const std::filesystem::path& npy) {
   const auto json_path = sidecar_path(npy);
-  std::ifstream in(json_path);
-  if (!in) throw IoError(json_path.string() + ": cannot open the descriptor sidecar");
+  std::string text;
+  try {
+    text = detail::read_file(json_path.string());  // a device or FIFO is refused, never read
+  } catch (const IoError& e) {
+    throw IoError(std::string(e.what()) + " (the descriptor sidecar)");
+  }
   nlohmann::json meta;
   try {
-    meta = nlohmann::json::parse(in);
+    meta = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw FormatError(json_path.string() + ": malformed JSON: " + e.what());
   }

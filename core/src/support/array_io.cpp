@@ -4,17 +4,15 @@
 #include "gics/core/support/atomic_file.h"
 #include "gics/core/support/error.h"
 #include "support/checked_count.h"
+#include "support/regular_file.h"
 
 #include <algorithm>
 #include <bit>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 namespace gics {
@@ -114,14 +112,8 @@ struct NpyFile {
 };
 
 NpyFile read_npy_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-    throw IoError(path.string() + ": not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path.string() + ": cannot open: " + std::strerror(errno));
   NpyFile f;
-  f.bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  f.bytes = detail::read_file(path.string());  // a device or FIFO is refused, never read
   const std::string& bytes = f.bytes;
   const std::string name = path.string();
   if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0)

@@ -3,12 +3,8 @@
 
 #include "gics/core/support/error.h"
 
+#include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace gics::detail {
 
@@ -19,6 +15,9 @@ bool TextLines::next() {
     std::string_view line = text_.substr(pos_, end - pos_);
     pos_ = end + 1;
     ++line_;
+    poll_.step([this] {
+      return static_cast<double>(std::min(pos_, text_.size())) / static_cast<double>(text_.size());
+    });
     if (const size_t hash = line.find('#'); hash != std::string_view::npos)
       line = line.substr(0, hash);
     tokens_.clear();
@@ -52,18 +51,6 @@ std::string at(const std::string& path, long long line) {
   prefix += std::to_string(line);
   prefix += ": ";
   return prefix;
-}
-
-std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw IoError(path + ": is a directory, not a mesh file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw IoError(path + ": read error: " + std::strerror(errno));
-  return std::move(buffer).str();
 }
 
 }  // namespace gics::detail

@@ -2,6 +2,8 @@
 // Line-by-line tokenizing of text mesh formats, with the line number kept for messages.
 #pragma once
 
+#include "progress_poll.h"
+
 #include <charconv>
 #include <string>
 #include <string_view>
@@ -13,9 +15,13 @@ namespace gics::detail {
 /// dropping '#' comments.
 class TextLines {
  public:
-  explicit TextLines(std::string_view text) : text_(text) {}
+  /// `progress` (null or empty: none) is polled every ProgressPoll::kPeriod lines with the
+  /// fraction of the text read; it must outlive this object.
+  explicit TextLines(std::string_view text, const Progress* progress = nullptr)
+      : text_(text), poll_(progress) {}
 
-  /// Advances to the next line that has tokens; false at the end of the text.
+  /// Advances to the next line that has tokens; false at the end of the text. Throws Cancelled
+  /// when the progress returns false.
   bool next();
   /// 1-based number of the current line.
   long long line() const { return line_; }
@@ -26,6 +32,7 @@ class TextLines {
   size_t pos_ = 0;
   long long line_ = 0;
   std::vector<std::string_view> tokens_;
+  ProgressPoll poll_;
 };
 
 /// Parses the whole token as a number; false if it is not one.
@@ -34,8 +41,5 @@ bool parse_integer(std::string_view token, long long& value);
 
 /// The "path:line: " prefix of a message about one line of a file.
 std::string at(const std::string& path, long long line);
-
-/// Reads a whole file; throws IoError naming the path when it cannot.
-std::string read_file(const std::string& path);
 
 }  // namespace gics::detail

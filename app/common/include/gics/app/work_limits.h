@@ -15,9 +15,13 @@ namespace gics::app {
 struct WorkLimits {
   ReadLimits read;               ///< --max-faces: faces (and vertices) a mesh file may declare
   std::uint64_t max_memory = 0;  ///< --max-memory in bytes; 0: half the physical memory
+  /// How the front end's user raises max_memory, named by refusals ("" for none: Python).
+  std::string memory_option = "--max-memory";
 };
 
-/// load_mesh() within `limits.read`: every mesh a front end reads from a file goes through it.
+/// load_mesh() within `limits.read`, and reading no more bytes than memory_budget() allows
+/// (the file is read whole): every mesh a front end reads from a file goes through it.
+/// Throws what load_mesh() throws, and InvalidArgument for a file above the memory budget.
 BuiltMesh load_input_mesh(const WorkLimits& limits, const std::string& path,
                           const BuildOptions& options = {});
 
