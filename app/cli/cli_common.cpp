@@ -14,7 +14,7 @@ namespace gics::cli {
 CLI::Option* add_threads_option(CLI::App* cmd, int& threads) {
   return cmd
       ->add_option("-j,--threads", threads,
-                   "Worker threads (0: one per core; more than 4 per core are capped)")
+                   "Worker threads (0: one per core; more than one per core are capped)")
       ->check(CLI::Validator(
           [](const std::string& value) {
             return value.starts_with('-') ? "-j " + value + ": expected 0 (one per core) or more"

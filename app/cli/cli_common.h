@@ -18,7 +18,7 @@ namespace gics::cli {
 /// also follow the subcommand.
 void add_work_limit_options(CLI::App& top, app::WorkLimits& limits);
 
-/// Adds -j/--threads: 0 means one per core; more than four per core are capped (TBB's arena
+/// Adds -j/--threads: 0 means one per core; more than one per core are capped (TBB's arena
 /// crashed at -j 70000); a negative count is a usage error.
 CLI::Option* add_threads_option(CLI::App* cmd, int& threads);
 

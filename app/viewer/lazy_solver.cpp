@@ -12,6 +12,10 @@ DistanceField LazySolver::solve(const Source& source) const {
   return built().solve(source);
 }
 
+DistanceField LazySolver::solve(const Source& source, const Progress& progress) const {
+  return built().solve(source, progress);
+}
+
 void LazySolver::solve_many(std::span<const Source> sources, const FieldSink& sink,
                             const SolveManyOptions& options) const {
   built().solve_many(sources, sink, options);

@@ -20,6 +20,8 @@ class LazySolver final : public GeodesicSolver {
   /// Build the solver first (waiting for a build another thread started); a build that throws
   /// (a degenerate face) throws here and is tried again on the next call.
   DistanceField solve(const Source& source) const override;
+  /// The built solver's solve with progress (the exact method polls it along its wavefront).
+  DistanceField solve(const Source& source, const Progress& progress) const override;
   void solve_many(std::span<const Source> sources, const FieldSink& sink,
                   const SolveManyOptions& options = {}) const override;
   using GeodesicSolver::solve_many;

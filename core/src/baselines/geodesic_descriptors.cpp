@@ -18,7 +18,9 @@ namespace {
 class Hog final : public Descriptor {
  public:
   explicit Hog(HogOptions options) : options_(options) {
-    if (options_.bins < 1) throw InvalidArgument("hog: needs at least 1 bin");
+    if (options_.bins < 1 || options_.bins > SignatureOptions::kMaxSamples)
+      throw InvalidArgument("hog: needs 1 to " + std::to_string(SignatureOptions::kMaxSamples) +
+                            " bins");
   }
   std::string name() const override { return "hog"; }
   int dimensions() const override { return options_.bins; }
@@ -68,6 +70,10 @@ class Tevs final : public Descriptor {
     if (options_.radii < 1 || !(options_.radius_fraction > 0) || !(options_.radius >= 0) ||
         !std::isfinite(options_.radius))
       throw InvalidArgument("tevs: needs at least 1 radius, a positive radius fraction and R >= 0");
+    // Like GICS's n: a row per vertex of `radii` floats, bounded before any allocation.
+    if (options_.radii > SignatureOptions::kMaxSamples)
+      throw InvalidArgument("tevs: at most " + std::to_string(SignatureOptions::kMaxSamples) +
+                            " radii");
   }
   std::string name() const override { return "tevs"; }
   int dimensions() const override { return options_.radii; }
@@ -123,7 +129,7 @@ class Gics final : public Descriptor {
     const GeodesicSolver& solver = detail::descriptor_solver(mesh, o, owned);
     const Descriptors d = compute_descriptors(
         solver, rows,
-        {.signature = options_, .threads = o.threads, .batch = 16, .progress = o.progress});
+        {.signature = options_, .threads = o.threads, .batch = 0, .progress = o.progress});
     // compute_descriptors() sorts and deduplicates; put the rows back in the asked order.
     FeatureMatrix out(static_cast<Eigen::Index>(rows.size()), dimensions());
     for (size_t i = 0; i < rows.size(); ++i) {

@@ -4,6 +4,7 @@
 #include "descriptor_support.h"
 #include "support/parallel_batches.h"
 
+#include "gics/core/signature/descriptors.h"
 #include "gics/core/support/error.h"
 
 #include <algorithm>
@@ -48,7 +49,8 @@ const GeodesicSolver& descriptor_solver(const Mesh& mesh, const DescriptorComput
 
 void for_each_field(const GeodesicSolver& solver, const std::vector<int>& vertices,
                     const DescriptorComputeOptions& options, const RowFromField& row_from_field) {
-  constexpr size_t batch = 16;  // sources per multi-right-hand-side solve
+  // Sources per multi-right-hand-side solve, about 0.1 s of work: the wait of a cancel.
+  const auto batch = static_cast<size_t>(field_batch(solver));
   parallel_batches(
       vertices.size(), batch, options.threads, options.progress, [&](size_t first, size_t last) {
         std::vector<Source> sources;

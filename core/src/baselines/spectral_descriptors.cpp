@@ -21,10 +21,13 @@ Eigen::VectorXd linspace(int n, double a, double b) {
   return out;
 }
 
-/// The eigenpairs a spectral descriptor is built from, after the progress check.
+/// The eigenpairs a spectral descriptor is built from: the eigensolver reports [0, 0.8] of
+/// the progress and stops at once on a cancel (it is nearly all the work).
 Spectrum checked_spectrum(const Mesh& mesh, int eigenpairs, const DescriptorComputeOptions& o) {
-  if (o.progress && !o.progress(0.0)) throw Cancelled();
-  Spectrum s = laplacian_spectrum(mesh, {.count = eigenpairs});
+  SpectrumOptions options;
+  options.count = eigenpairs;
+  if (o.progress) options.progress = [&o](double f) { return o.progress(0.8 * f); };
+  Spectrum s = laplacian_spectrum(mesh, options);
   if (o.progress && !o.progress(0.8)) throw Cancelled();
   return s;
 }

@@ -171,6 +171,10 @@ RocCurve roc_curve(std::span<const double> positives, std::span<const double> ne
 PrincetonCurve princeton_curve(std::span<const double> errors, double max_radius, double step) {
   if (!(step > 0) || !(max_radius >= 0))
     throw InvalidArgument("princeton curve: the step must be positive and the maximum >= 0");
+  // Points of the curve: a million is far beyond any plot (the protocol's is 61).
+  constexpr double kMaxPoints = 1e6;
+  if (!(max_radius / step < kMaxPoints))
+    throw InvalidArgument("princeton curve: maximum / step must be below 1000000 points");
   PrincetonCurve curve;
   const auto n = static_cast<Eigen::Index>(std::floor(max_radius / step + 1e-9)) + 1;
   curve.radii.resize(n);

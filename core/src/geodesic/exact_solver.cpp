@@ -37,6 +37,11 @@ constexpr std::size_t kReleaseDelay = 3;
 /// The store is compacted when twice as many slots are released as are in use, and at least this
 /// many.
 constexpr int kCompactAt = 1 << 16;
+/// Queue pops between two calls of a solve's progress (~1 ms on a 44k-vertex mesh, ~2 ms on a
+/// 178k one), for a test and a decrement a pop.
+constexpr unsigned kPollPeriod = 1u << 12;
+/// The most a solve's progress reports before the solve is done.
+constexpr double kBeforeDone = 0.999;
 
 /// |(x, y)| (std::hypot guards against overflow we cannot have, at several times the cost).
 double norm(double x, double y) {
@@ -97,7 +102,9 @@ class Propagation {
  public:
   /// `release`: free the windows of edges no later window can improve (only the vertex
   /// distances are wanted, not windows()), which bounds the memory by the wavefront's.
-  Propagation(const Mesh& mesh, const ExactLayout& impl, Workspace& workspace, bool release)
+  /// `progress` (may be empty; must outlive the propagation) is polled by run() and report().
+  Propagation(const Mesh& mesh, const ExactLayout& impl, Workspace& workspace, bool release,
+              const Progress& progress)
       : mesh_(mesh),
         impl_(impl),
         radius_(impl.options.max_radius),
@@ -114,7 +121,8 @@ class Propagation {
         edge_max_(workspace.edge_max),
         edge_due_(workspace.edge_due),
         release_(workspace.release),
-        releasing_(release) {
+        releasing_(release),
+        progress_(progress ? &progress : nullptr) {
     workspace.reset(static_cast<std::size_t>(mesh.n_vertices()), impl.halfedges.size(),
                     impl.bucket_width, release);
   }
@@ -123,6 +131,11 @@ class Propagation {
   /// store held at once.
   int stored_windows() const { return store_.live(); }
   int peak_windows() const { return std::max(peak_, store_.size()); }
+
+  /// Calls the progress, if any, with `fraction`; throws Cancelled when it returns false.
+  void report(double fraction) const {
+    if (progress_ != nullptr && !(*progress_)(fraction)) throw Cancelled();
+  }
 
   void seed_vertex(int v) {
     relax(v, 0.0, [] { return 0.0; });
@@ -227,6 +240,7 @@ class Propagation {
   const std::vector<double>& run() {
     std::size_t bucket = 0;
     while (!queue_.empty()) {
+      if (progress_ != nullptr && --countdown_ == 0) poll();
       if (releasing_ && store_.released() > std::max(2 * store_.live(), kCompactAt)) compact();
       const Entry top = queue_.pop();
       if (releasing_ && queue_.bucket() > bucket) {
@@ -266,12 +280,20 @@ class Propagation {
 
   double position(int h) const { return impl_.position[static_cast<std::size_t>(h)]; }
 
+  /// Every kPollPeriod pops: the fraction of the vertices reached so far, below 1.
+  void poll() {
+    countdown_ = kPollPeriod;
+    const double n = std::max(1.0, static_cast<double>(d_.size()));
+    report(std::min(kBeforeDone, static_cast<double>(reached_) / n));
+  }
+
   /// d(v) = min(d(v), value) for a path whose last piece arrives from the direction at angular
   /// position direction() around v (ExactLayout::position), recorded for pseudo-sources.
   template <class Direction>
   void relax(int v, double value, const Direction& direction) {
     double& current = d_[static_cast<std::size_t>(v)];
     if (!(value < current)) return;
+    if (current == kInf) ++reached_;
     current = value;
     if (impl_.pseudo[static_cast<std::size_t>(v)] && value <= radius_) {
       incoming_[static_cast<std::size_t>(v)] = direction();
@@ -627,6 +649,9 @@ class Propagation {
   std::vector<detail::Interval> covered_;
   std::vector<int> renumbered_;
   int peak_ = 0;
+  const Progress* progress_;
+  unsigned countdown_ = kPollPeriod;
+  int reached_ = 0;  ///< vertices whose distance is finite
 };
 
 }  // namespace
@@ -734,6 +759,7 @@ namespace {
 const std::vector<double>& propagate(Propagation& propagation, const Mesh& mesh,
                                      const Source& source) {
   validate(source, mesh);
+  propagation.report(0.0);
   for (const SourceSegment& piece : source_segments(mesh, source)) {
     if (piece.a_bary == piece.b_bary)
       propagation.seed_end(piece.face, piece.a_bary);
@@ -757,13 +783,20 @@ DistanceField ExactSolver::solve(const Source& source) const {
   return solve(source, stats);
 }
 
-DistanceField ExactSolver::solve(const Source& source, SolveStats& stats) const {
+DistanceField ExactSolver::solve(const Source& source, const Progress& progress) const {
+  SolveStats stats;
+  return solve(source, stats, progress);
+}
+
+DistanceField ExactSolver::solve(const Source& source, SolveStats& stats,
+                                 const Progress& progress) const {
   Lease workspace(impl_->workspaces);
   const bool release = mesh().n_vertices() >= impl_->layout->options.release_windows_from;
-  Propagation propagation(mesh(), *impl_->layout, *workspace, release);
+  Propagation propagation(mesh(), *impl_->layout, *workspace, release, progress);
   DistanceField field = to_field(propagate(propagation, mesh(), source));
   stats.peak_windows = propagation.peak_windows();
   stats.final_windows = propagation.stored_windows();
+  propagation.report(1.0);
   return field;
 }
 
@@ -772,9 +805,9 @@ double ExactSolver::estimated_field_bytes(int n_vertices) {
   return 0.5 * n * std::sqrt(n) * static_cast<double>(sizeof(Stored));
 }
 
-ExactField ExactSolver::solve_field(const Source& source) const {
+ExactField ExactSolver::solve_field(const Source& source, const Progress& progress) const {
   Lease workspace(impl_->workspaces);
-  Propagation propagation(mesh(), *impl_->layout, *workspace, false);
+  Propagation propagation(mesh(), *impl_->layout, *workspace, false, progress);
   ExactField result;
   result.vertices_ = to_field(propagate(propagation, mesh(), source));
   auto data = std::make_shared<detail::ExactFieldData>();
@@ -788,6 +821,7 @@ ExactField ExactSolver::solve_field(const Source& source) const {
   std::sort(data->pieces.begin(), data->pieces.end(),
             [](const auto& x, const auto& y) { return x.face < y.face; });
   result.data_ = std::move(data);
+  propagation.report(1.0);
   return result;
 }
 

@@ -2,6 +2,7 @@
 #include "gics/core/signature/curve_signature.h"
 
 #include "gics/core/support/error.h"
+#include "support/parallel_batches.h"
 
 #include <algorithm>
 #include <numeric>
@@ -33,10 +34,20 @@ std::vector<Signature> curve_signatures(const GeodesicSolver& solver,
 }
 
 Eigen::MatrixXd signature_distance_matrix(std::span<const Signature> a,
-                                          std::span<const Signature> b) {
+                                          std::span<const Signature> b, const Progress& progress,
+                                          int threads) {
   Eigen::MatrixXd d(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) d(i, j) = signature_distance(a[i], b[j]);
+  // Rows in blocks of about 2^16 pairs (a pair is 1-2 µs at n = 100: ~0.1 s a block), so
+  // that a cancel takes effect at once whatever the sizes.
+  const std::size_t rows_per_block =
+      std::max<std::size_t>(1, (std::size_t{1} << 16) / std::max<std::size_t>(1, b.size()));
+  detail::parallel_batches(a.size(), rows_per_block, threads, progress,
+                           [&](std::size_t first, std::size_t last) {
+                             for (std::size_t i = first; i < last; ++i)
+                               for (std::size_t j = 0; j < b.size(); ++j)
+                                 d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+                                     signature_distance(a[i], b[j]);
+                           });
   return d;
 }
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -21,6 +22,25 @@ Signature Descriptors::signature(Eigen::Index k) const {
   s.radii = options.normalized ? unit_radii : Eigen::VectorXd(unit_radii * dmax[k]);
   s.lengths = lengths.row(k).transpose().cast<double>();
   return s;
+}
+
+int field_batch(const GeodesicSolver& solver) {
+  double seconds_per_vertex = 20e-6;  // exact
+  switch (solver.method()) {
+    case Method::heat:
+      seconds_per_vertex = 0.25e-6;
+      break;
+    case Method::fmm:
+      seconds_per_vertex = 2e-6;
+      break;
+    case Method::dijkstra:
+      seconds_per_vertex = 0.5e-6;
+      break;
+    case Method::exact:
+      break;
+  }
+  const double per_field = seconds_per_vertex * std::max(1, solver.mesh().n_vertices());
+  return static_cast<int>(std::clamp(std::floor(0.1 / per_field), 1.0, 32.0));
 }
 
 Descriptors compute_descriptors(const GeodesicSolver& solver, std::span<const int> vertices,
@@ -52,7 +72,8 @@ Descriptors compute_descriptors(const GeodesicSolver& solver, std::span<const in
       sig.cone_radius > 0.0 ? vertex_angle_sums(mesh) : Eigen::VectorXd();
 
   detail::parallel_batches(
-      out.vertices.size(), static_cast<size_t>(std::max(1, options.batch)), options.threads,
+      out.vertices.size(),
+      static_cast<size_t>(options.batch > 0 ? options.batch : field_batch(solver)), options.threads,
       options.progress, [&](size_t first, size_t last) {
         std::vector<Source> sources;
         sources.reserve(last - first);

@@ -49,8 +49,9 @@ Graph edge_graph(const Mesh& mesh) {
 
 /// Farthest-point sampling, keeping each vertex's k nearest samples. Each sample's Dijkstra
 /// stops where it is not among a vertex's k nearest: the k-th nearest distance is 1-Lipschitz
-/// along edges, so no vertex beyond could take it either.
-void farthest_points(const Graph& g, int count, SampledTarget& t) {
+/// along edges, so no vertex beyond could take it either. `progress` gets the fraction of
+/// samples placed every 8 samples (each costs a scan of the vertices); false throws Cancelled.
+void farthest_points(const Graph& g, int count, SampledTarget& t, const Progress& progress) {
   const auto n = static_cast<Eigen::Index>(g.first.size() - 1);
   const auto k = t.nearest.cols();
   std::vector<int> stamp(static_cast<size_t>(n), -1);
@@ -80,6 +81,7 @@ void farthest_points(const Graph& g, int count, SampledTarget& t) {
   };
   int next = farthest([&](Eigen::Index v) { return from_zero[static_cast<size_t>(v)]; });
   for (int s = 0; s < count; ++s) {
+    if (progress && s % 8 == 0 && !progress(static_cast<double>(s) / count)) throw Cancelled();
     t.samples.push_back(next);
     heap.emplace(0.0, next);
     while (!heap.empty()) {
@@ -188,7 +190,9 @@ SampledTarget cached_sample_target(const GeodesicSolver& solver, const SampledMa
   SampledTarget t;
   t.nearest = Eigen::MatrixXi::Constant(n, options.neighbours, -1);
   t.distance = Eigen::MatrixXd::Constant(n, options.neighbours, kInf);
-  farthest_points(edge_graph(mesh), count, t);
+  // Sampling is a few percent of the work (a scan of the vertices a sample), descriptors the rest.
+  const Progress& progress = descriptor_options.progress;
+  farthest_points(edge_graph(mesh), count, t, part_of(progress, 0.0, 0.05));
   std::vector<int> sorted = t.samples;
   std::sort(sorted.begin(), sorted.end());
   t.row_of_sample.resize(t.samples.size());
@@ -214,7 +218,9 @@ SampledTarget cached_sample_target(const GeodesicSolver& solver, const SampledMa
       }
     }
   }
-  t.descriptors = describe(solver, sorted, descriptor_options, known);
+  DescriptorOptions rest = descriptor_options;
+  rest.progress = part_of(progress, 0.05, 1.0);
+  t.descriptors = describe(solver, sorted, rest, known);
   if (!path.empty()) {
     try {
       std::error_code ec;

@@ -13,7 +13,7 @@ namespace gics::detail {
 
 int worker_count(int threads) {
   const int cores = std::max(1, tbb::info::default_concurrency());
-  return threads > 0 ? std::min(threads, 4 * cores) : cores;
+  return threads > 0 ? std::min(threads, cores) : cores;
 }
 
 void parallel_batches(std::size_t count, std::size_t batch, int threads, const Progress& progress,

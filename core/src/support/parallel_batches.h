@@ -10,8 +10,9 @@
 
 namespace gics::detail {
 
-/// The workers to use for `threads` (0 = one per core): at most four per core, since more only
-/// thrashes and a huge task arena crashes TBB (`-j 70000` segfaulted).
+/// The workers to use for `threads` (0 = one per core): at most one per core. TBB's market never
+/// runs more workers than that anyway (an arena asking for more prints "TBB Warning: The number
+/// of workers is currently limited"), and a huge task arena crashes TBB (`-j 70000` segfaulted).
 int worker_count(int threads);
 
 /// Calls work(first, last) for the batches [0, batch), [batch, 2 batch), ... of [0, count) on

@@ -5,12 +5,15 @@
 #include "gics/core/mesh/mesh_build.h"
 #include "gics/core/mesh/procedural.h"
 #include "gics/core/support/error.h"
+#include "gics/core/support/progress.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace gics {
 namespace {
@@ -92,6 +95,62 @@ TEST(SpectrumTest, NonConvergenceIsAnError) {
     ADD_FAILURE() << "expected a convergence error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos) << e.what();
+  }
+}
+
+/// Every fraction a Progress was called with; `stop_at(n)` returns false from call n on.
+struct ProgressLog {
+  std::vector<double> fractions;
+  Progress accept() {
+    return [this](double f) {
+      fractions.push_back(f);
+      return true;
+    };
+  }
+  Progress stop_at(std::size_t n) {
+    return [this, n](double f) {
+      fractions.push_back(f);
+      return fractions.size() < n;
+    };
+  }
+};
+
+// The progress is polled all along (every Lanczos step at least: more calls than the Krylov
+// dimension) with fractions rising to 1, and changes nothing in the result, bit for bit.
+TEST_F(SphereSpectrumTest, ProgressRisesToOneAndChangesNothing) {
+  constexpr int kCount = 40;  // a Krylov space of 81 vectors
+  const Spectrum plain = laplacian_spectrum(*sphere_, {.count = kCount});
+  ProgressLog log;
+  const Spectrum polled = laplacian_spectrum(*sphere_, {.count = kCount, .progress = log.accept()});
+  EXPECT_EQ(polled.eigenvalues, plain.eigenvalues);
+  EXPECT_EQ(polled.eigenvectors, plain.eigenvectors);
+  EXPECT_EQ(polled.mass, plain.mass);
+  const std::vector<double>& f = log.fractions;
+  ASSERT_GT(f.size(), 81u);
+  EXPECT_EQ(f.front(), 0.0);
+  EXPECT_EQ(f.back(), 1.0);
+  for (std::size_t i = 1; i < f.size(); ++i) {
+    EXPECT_GE(f[i], f[i - 1]) << "call " << i;
+    EXPECT_LE(f[i], 1.0) << "call " << i;
+  }
+}
+
+// The call that returns false is the last, wherever it falls: before or after the
+// factorization, in a Lanczos step, in a restart (the sphere's repeated eigenvalues take
+// several), in the eigenvectors, or at the end.
+TEST_F(SphereSpectrumTest, ProgressReturningFalseThrowsCancelledAtOnce) {
+  constexpr int kCount = 40;
+  ProgressLog full;
+  laplacian_spectrum(*sphere_, {.count = kCount, .progress = full.accept()});
+  const std::size_t calls = full.fractions.size();
+  ASSERT_GT(calls, 2u * 81u) << "no restart to cancel in";
+  for (std::size_t k = 0; k <= 12; ++k) {
+    const std::size_t n = std::max<std::size_t>(1, k * calls / 12);
+    ProgressLog log;
+    EXPECT_THROW(laplacian_spectrum(*sphere_, {.count = kCount, .progress = log.stop_at(n)}),
+                 Cancelled)
+        << n << " of " << calls;
+    EXPECT_EQ(log.fractions.size(), n);
   }
 }
 

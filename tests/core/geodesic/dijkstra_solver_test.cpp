@@ -97,5 +97,25 @@ TEST(DijkstraSolver, SolveManyMatchesSolveForAnyThreadCount) {
   }
 }
 
+// GeodesicSolver's default solve(source, progress), for the methods that do not poll: 0
+// before, 1 after, the field of solve(), and Cancelled from either call returning false.
+TEST(DijkstraSolver, DefaultProgressIsCalledBeforeAndAfter) {
+  const DijkstraSolver solver(grid());
+  const GeodesicSolver& base = solver;
+  std::vector<double> fractions;
+  const DistanceField field = base.solve(Source::vertex(vid(3, 4)), [&](double f) {
+    fractions.push_back(f);
+    return true;
+  });
+  EXPECT_EQ(field.values, solver.solve(Source::vertex(vid(3, 4))).values);
+  EXPECT_EQ(fractions, (std::vector<double>{0.0, 1.0}));
+  for (const std::size_t n : {std::size_t{1}, std::size_t{2}}) {
+    std::size_t calls = 0;
+    EXPECT_THROW(base.solve(Source::vertex(0), [&](double) { return ++calls < n; }), Cancelled);
+    EXPECT_EQ(calls, n);
+  }
+  EXPECT_THROW(base.solve(Source::vertex(-1), [](double) { return true; }), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace gics

@@ -18,8 +18,10 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numbers>
 #include <random>
 #include <utility>
@@ -452,6 +454,165 @@ TEST(ExactSolver, UnreachedComponentIsInfiniteAndSolveManyMatchesSolve) {
     EXPECT_EQ(many[i].values, solver.solve(sources[i]).values) << i;
   }
   EXPECT_EQ(make_solver(mesh, Method::exact)->method(), Method::exact);
+}
+
+/// Every fraction a Progress was called with; `stop_at(n)` returns false from call n on.
+struct ProgressLog {
+  std::vector<double> fractions;
+  Progress accept() {
+    return [this](double f) {
+      fractions.push_back(f);
+      return true;
+    };
+  }
+  Progress stop_at(std::size_t n) {
+    return [this, n](double f) {
+      fractions.push_back(f);
+      return fractions.size() < n;
+    };
+  }
+};
+
+/// 0 first, 1 last, non-decreasing in between.
+void expect_rising_to_one(const std::vector<double>& f) {
+  ASSERT_GE(f.size(), 2u);
+  EXPECT_EQ(f.front(), 0.0);
+  EXPECT_EQ(f.back(), 1.0);
+  for (std::size_t i = 1; i < f.size(); ++i) {
+    EXPECT_GE(f[i], f[i - 1]) << "call " << i;
+    EXPECT_LE(f[i], 1.0) << "call " << i;
+  }
+}
+
+// With a progress the solve polls it all along (every few thousand windows), and gives the
+// same distances and windows bit for bit, whether it releases windows or keeps them.
+TEST(ExactSolver, ProgressRisesToOneAndChangesNoDistance) {
+  const Mesh mesh = procedural::icosphere(1.0, 4);
+  ASSERT_EQ(mesh.n_vertices(), 2562);
+  const Source polyline = Source::polyline({{SurfacePoint{10, Eigen::Vector3d(0.2, 0.3, 0.5)},
+                                             SurfacePoint{10, Eigen::Vector3d(0.6, 0.2, 0.2)}}});
+  for (const int release_from : {0, 50'000}) {
+    const ExactSolver solver(mesh, {.release_windows_from = release_from});
+    const GeodesicSolver& base = solver;
+    for (const Source& source : {Source::vertex(7), polyline}) {
+      const Eigen::VectorXd plain = solver.solve(source).values;
+      ProgressLog log;
+      EXPECT_EQ(base.solve(source, log.accept()).values, plain);
+      expect_rising_to_one(log.fractions);
+      EXPECT_GE(log.fractions.size(), 6u) << "polled along the propagation, through the base";
+      EXPECT_GT(log.fractions[log.fractions.size() - 2], 0.5) << "most vertices reached";
+    }
+  }
+  const ExactSolver solver(mesh);
+  const ExactField plain = solver.solve_field(Source::vertex(7));
+  ProgressLog log;
+  const ExactField polled = solver.solve_field(Source::vertex(7), log.accept());
+  EXPECT_EQ(polled.vertices().values, plain.vertices().values);
+  EXPECT_EQ(polled.window_count(), plain.window_count());
+  expect_rising_to_one(log.fractions);
+  EXPECT_GE(log.fractions.size(), 6u);
+}
+
+// The call that returns false is the last: the solve throws at once, at whatever point
+// (before seeding, amid the propagation, at the end), and the solver's next solve is as a
+// fresh solver's.
+TEST(ExactSolver, ProgressReturningFalseThrowsCancelledAtOnce) {
+  const Mesh mesh = procedural::icosphere(1.0, 4);
+  const ExactSolver solver(mesh);
+  const Source source = Source::vertex(11);
+  ProgressLog full;
+  solver.solve(source, full.accept());
+  const std::size_t calls = full.fractions.size();
+  ASSERT_GE(calls, 6u);
+  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, calls / 2, calls - 1, calls}) {
+    ProgressLog log;
+    EXPECT_THROW(solver.solve(source, log.stop_at(n)), Cancelled) << n;
+    EXPECT_EQ(log.fractions.size(), n);
+    ProgressLog field_log;
+    EXPECT_THROW(solver.solve_field(source, field_log.stop_at(n)), Cancelled) << n;
+    EXPECT_EQ(field_log.fractions.size(), n);
+  }
+  EXPECT_EQ(solver.solve(source).values, ExactSolver(mesh).solve(source).values);
+  EXPECT_EQ(solver.solve(Source::vertex(900)).values,
+            ExactSolver(mesh).solve(Source::vertex(900)).values);
+}
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// A progress that returns false from its first call after `at` seconds from `start`,
+/// recording when it did.
+struct CancelAfter {
+  Clock::time_point start = Clock::now();
+  double at = 0.0, asked = -1.0;
+  Progress progress() {
+    return [this](double) {
+      if (seconds_since(start) < at) return true;
+      if (asked < 0.0) asked = seconds_since(start);
+      return false;
+    };
+  }
+};
+
+// A cancel stops a long solve within a poll, not at its end. Timed against a full solve of the
+// same mesh in the same test (0.25 s in Release), with bounds far above a poll's ~1 ms, so that
+// a loaded machine only loosens them: a solve that polled only at its start and end would stop
+// at the full time.
+TEST(ExactSolver, CancelStopsALongSolveWithinAPoll) {
+  const Mesh mesh = procedural::icosphere(1.0, 5);
+  ASSERT_EQ(mesh.n_vertices(), 10242);
+  const ExactSolver solver(mesh);
+  const Source source = Source::vertex(0);
+  std::vector<double> times;
+  const Clock::time_point start = Clock::now();
+  solver.solve(source, [&](double) {
+    times.push_back(seconds_since(start));
+    return true;
+  });
+  const double full = seconds_since(start);
+  double gap = times.front();
+  for (std::size_t i = 1; i < times.size(); ++i) gap = std::max(gap, times[i] - times[i - 1]);
+  EXPECT_LT(gap, full / 4) << "polls " << times.size() << " times in " << full << " s";
+
+  CancelAfter cancel{.at = full / 8};
+  EXPECT_THROW(solver.solve(source, cancel.progress()), Cancelled);
+  const double stopped = seconds_since(cancel.start);
+  ASSERT_GE(cancel.asked, cancel.at);
+  EXPECT_LT(stopped - cancel.at, full / 2) << "full solve " << full << " s, cancel asked at "
+                                           << cancel.at << " s, stopped at " << stopped << " s";
+  EXPECT_LT(stopped, 0.75 * full);
+}
+
+// solve_many's default passes a progress to each solve: the fractions still rise to 1 (with
+// calls from inside the solves), the fields are those of solve(), and a cancel stops the
+// solves running, rather than waiting for them to finish.
+TEST(ExactSolver, SolveManyProgressReachesIntoTheSolves) {
+  const Mesh mesh = procedural::icosphere(1.0, 5);
+  const ExactSolver solver(mesh);
+  const std::vector<Source> sources = {Source::vertex(0), Source::vertex(5000)};
+  std::mutex mutex;
+  std::vector<double> fractions;
+  const Clock::time_point start = Clock::now();
+  const std::vector<DistanceField> many =
+      solver.solve_many(sources, {.threads = 2, .progress = [&](double f) {
+                                    const std::lock_guard lock(mutex);
+                                    fractions.push_back(f);
+                                    return true;
+                                  }});
+  const double full = seconds_since(start);
+  for (std::size_t i = 0; i < sources.size(); ++i)
+    EXPECT_EQ(many[i].values, solver.solve(sources[i]).values) << i;
+  ASSERT_FALSE(fractions.empty());
+  EXPECT_EQ(fractions.back(), 1.0);
+  for (std::size_t i = 1; i < fractions.size(); ++i) EXPECT_GE(fractions[i], fractions[i - 1]);
+  EXPECT_GT(fractions.size(), sources.size() + 1) << "calls from inside the solves";
+
+  CancelAfter cancel{.at = full / 8};
+  EXPECT_THROW(solver.solve_many(sources, {.threads = 2, .progress = cancel.progress()}),
+               Cancelled);
+  EXPECT_LT(seconds_since(cancel.start), 0.75 * full) << "full run " << full << " s";
 }
 
 }  // namespace

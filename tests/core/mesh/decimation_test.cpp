@@ -4,14 +4,21 @@
 // round-trips through its .vts-style file.
 #include "gics/core/mesh/decimation.h"
 #include "gics/core/evaluation/ground_truth.h"
+#include "gics/core/mesh/mesh_build.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/mesh/procedural.h"
 #include "gics/core/mesh/topology.h"
 #include "gics/core/support/error.h"
+#include "gics/core/support/progress.h"
 
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace gics {
 namespace {
@@ -57,6 +64,142 @@ TEST(Decimation, NearestVertexMapRecoversTheCollapseMap) {
   EXPECT_EQ(nearest_vertex_map(d.mesh, sphere), d.vertex_map);
   const std::vector<int> self = nearest_vertex_map(sphere, sphere);
   for (int k = 0; k < sphere.n_vertices(); ++k) EXPECT_EQ(self[k], k);
+}
+
+/// Every fraction a Progress was called with; `stop_at(n)` returns false from call n on.
+struct ProgressLog {
+  std::vector<double> fractions;
+  Progress accept() {
+    return [this](double f) {
+      fractions.push_back(f);
+      return true;
+    };
+  }
+  Progress stop_at(std::size_t n) {
+    return [this, n](double f) {
+      fractions.push_back(f);
+      return fractions.size() < n;
+    };
+  }
+};
+
+/// 0 first, 1 last, non-decreasing in between.
+void expect_rising_to_one(const std::vector<double>& f) {
+  ASSERT_GE(f.size(), 2u);
+  EXPECT_EQ(f.front(), 0.0);
+  EXPECT_EQ(f.back(), 1.0);
+  for (std::size_t i = 1; i < f.size(); ++i) {
+    EXPECT_GE(f[i], f[i - 1]) << "call " << i;
+    EXPECT_LE(f[i], 1.0) << "call " << i;
+  }
+}
+
+// The progress is polled along the collapses (through a decimater module that allows every
+// collapse) and changes nothing: the same mesh and map, with normal flips refused or not.
+TEST(Decimation, ProgressRisesToOneAndChangesNothing) {
+  const Mesh sphere = procedural::icosphere(1.0, 4);
+  for (const bool flips : {true, false}) {
+    const Decimation plain = decimate(sphere, 500, {.prevent_normal_flips = flips});
+    ProgressLog log;
+    const Decimation polled =
+        decimate(sphere, 500, {.prevent_normal_flips = flips, .progress = log.accept()});
+    EXPECT_EQ(polled.mesh.V(), plain.mesh.V());
+    EXPECT_EQ(polled.mesh.F(), plain.mesh.F());
+    EXPECT_EQ(polled.vertex_map, plain.vertex_map);
+    expect_rising_to_one(log.fractions);
+    EXPECT_GE(log.fractions.size(), 10u) << "polled along the collapses";
+    EXPECT_GT(log.fractions[log.fractions.size() - 2], 0.9);
+  }
+  ProgressLog same;
+  decimate(sphere, sphere.n_vertices(), {.progress = same.accept()});
+  EXPECT_EQ(same.fractions, (std::vector<double>{0.0, 1.0}));
+}
+
+// The call that returns false is the last, wherever it falls (before the copy, while the
+// queue is set up, amid the collapses, at the end); what the progress throws comes out as is.
+TEST(Decimation, ProgressReturningFalseThrowsCancelledAtOnce) {
+  const Mesh sphere = procedural::icosphere(1.0, 4);
+  ProgressLog full;
+  decimate(sphere, 500, {.progress = full.accept()});
+  const std::size_t calls = full.fractions.size();
+  ASSERT_GE(calls, 10u);
+  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, calls / 2, calls - 1, calls}) {
+    ProgressLog log;
+    EXPECT_THROW(decimate(sphere, 500, {.progress = log.stop_at(n)}), Cancelled) << n;
+    EXPECT_EQ(log.fractions.size(), n);
+  }
+  int seen = 0;
+  const Progress throwing = [&](double) {
+    if (++seen == 3) throw std::runtime_error("from the progress");
+    return true;
+  };
+  EXPECT_THROW(decimate(sphere, 500, {.progress = throwing}), std::runtime_error);
+  EXPECT_EQ(seen, 3);
+}
+
+/// nearest_vertex_map() as it was: every pair compared, the first strictly nearer one kept.
+std::vector<int> brute_force_map(const Mesh& low, const Mesh& high) {
+  std::vector<int> map(static_cast<std::size_t>(low.n_vertices()));
+  for (int k = 0; k < low.n_vertices(); ++k) {
+    const Eigen::RowVector3d p = low.V().row(k);
+    double best = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < high.n_vertices(); ++j) {
+      const double d = (high.V().row(j) - p).squaredNorm();
+      if (d < best) {
+        best = d;
+        map[static_cast<std::size_t>(k)] = j;
+      }
+    }
+  }
+  return map;
+}
+
+/// Two coincident copies of `mesh`: every vertex has a twin at the same place.
+Mesh doubled(const Mesh& mesh) {
+  const int n = mesh.n_vertices();
+  Eigen::MatrixX3d V(2 * n, 3);
+  V << mesh.V(), mesh.V();
+  Eigen::MatrixX3i F(2 * mesh.n_faces(), 3);
+  F << mesh.F(), mesh.F().array() + n;
+  return make_mesh(V, F, "doubled");
+}
+
+// The k-d tree gives the brute-force map exactly, ties included (to the lowest id): vertices
+// at cell centres of a square grid (four corners at the same distance, exactly), meshes with a
+// twin of every vertex, points far outside the other mesh.
+TEST(Decimation, NearestVertexMapIsTheBruteForceMapTiesToTheLowestId) {
+  const Mesh grid = procedural::plane_patch(1.0, 1.0, 8, 8);  // spacing 1/8, exact
+  Eigen::MatrixX3d centres = grid.V();
+  centres.col(0).array() += 1.0 / 16;
+  centres.col(1).array() += 1.0 / 16;
+  const Mesh shifted = make_mesh(centres, grid.F(), "shifted");
+  const std::vector<int> at_centres = nearest_vertex_map(shifted, grid);
+  EXPECT_EQ(at_centres, brute_force_map(shifted, grid));
+  // The centre of cell (0, 0) is as near to its four corners: the lowest id is vertex 0.
+  EXPECT_EQ(at_centres[0], 0);
+  const Mesh sphere = procedural::icosphere(1.0, 3), twins = doubled(sphere);
+  const std::vector<int> to_twins = nearest_vertex_map(sphere, twins);
+  EXPECT_EQ(to_twins, brute_force_map(sphere, twins));
+  for (int k = 0; k < sphere.n_vertices(); ++k) EXPECT_EQ(to_twins[k], k);
+  const Mesh inner = procedural::icosphere(0.7, 4), far = procedural::icosphere(40.0, 2);
+  const Mesh torus = procedural::torus(2.0, 0.8, 40, 16);
+  for (const auto& [low, high] : {std::pair{&inner, &twins}, std::pair{&far, &torus},
+                                  std::pair{&torus, &inner}, std::pair{&twins, &grid}})
+    EXPECT_EQ(nearest_vertex_map(*low, *high), brute_force_map(*low, *high));
+}
+
+TEST(Decimation, NearestVertexMapProgressAndCancel) {
+  const Mesh low = procedural::icosphere(0.9, 5), high = procedural::icosphere(1.0, 4);
+  ASSERT_EQ(low.n_vertices(), 10242);  // three blocks of 4096
+  ProgressLog log;
+  EXPECT_EQ(nearest_vertex_map(low, high, log.accept()), nearest_vertex_map(low, high));
+  expect_rising_to_one(log.fractions);
+  EXPECT_EQ(log.fractions.size(), 4u);
+  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{4}}) {
+    ProgressLog stop;
+    EXPECT_THROW(nearest_vertex_map(low, high, stop.stop_at(n)), Cancelled) << n;
+    EXPECT_EQ(stop.fractions.size(), n);
+  }
 }
 
 TEST(Decimation, OffAndVertexMapFilesRoundTrip) {

@@ -42,7 +42,7 @@ TEST_F(DescriptorsTest, IdenticalForOneAndTwoThreads) {
 }
 
 TEST_F(DescriptorsTest, AbsurdThreadCountsAreClampedNotACrash) {
-  // -j 70000 segfaulted inside TBB's task arena; the workers are capped at four per core.
+  // -j 70000 segfaulted inside TBB's task arena; the workers are capped at one per core.
   const Descriptors one = compute_descriptors(solver_, {}, {.threads = 1, .batch = 7});
   const Descriptors many = compute_descriptors(solver_, {}, {.threads = 70000, .batch = 7});
   EXPECT_EQ(one.lengths, many.lengths);

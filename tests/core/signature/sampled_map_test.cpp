@@ -188,8 +188,8 @@ TEST(SampledMap, AFinerSamplingReusesACoarserOnesDescriptors) {
   DescriptorOptions counting = small();
   counting.batch = 1;
   counting.threads = 1;
-  counting.progress = [&fields](double) {
-    ++fields;
+  counting.progress = [&fields](double fraction) {
+    if (fraction > 0.05) ++fields;  // the first 5% are the sampling's reports
     return true;
   };
   const SampledTarget reused =

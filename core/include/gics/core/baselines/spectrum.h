@@ -6,6 +6,7 @@
 #pragma once
 
 #include "gics/core/mesh/mesh.h"
+#include "gics/core/support/progress.h"
 
 #include <Eigen/Core>
 
@@ -18,6 +19,13 @@ struct SpectrumOptions {
                               ///< unscaled mesh); must be negative so that W − σA is definite
   int max_iterations = 1000;  ///< Lanczos restarts before giving up
   double tolerance = 1e-10;   ///< relative accuracy of the Ritz values
+  /// Polled before and after factoring W − σA, at every Lanczos step, at every column of a
+  /// restart's basis update and between blocks of the final eigenvector product (~10⁸
+  /// multiply-adds): 10–50 ms apart on 44k vertices. The units of Lanczos work done against an
+  /// estimate of twice the Krylov dimension (the first factorization and one restart, the usual
+  /// case) map to [0, 0.9], the eigenvector product to [0.9, 1); 1 at the end. Returning false
+  /// cancels.
+  Progress progress = {};
 };
 
 /// Eigenpairs sorted by ascending eigenvalue.
@@ -30,8 +38,9 @@ struct Spectrum {
 };
 
 /// The K smallest eigenpairs of W φ = λ A φ. Throws InvalidArgument on count < 1 or a
-/// non-negative shift, MeshError when fewer than 3 vertices are used by faces, and Error when
-/// the Lanczos iteration does not converge (the message names K and the iteration count).
+/// non-negative shift, MeshError when fewer than 3 vertices are used by faces, Error when
+/// the Lanczos iteration does not converge (the message names K and the iteration count), and
+/// Cancelled when options.progress returns false (the progress changes nothing in the result).
 Spectrum laplacian_spectrum(const Mesh& mesh, const SpectrumOptions& options = {});
 
 /// Eigenvalues at most this fraction of the largest are treated as zero (constant functions

@@ -15,6 +15,7 @@ class DijkstraSolver final : public GeodesicSolver {
 
   Method method() const override { return Method::dijkstra; }
   DistanceField solve(const Source& source) const override;
+  using GeodesicSolver::solve;  // solve(source, progress): the default, called around it
 
  private:
   struct Impl;

@@ -131,16 +131,27 @@ class ExactSolver final : public GeodesicSolver {
   Method method() const override { return Method::exact; }
   const ExactOptions& options() const;
 
+  using GeodesicSolver::solve;
+
   /// #V exact geodesic distances; +infinity on components the source does not touch and beyond
   /// max_radius. Throws InvalidArgument on an invalid source.
   DistanceField solve(const Source& source) const override;
+
+  /// solve(), calling `progress` (when not empty) with 0 first, then every 4096 windows popped
+  /// (~1 ms on refined_elephant, ~2 ms on its 178k-vertex subdivision) with the fraction of the
+  /// vertices reached so far (whose distance is set, final or not; at most 0.999, so a solve
+  /// bounded by max_radius or with unreachable components ends below it), then with 1. The work
+  /// grows with the wavefront's length, so the fraction runs ahead of the time (3/4 at half the
+  /// time on a sphere). Throws Cancelled, no later than the next poll, once a call returns false.
+  DistanceField solve(const Source& source, const Progress& progress) const override;
 
   /// What one solve() held: windows at its peak and at the end (48 bytes each).
   struct SolveStats {
     long long peak_windows = 0, final_windows = 0;
   };
-  /// solve(), reporting its window counts (for benchmarks and memory estimates).
-  DistanceField solve(const Source& source, SolveStats& stats) const;
+  /// solve(), reporting its window counts (for benchmarks and memory estimates), and polling
+  /// `progress` as the overload above does.
+  DistanceField solve(const Source& source, SolveStats& stats, const Progress& progress = {}) const;
 
   /// Memory solve_field() is expected to hold on a mesh of n vertices: 0.5·n^1.5 windows of 48
   /// bytes (measured on 41k- and 164k-vertex spheres: 0.48·n^1.5), for limits checked first.
@@ -148,7 +159,8 @@ class ExactSolver final : public GeodesicSolver {
 
   /// The same solve, keeping the windows so that the distance can be evaluated anywhere on the
   /// surface (ExactField::distance_at). Costs the windows' memory (window_count() × 48 bytes).
-  ExactField solve_field(const Source& source) const;
+  /// Polls `progress` as solve() does (1 once the windows are gathered); throws Cancelled.
+  ExactField solve_field(const Source& source, const Progress& progress = {}) const;
 
  private:
   struct Impl;

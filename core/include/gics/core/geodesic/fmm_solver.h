@@ -30,6 +30,7 @@ class FmmSolver final : public GeodesicSolver {
   /// Distances from the source's exact in-face seeds (seed_distances()). Throws
   /// InvalidArgument on an invalid source.
   DistanceField solve(const Source& source) const override;
+  using GeodesicSolver::solve;  // solve(source, progress): the default, called around it
 
  private:
   struct Impl;

@@ -53,10 +53,20 @@ class GeodesicSolver {
   /// Distance field of one source. Throws InvalidArgument on an invalid source.
   virtual DistanceField solve(const Source& source) const = 0;
 
+  /// solve(), reporting to `progress` (when not empty) the fraction done, non-decreasing in
+  /// [0, 1] and 1 last; throws Cancelled, returning no field, as soon as a call returns false.
+  /// The default calls progress(0), solve(source), progress(1): right for methods that take
+  /// milliseconds; the exact method polls all along (ExactSolver). Derived classes that declare
+  /// solve(source) add `using GeodesicSolver::solve;` to keep this overload visible.
+  virtual DistanceField solve(const Source& source, const Progress& progress) const;
+
   /// Fields of many sources, streamed to `sink` so they need not all be held at once. Gives
   /// exactly what repeated solve() gives, whatever the thread count. Throws Cancelled when
   /// the progress callback returns false (the sink may have received some fields by then).
   /// The default runs solve() on a pool of worker threads; methods that can batch override it.
+  /// With a progress, the default gives each solve a progress of its own that stops it once
+  /// the callback has returned false and that passes the fraction on (sources done plus the
+  /// calling solve's share, at most every 20 ms), so that a cancel stops long solves at once.
   virtual void solve_many(std::span<const Source> sources, const FieldSink& sink,
                           const SolveManyOptions& options = {}) const;
 

@@ -51,6 +51,7 @@ class HeatSolver final : public GeodesicSolver {
   long long intrinsic_flips() const;
 
   DistanceField solve(const Source& source) const override;
+  using GeodesicSolver::solve;  // solve(source, progress): the default, called around it
   /// Batched: several right-hand sides per triangular solve, one batch per worker.
   void solve_many(std::span<const Source> sources, const FieldSink& sink,
                   const SolveManyOptions& options = {}) const override;

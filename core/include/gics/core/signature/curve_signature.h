@@ -24,9 +24,13 @@ std::vector<Signature> curve_signatures(const GeodesicSolver& solver,
                                         const SignatureOptions& options = {},
                                         const Progress& progress = {});
 
-/// #a×#b matrix of D_GICS(a_i, b_j) (absolute radius matching, METHOD.md).
+/// #a×#b matrix of D_GICS(a_i, b_j) (absolute radius matching, METHOD.md), rows computed in
+/// parallel on `threads` workers (0: one per core); the same values whatever the thread count.
+/// `progress` gets the fraction of rows done after each block of rows (about 2^16 signature
+/// pairs, a tenth of a second); returning false throws Cancelled.
 Eigen::MatrixXd signature_distance_matrix(std::span<const Signature> a,
-                                          std::span<const Signature> b);
+                                          std::span<const Signature> b,
+                                          const Progress& progress = {}, int threads = 1);
 
 /// For every row of a distance matrix, the column ids by increasing distance (ties by id).
 std::vector<std::vector<int>> rank_rows(const Eigen::MatrixXd& distances);

@@ -17,9 +17,17 @@ namespace gics {
 struct DescriptorOptions {
   SignatureOptions signature = {};  ///< n, f, l_s, normalization (component counts are not kept)
   int threads = 0;                  ///< worker threads; 0 = one per core
-  int batch = 32;                   ///< sources handed to the solver at once (multi-RHS for heat)
-  Progress progress = {};           ///< fraction of vertices done; returning false cancels
+  /// Sources handed to the solver at once (multi-RHS for heat); progress and cancellation are
+  /// checked between batches. 0: field_batch() of the solver, about 0.1 s of work.
+  int batch = 0;
+  Progress progress = {};  ///< fraction of vertices done; returning false cancels
 };
+
+/// Sources per batch of fields of `solver` for about 0.1 s of one core's work, from 1 to 32:
+/// the batch a cancel waits for. From the cost per field measured on a 2-core machine (heat
+/// ~0.25 µs a vertex once factored, exact ~20 µs, fmm ~2 µs, dijkstra ~0.5 µs): 32 heat fields
+/// up to ~12k vertices, 2 at 177k; one exact field from ~5k vertices up.
+int field_batch(const GeodesicSolver& solver);
 
 /// The signatures of a set of vertices, as a matrix of lengths (one row per vertex) plus each
 /// row's d_max; the radii of row k are unit_radii · dmax[k] (unit_radii alone if normalized).
