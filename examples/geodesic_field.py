@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 """A geodesic distance field from one vertex, its isocontours, and a rendered picture of both.
 
-    PYTHONPATH=build/python python3 examples/geodesic_field.py [MESH] [--vertex V] [--out DIR]
+    PYTHONPATH=build/python /usr/bin/python3 examples/geodesic_field.py [MESH] [--vertex V] [--out DIR]
 
 Default: the bundled spot.obj. Prints the isocontours at a few radii (components and length) and
 writes DIR/geodesic_field.png (gics.render: the field and its isolines, headless) and

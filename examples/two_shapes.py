@@ -3,7 +3,7 @@
 """Two shapes, one vertex: its GICS on the first shape, the D_GICS heatmap over the second, and
 the best match's signature beside it.
 
-    PYTHONPATH=build/python python3 examples/two_shapes.py [A B] [--vertex V] [--out DIR]
+    PYTHONPATH=build/python /usr/bin/python3 examples/two_shapes.py [A B] [--vertex V] [--out DIR]
 
 Defaults: the bundled spot.obj (a cow) and elephant.off. Prints the best match and writes
 DIR/two_shapes.png (the two signatures) and DIR/two_shapes_heatmap.npy (D_GICS per vertex of B).

@@ -17,6 +17,18 @@ on Ctrl-C. Errors are gics.Error subclasses: IoError, FormatError, MeshError, In
 (also a ValueError) and Cancelled.
 """
 
+import functools as _functools
+import sys as _sys
+
+try:  # the extension hands numpy arrays out: without numpy it would fail late, at the first one
+    import numpy as _numpy  # noqa: F401
+except ImportError as _error:
+    raise ImportError(
+        f"gics needs numpy, which this interpreter ({_sys.executable}) cannot import: run gics "
+        "with the Python it was built for (on Debian /usr/bin/python3, with python3-numpy) or "
+        f"install numpy into this one ({_error})"
+    ) from _error
+
 from ._gics import (  # noqa: F401  (re-exported)
     GICS,
     HKS,
@@ -41,6 +53,7 @@ from ._gics import (  # noqa: F401  (re-exported)
     SurfacePoint,
     Tevs,
     compatibility_matrix,
+    cotan_laplacian,
     crest_lines,
     curve_signatures,
     decimate,
@@ -58,6 +71,7 @@ from ._gics import (  # noqa: F401  (re-exported)
     load_descriptors,
     loop_subdivide,
     make_descriptor,
+    mass_matrix,
     merge_descriptors,
     nearest_vertex_map,
     parse_source,
@@ -83,6 +97,36 @@ from ._gics import (  # noqa: F401  (re-exported)
     wks,
 )
 from .plotting import plot_signature  # noqa: F401
+
+
+def _by_reference(function, module):
+    """`function` (a pybind11 builtin, which pickle cannot name: its __self__ is a capsule) as
+    a Python function of `module` that calls it, so that multiprocessing, joblib and Dask can
+    send gics functions to workers by name."""
+
+    @_functools.wraps(function)
+    def call(*args, **kwargs):
+        return function(*args, **kwargs)
+
+    # An overloaded function's docstring opens with "name(*args, **kwargs)": the overloads'
+    # own signatures follow, so the line says nothing (and is not valid reStructuredText).
+    opening = f"{function.__name__}(*args, **kwargs)\n"
+    if call.__doc__ and call.__doc__.startswith(opening):
+        call.__doc__ = call.__doc__[len(opening):]
+    call.__module__ = module.__name__
+    call.__qualname__ = function.__name__
+    return call
+
+
+def _make_functions_picklable(module):
+    for name, value in list(vars(module).items()):
+        if type(value).__name__ == "builtin_function_or_method" and \
+                getattr(value, "__module__", "").startswith("gics._gics"):
+            setattr(module, name, _by_reference(value, module))
+
+
+_make_functions_picklable(_sys.modules[__name__])
+_make_functions_picklable(procedural)
 
 __version__ = "0.1.0"
 

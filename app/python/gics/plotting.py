@@ -11,8 +11,16 @@ def plot_signature(signature, ax=None, label=None, normalized=None, **style):
     """
     import matplotlib.pyplot as plt  # deferred: matplotlib is needed for plots only
 
+    from . import _gics
+
+    if not isinstance(signature, _gics.Signature):
+        raise TypeError(f"plot_signature needs a gics.Signature, got {type(signature).__name__}")
+    if normalized is not None and not isinstance(normalized, bool):
+        raise TypeError(f"normalized must be None, True or False, got {type(normalized).__name__}")
     if ax is None:
         ax = plt.gca()
+    elif not hasattr(ax, "plot"):
+        raise TypeError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
     if normalized is None:
         normalized = len(signature.radii) > 0 and float(signature.radii[-1]) == 1.0
     ax.plot(signature.radii, signature.lengths, label=label, **style)

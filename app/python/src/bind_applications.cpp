@@ -93,7 +93,7 @@ void bind_applications(py::module_& m) {
         o.kind = parse_compatibility(kind);
         o.signature = signature_options(samples, ls, sampling, normalized, cone_radius);
         o.method = parse_method(method);
-        o.threads = threads;
+        o.threads = checked_threads(threads);
         return run_long(progress, [&](const Progress& p) {
           o.progress = p;
           return compatibility_matrix(a, b, o);

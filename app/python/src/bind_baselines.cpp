@@ -12,6 +12,8 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+
 namespace gics::python {
 namespace {
 
@@ -23,10 +25,14 @@ FeatureMatrix compute_rows(const Descriptor& d, py::handle mesh_or_solver, py::o
       py::isinstance<BoundSolver>(mesh_or_solver) ? solver_of(mesh_or_solver, method) : nullptr;
   const std::shared_ptr<PyMesh> mesh = mesh_of(mesh_or_solver);
   const std::vector<int> ids = to_vertex_list(vertices, mesh->n_vertices());
+  const double rows = ids.empty() ? mesh->n_vertices() : static_cast<double>(ids.size());
+  app::check_memory(python_limits(), 4.0 * rows * d.dimensions(),
+                    d.name() + " rows of " + std::to_string(static_cast<long long>(rows)) +
+                        " vertices x " + std::to_string(d.dimensions()) + " values");
   DescriptorComputeOptions o;
   o.solver = solver ? solver->solver.get() : nullptr;
   o.method = parse_method(method);
-  o.threads = threads;
+  o.threads = checked_threads(threads);
   return run_long(progress, [&](const Progress& p) {
     o.progress = p;
     return d.compute(*mesh, ids, o);
@@ -136,20 +142,25 @@ through gics.WKS(...), gics.HKS(...), gics.HOG(...), gics.Tevs(...), gics.GICS(.
 
   m.def(
       "laplacian_spectrum",
-      [](const PyMesh& mesh, int count, bool unit_area) {
+      [](const PyMesh& mesh, int count, bool unit_area, py::object progress) {
         SpectrumOptions o;
         o.count = count;
         o.unit_area = unit_area;
-        const Spectrum s = [&] {
-          py::gil_scoped_release release;
+        app::check_memory(python_limits(), 8.0 * mesh.n_vertices() * std::max(count, 0) * 3.0,
+                          std::to_string(count) + " eigenvectors of " +
+                              std::to_string(mesh.n_vertices()) + " vertices");
+        const Spectrum s = run_long(progress, [&](const Progress& p) {
+          o.progress = p;
           return laplacian_spectrum(mesh, o);
-        }();
+        });
         return py::make_tuple(s.eigenvalues, s.eigenvectors, s.mass);
       },
       py::arg("mesh"), py::arg("count") = 300, py::kw_only(), py::arg("unit_area") = true,
+      py::arg("progress") = py::none(),
       "The `count` smallest Laplace-Beltrami eigenpairs (cotan stiffness, lumped mass; the mesh\n"
       "scaled to unit area unless unit_area=False): (eigenvalues, eigenvectors, mass), the\n"
-      "eigenvectors mass-orthonormal.");
+      "eigenvectors mass-orthonormal. progress(fraction) follows the Lanczos iteration (tens of\n"
+      "seconds on 44k vertices); False cancels.");
 }
 
 }  // namespace gics::python

@@ -16,6 +16,9 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+#include <limits>
+
 namespace gics::python {
 namespace {
 
@@ -75,7 +78,7 @@ EvaluationOptions evaluation_options(int cmc_ranks, int negatives, double negati
   o.seed = seed;
   o.princeton_max = princeton_max;
   o.princeton_step = princeton_step;
-  o.threads = threads;
+  o.threads = checked_threads(threads);
   return o;
 }
 
@@ -113,8 +116,17 @@ symmetric[k] (optional) is its left-right counterpart on the target.)doc")
           [](const Correspondence& c) { return to_numpy(std::vector<int>(c.symmetric)); },
           "Their left-right counterparts on the target (empty when there are none).")
       .def("__len__", &Correspondence::size)
-      .def("subsample", &subsample, py::arg("count"),
-           "At most `count` pairs, evenly strided (deterministic).")
+      .def(
+          "subsample",
+          [](const Correspondence& c, py::object count) {
+            if (count.is_none()) return c;
+            const long long n = to_index(count, "count");
+            if (n < 1) throw InvalidArgument("count must be at least 1 (None: every pair)");
+            return subsample(
+                c, static_cast<int>(std::min<long long>(n, static_cast<long long>(c.size()))));
+          },
+          py::arg("count"),
+          "At most `count` (>= 1) pairs, evenly strided (deterministic); None keeps every pair.")
       .def(
           "with_symmetry",
           [](Correspondence c, py::handle self_map) {
@@ -124,16 +136,38 @@ symmetric[k] (optional) is its left-right counterpart on the target.)doc")
           py::arg("target_self_map"),
           "A copy whose symmetric map is target_self_map (one id per target vertex) applied to\n"
           "the targets.");
-  m.def("identity_correspondence", &identity_correspondence, py::arg("reference_vertices"),
-        py::arg("target_vertices"), "Vertex i <-> vertex i (shared connectivity).");
+  m.def(
+      "identity_correspondence",
+      [](py::handle reference_vertices, py::handle target_vertices) {
+        const auto count = [](py::handle n, const char* what) {
+          if (!is_integer(n)) throw py::type_error(std::string(what) + " must be an int");
+          const long long v = to_index(n, what);
+          if (v > std::numeric_limits<int>::max())
+            throw InvalidArgument(std::string(what) + " is out of range");
+          return static_cast<int>(v);
+        };
+        return identity_correspondence(count(reference_vertices, "reference_vertices"),
+                                       count(target_vertices, "target_vertices"));
+      },
+      py::arg("reference_vertices"), py::arg("target_vertices"),
+      "Vertex i <-> vertex i (shared connectivity).");
   m.def(
       "read_vts", [](const std::filesystem::path& p, int n) { return to_numpy(read_vts(p, n)); },
       py::arg("path"), py::arg("n_vertices"),
       "A .vts file (one 1-based vertex id a line) as 0-based ids.");
-  m.def("read_vts_correspondence", &read_vts_correspondence, py::arg("reference"),
-        py::arg("reference_vertices"), py::arg("target"), py::arg("target_vertices"),
-        py::arg("target_sym") = std::filesystem::path(),
-        "Pairs line k of the reference's .vts with line k of the target's (and .sym.vts).");
+  m.def(
+      "read_vts_correspondence",
+      [](const std::filesystem::path& reference, int reference_vertices,
+         const std::filesystem::path& target, int target_vertices, py::object target_sym) {
+        const std::filesystem::path sym =
+            target_sym.is_none() ? std::filesystem::path() : to_path(target_sym, "target_sym");
+        py::gil_scoped_release release;
+        return read_vts_correspondence(reference, reference_vertices, target, target_vertices, sym);
+      },
+      py::arg("reference"), py::arg("reference_vertices"), py::arg("target"),
+      py::arg("target_vertices"), py::arg("target_sym") = py::none(),
+      "Pairs line k of the reference's .vts with line k of the target's (and, given target_sym,\n"
+      "its .sym.vts: the target's symmetric counterparts).");
 
   m.def(
       "evaluate",
@@ -190,24 +224,28 @@ symmetric variant None unless the correspondence has a symmetric map.)doc");
 
   m.def(
       "decimate",
-      [](const PyMesh& mesh, int target_vertices, bool prevent_normal_flips) {
-        Decimation d = [&] {
-          py::gil_scoped_release release;
-          return decimate(mesh, target_vertices, {.prevent_normal_flips = prevent_normal_flips});
-        }();
+      [](const PyMesh& mesh, int target_vertices, bool prevent_normal_flips, py::object progress) {
+        Decimation d = run_long(progress, [&](const Progress& p) {
+          return decimate(mesh, target_vertices,
+                          {.prevent_normal_flips = prevent_normal_flips, .progress = p});
+        });
         return py::make_tuple(make_py_mesh(std::move(d.mesh), mesh.name + " (decimated)"),
                               to_numpy(std::move(d.vertex_map)));
       },
       py::arg("mesh"), py::arg("target_vertices"), py::kw_only(),
-      py::arg("prevent_normal_flips") = true, R"doc(
+      py::arg("prevent_normal_flips") = true, py::arg("progress") = py::none(), R"doc(
 Decimates to `target_vertices` by quadric-error half-edge collapses (OpenMesh's Decimater), so
 surviving vertices keep their positions. Returns (mesh, vertex_map): vertex k of the result is
-vertex vertex_map[k] of the input.)doc");
+vertex vertex_map[k] of the input. progress(fraction) follows the collapses; False cancels.)doc");
   m.def(
       "nearest_vertex_map",
-      [](const PyMesh& low, const PyMesh& high) { return to_numpy(nearest_vertex_map(low, high)); },
-      py::arg("low"), py::arg("high"),
-      "For each vertex of `low` the nearest vertex of `high` (Euclidean).");
+      [](const PyMesh& low, const PyMesh& high, py::object progress) {
+        return to_numpy(run_long(
+            progress, [&](const Progress& p) { return nearest_vertex_map(low, high, p); }));
+      },
+      py::arg("low"), py::arg("high"), py::kw_only(), py::arg("progress") = py::none(),
+      "For each vertex of `low` the nearest vertex of `high` (Euclidean; ties to the smaller\n"
+      "id), from a k-d tree. progress(fraction) as blocks of `low` finish; False cancels.");
   m.def(
       "stability",
       [](const Descriptor& descriptor, py::handle high, py::handle low, py::handle counterpart,
@@ -217,7 +255,7 @@ vertex vertex_map[k] of the input.)doc");
         const std::vector<int> map = to_ids(counterpart, "counterpart");
         return stability_dict(run_long(progress, [&](const Progress& p) {
           StabilityOptions o;
-          o.threads = threads;
+          o.threads = checked_threads(threads);
           o.progress = p;
           return stability(descriptor, *hs->solver, *ls->solver, map, o);
         }));

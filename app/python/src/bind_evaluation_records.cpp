@@ -159,7 +159,7 @@ void bind_evaluation_records(py::module_& m) {
          py::object last, const std::string& method, int negatives, double negative_min_distance,
          std::uint64_t seed, int threads, py::object progress) {
         const long long end =
-            last.is_none() ? static_cast<long long>(correspondence.size()) : last.cast<long long>();
+            last.is_none() ? static_cast<long long>(correspondence.size()) : to_index(last, "last");
         if (first < 0 || end < first || end > static_cast<long long>(correspondence.size()))
           throw InvalidArgument("queries " + std::to_string(first) + " to " + std::to_string(end) +
                                 " are not a range of the " + std::to_string(correspondence.size()) +

@@ -4,18 +4,26 @@
 #include "conversions.h"
 #include "python_call.h"
 
+#include "gics/core/geodesic/intrinsic_delaunay.h"
+#include "gics/core/geodesic/laplacian.h"
 #include "gics/core/geodesic/source.h"
 #include "gics/core/support/error.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <Eigen/SparseCore>
+
+#include <limits>
 #include <sstream>
+#include <vector>
 
 namespace gics::python {
 namespace {
 
 SurfacePoint make_point(int face, py::handle bary_in) {
+  if (face < 0)
+    throw InvalidArgument("face " + std::to_string(face) + " is out of range (negative)");
   const auto b = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(bary_in);
   if (!b || !(b.size() == 2 || b.size() == 3) || b.ndim() != 1)
     throw InvalidArgument("bary must hold 3 barycentric coordinates (or 2: b2 = 1 - b0 - b1)");
@@ -41,11 +49,11 @@ std::string describe(const SourceElement& e) {
 
 SurfacePoint polyline_point(py::handle item, const Mesh* mesh) {
   if (py::isinstance<SurfacePoint>(item)) return item.cast<SurfacePoint>();
-  if (!PyBool_Check(item.ptr()) && (PyLong_Check(item.ptr()) || PyIndex_Check(item.ptr()))) {
+  if (is_integer(item)) {
     if (!mesh)
       throw InvalidArgument(
           "a polyline given by vertex ids needs the mesh: polyline(points, mesh)");
-    const long long v = item.cast<long long>();
+    const long long v = to_index(item, "polyline vertex");
     if (v < 0 || v >= mesh->n_vertices())
       throw InvalidArgument("polyline vertex " + std::to_string(v) +
                             " is out of range (the mesh has " + std::to_string(mesh->n_vertices()) +
@@ -59,6 +67,69 @@ SurfacePoint polyline_point(py::handle item, const Mesh* mesh) {
       "id");
 }
 
+py::tuple point_state(const SurfacePoint& p) {
+  return py::make_tuple(p.face, p.bary[0], p.bary[1], p.bary[2]);
+}
+
+SurfacePoint point_from_state(py::handle state) {
+  const auto t = state.cast<py::tuple>();
+  if (t.size() != 4) throw InvalidArgument("not a gics.SurfacePoint state");
+  SurfacePoint p;
+  p.face = t[0].cast<int>();
+  p.bary = Eigen::Vector3d(t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>());
+  return p;
+}
+
+/// A source as plain tuples: ("v", id), ("p", point state), ("l", [point states]).
+py::list source_state(const Source& s) {
+  py::list elements;
+  for (const SourceElement& e : s.elements) {
+    if (const int* v = std::get_if<int>(&e)) {
+      elements.append(py::make_tuple("v", *v));
+    } else if (const SurfacePoint* p = std::get_if<SurfacePoint>(&e)) {
+      elements.append(py::make_tuple("p", point_state(*p)));
+    } else {
+      py::list points;
+      for (const SurfacePoint& q : std::get<SurfacePolyline>(e).points)
+        points.append(point_state(q));
+      elements.append(py::make_tuple("l", points));
+    }
+  }
+  return elements;
+}
+
+Source source_from_state(py::handle state) {
+  Source s;
+  for (py::handle item : state.cast<py::list>()) {
+    const auto t = item.cast<py::tuple>();
+    if (t.size() != 2) throw InvalidArgument("not a gics.Source state");
+    const std::string kind = t[0].cast<std::string>();
+    if (kind == "v") {
+      s.elements.emplace_back(t[1].cast<int>());
+    } else if (kind == "p") {
+      s.elements.emplace_back(point_from_state(t[1]));
+    } else if (kind == "l") {
+      SurfacePolyline line;
+      for (py::handle q : t[1].cast<py::list>()) line.points.push_back(point_from_state(q));
+      s.elements.emplace_back(std::move(line));
+    } else {
+      throw InvalidArgument("not a gics.Source state");
+    }
+  }
+  return s;
+}
+
+/// geodesic_distance(): a solver of `method` for `mesh` and one solve from the source.
+Eigen::VectorXd one_shot_distance(const PyMesh& mesh, py::handle source_in,
+                                  const std::string& method, py::object progress) {
+  const Source source = to_source(source_in);
+  const Method m = parse_method(method);
+  return run_long(std::move(progress), [&](const Progress& p) {
+    const std::unique_ptr<GeodesicSolver> solver = make_solver(mesh, m);
+    return Eigen::VectorXd(std::move(solver->solve(source, p).values));
+  });
+}
+
 }  // namespace
 
 void bind_geodesic(py::module_& m) {
@@ -66,6 +137,7 @@ void bind_geodesic(py::module_& m) {
                            "A point on the surface: a face and barycentric coordinates w.r.t. "
                            "its corners in Mesh.F order.")
       .def(py::init(&make_point), py::arg("face"), py::arg("bary"))
+      .def(py::pickle(&point_state, [](const py::tuple& t) { return point_from_state(t); }))
       .def_readonly("face", &SurfacePoint::face, "The face id.")
       .def_property_readonly(
           "bary", [](const SurfacePoint& p) { return Eigen::Vector3d(p.bary); },
@@ -83,6 +155,8 @@ distance to the nearest). Make one with gics.vertex, gics.surface_point, gics.po
 gics.parse_source; `a | b` is the set of both. Wherever a source is expected, a vertex id, a
 SurfacePoint or a list of sources (their union) may be given instead.)doc")
       .def(py::init(&to_source), py::arg("source"))
+      .def(
+          py::pickle(&source_state, [](const py::list& state) { return source_from_state(state); }))
       .def("__or__",
            [](const Source& a, py::handle b) {
              Source u = a;
@@ -108,8 +182,12 @@ SurfacePoint or a list of sources (their union) may be given instead.)doc")
       });
 
   m.def(
-      "vertex", [](int v) { return Source::vertex(v); }, py::arg("vertex"),
-      "The source at a vertex (0-based id).");
+      "vertex",
+      [](py::handle v) {
+        return Source::vertex(
+            static_cast<int>(checked_index(v, "vertex", std::numeric_limits<int>::max())));
+      },
+      py::arg("vertex"), "The source at a vertex (0-based id).");
   m.def(
       "surface_point",
       [](int face, py::handle bary) { return Source::point(make_point(face, bary)); },
@@ -148,6 +226,22 @@ The solver keeps its mesh alive.)doc")
              return make_bound_solver(std::move(mesh), method);
            }),
            py::arg("mesh"), py::arg("method") = "exact")
+      .def(
+          py::init([](py::array V, py::array F, const std::string& method) {
+            return make_bound_solver(mesh_from_arrays(V, F, "mesh", false), method);
+          }),
+          py::arg("V"), py::arg("F"), py::arg("method") = "exact",
+          "GeodesicSolver(V, F, method=\"exact\"): on the mesh of the arrays (as gics.Mesh(V, F)).")
+      // Pickled as its mesh and method; unpickling redoes the precomputation.
+      .def(py::pickle(
+          [](const BoundSolver& s) {
+            return py::make_tuple(s.mesh, std::string(to_string(s.solver->method())));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 2) throw InvalidArgument("not a gics.GeodesicSolver state");
+            return make_bound_solver(t[0].cast<std::shared_ptr<PyMesh>>(),
+                                     t[1].cast<std::string>());
+          }))
       .def_property_readonly(
           "method", [](const BoundSolver& s) { return std::string(to_string(s.solver->method())); },
           "exact, heat, fmm or dijkstra.")
@@ -155,27 +249,32 @@ The solver keeps its mesh alive.)doc")
           "mesh", [](const BoundSolver& s) { return s.mesh; }, "The mesh it solves on.")
       .def(
           "distance",
-          [](const BoundSolver& s, py::handle source_in) {
+          [](const BoundSolver& s, py::handle source_in, py::object progress) {
             const Source source = to_source(source_in);
-            py::gil_scoped_release release;
-            return std::move(s.solver->solve(source).values);
+            return run_long(progress, [&](const Progress& p) {
+              return Eigen::VectorXd(std::move(s.solver->solve(source, p).values));
+            });
           },
-          py::arg("source"),
+          py::arg("source"), py::kw_only(), py::arg("progress") = py::none(),
           "(n,) float64 geodesic distances from the source to every vertex; inf where the\n"
-          "source does not reach (another component).")
+          "source does not reach (another component). progress(fraction) is called as the\n"
+          "exact method's wavefront advances (seconds on 100k+ vertices); False cancels.")
       .def(
           "distances",
           [](const BoundSolver& s, py::sequence sources_in, int threads, py::object progress) {
+            // A list owns its items: iterating a sequence such as a 2-D array hands out rows
+            // that die with their accessor.
+            const py::list items(sources_in);
             std::vector<Source> sources;
-            sources.reserve(py::len(sources_in));
-            for (py::handle item : sources_in) sources.push_back(to_source(item));
+            sources.reserve(items.size());
+            for (py::handle item : items) sources.push_back(to_source(item));
             for (const Source& source : sources) validate(source, *s.mesh);
             const auto n = static_cast<py::ssize_t>(s.mesh->n_vertices());
             py::array_t<double> out({static_cast<py::ssize_t>(sources.size()), n});
             double* data = out.mutable_data();
             run_long(progress, [&](const Progress& p) {
               SolveManyOptions options;
-              options.threads = threads;
+              options.threads = checked_threads(threads);
               options.progress = p;
               s.solver->solve_many(
                   sources,
@@ -199,14 +298,61 @@ The solver keeps its mesh alive.)doc")
 
   m.def(
       "geodesic_distance",
-      [](std::shared_ptr<PyMesh> mesh, py::handle source_in, const std::string& method) {
-        const Source source = to_source(source_in);
-        const Method mth = parse_method(method);
-        py::gil_scoped_release release;
-        return std::move(geodesic_distance(*mesh, source, mth).values);
+      [](std::shared_ptr<PyMesh> mesh, py::handle source_in, const std::string& method,
+         py::object progress) {
+        if (!mesh) throw py::type_error("geodesic_distance needs a gics.Mesh (or V, F arrays)");
+        return one_shot_distance(*mesh, source_in, method, std::move(progress));
       },
-      py::arg("mesh"), py::arg("source"), py::arg("method") = "exact",
-      "One-shot: builds a solver and returns the (n,) distances from the source.");
+      py::arg("mesh"), py::arg("source"), py::arg("method") = "exact", py::kw_only(),
+      py::arg("progress") = py::none(),
+      "One-shot: builds a solver and returns the (n,) distances from the source (progress= as\n"
+      "for GeodesicSolver.distance).");
+  m.def(
+      "geodesic_distance",
+      [](py::array V, py::array F, py::handle source_in, const std::string& method,
+         py::object progress) {
+        const std::shared_ptr<PyMesh> mesh = mesh_from_arrays(V, F, "mesh", false);
+        return one_shot_distance(*mesh, source_in, method, std::move(progress));
+      },
+      py::arg("V"), py::arg("F"), py::arg("source"), py::arg("method") = "exact", py::kw_only(),
+      py::arg("progress") = py::none(),
+      "geodesic_distance(V, F, source, method=\"exact\"): the same on plain arrays (V (n, 3),\n"
+      "F (m, 3)), as potpourri3d and libigl take them.");
+
+  m.def(
+      "cotan_laplacian",
+      [](py::handle mesh_or_V, py::handle F, bool intrinsic) {
+        const std::shared_ptr<PyMesh> mesh = mesh_argument(mesh_or_V, F);
+        py::gil_scoped_release release;
+        return Eigen::SparseMatrix<double>(cotan_laplacian(
+            intrinsic ? intrinsic_delaunay(*mesh).triangles : edge_length_mesh(*mesh)));
+      },
+      py::arg("mesh"), py::arg("F") = py::none(), py::kw_only(),
+      py::arg("intrinsic_delaunay") = false, R"doc(
+The (n, n) cotangent stiffness matrix L as a scipy.sparse.csc_matrix, positive semi-definite:
+L_ij = -(cot a_ij + cot b_ij)/2 on each edge, L_ii = -sum_j L_ij (L @ ones = 0). mesh: a
+gics.Mesh, or V and F arrays: cotan_laplacian(V, F). intrinsic_delaunay=True builds it on the
+intrinsic Delaunay triangulation (non-negative weights, what the heat method uses; the role of
+robust_laplacian). Pair it with mass_matrix: L x = lambda M x is the Laplace-Beltrami problem.)doc");
+  m.def(
+      "mass_matrix",
+      [](py::handle mesh_or_V, py::handle F, bool intrinsic) {
+        const std::shared_ptr<PyMesh> mesh = mesh_argument(mesh_or_V, F);
+        py::gil_scoped_release release;
+        const Eigen::VectorXd mass =
+            lumped_mass(intrinsic ? intrinsic_delaunay(*mesh).triangles : edge_length_mesh(*mesh));
+        Eigen::SparseMatrix<double> M(mass.size(), mass.size());
+        std::vector<Eigen::Triplet<double>> diagonal;
+        diagonal.reserve(static_cast<std::size_t>(mass.size()));
+        for (Eigen::Index i = 0; i < mass.size(); ++i) diagonal.emplace_back(i, i, mass[i]);
+        M.setFromTriplets(diagonal.begin(), diagonal.end());
+        return M;
+      },
+      py::arg("mesh"), py::arg("F") = py::none(), py::kw_only(),
+      py::arg("intrinsic_delaunay") = false, R"doc(
+The (n, n) diagonal lumped mass matrix M as a scipy.sparse.csc_matrix: a third of the area of
+every face at each of its corners (it sums to the total area). mesh: a gics.Mesh, or V and F
+arrays. intrinsic_delaunay=True lumps the intrinsic triangles' areas (the same total area).)doc");
 }
 
 }  // namespace gics::python

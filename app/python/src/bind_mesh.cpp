@@ -2,6 +2,7 @@
 // gics.Mesh (from numpy arrays or a file), its measures and report, and the procedural meshes.
 #include "bindings.h"
 #include "conversions.h"
+#include "python_call.h"
 
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/mesh/procedural.h"
@@ -13,6 +14,8 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace gics::python {
@@ -119,7 +122,49 @@ py::array vector_view(const Vector& v, py::handle owner) {
                            {static_cast<py::ssize_t>(sizeof(T))}, owner);
 }
 
+py::tuple report_state(const MeshReport& r) {
+  py::list problems;
+  for (const Problem& p : r.problems)
+    problems.append(py::make_tuple(static_cast<int>(p.kind), p.count, p.repaired, p.description));
+  return py::make_tuple(problems, r.polygons_triangulated, r.faces_flipped,
+                        to_numpy(std::vector<int>(r.vertex_map)));
+}
+
+MeshReport report_from_state(const py::tuple& t) {
+  if (t.size() != 4) throw InvalidArgument("not a gics.Mesh report state");
+  MeshReport r;
+  for (py::handle item : t[0].cast<py::list>()) {
+    const auto p = item.cast<py::tuple>();
+    const int kind = p[0].cast<int>();
+    if (kind < 0 || kind > static_cast<int>(ProblemKind::inconsistent_orientation))
+      throw InvalidArgument("not a gics.Mesh report state");
+    r.problems.push_back({static_cast<ProblemKind>(kind), p[1].cast<long long>(), p[2].cast<bool>(),
+                          p[3].cast<std::string>()});
+  }
+  r.polygons_triangulated = t[1].cast<long long>();
+  r.faces_flipped = t[2].cast<long long>();
+  r.vertex_map = t[3].cast<std::vector<int>>();
+  return r;
+}
+
 }  // namespace
+
+std::shared_ptr<PyMesh> mesh_from_arrays(py::handle V, py::handle F, const std::string& name,
+                                         bool repair) {
+  PolygonSoup soup = soup_from_arrays(V, F);
+  BuildOptions options;
+  options.repair = repair;
+  BuiltMesh built = [&] {
+    py::gil_scoped_release release;
+    return build_mesh(std::move(soup), options, name);
+  }();
+  return make_py_mesh(std::move(built.mesh), name, std::move(built.report));
+}
+
+std::shared_ptr<PyMesh> mesh_argument(py::handle mesh_or_V, py::handle F) {
+  if (F.is_none()) return mesh_of(mesh_or_V);
+  return mesh_from_arrays(mesh_or_V, F, "mesh", false);
+}
 
 void bind_mesh(py::module_& m) {
   // Held by shared_ptr, so solvers and results keep their mesh alive.
@@ -133,18 +178,23 @@ Mesh(V, F, name="mesh", repair=False)
     degenerate or duplicate faces, non-manifold edges and vertices raise gics.MeshError.
     repair=True welds duplicate vertices and drops unreferenced ones (renumbering vertices).
 
-Arrays (V, F, E, areas, ...) are read-only views into the mesh, not copies.)doc");
-  mesh.def(py::init([](py::handle V, py::handle F, const std::string& name, bool repair) {
-             PolygonSoup soup = soup_from_arrays(V, F);
-             BuildOptions options;
-             options.repair = repair;
-             BuiltMesh built = [&] {
-               py::gil_scoped_release release;
-               return build_mesh(std::move(soup), options, name);
-             }();
-             return make_py_mesh(std::move(built.mesh), name, std::move(built.report));
-           }),
-           py::arg("V"), py::arg("F"), py::arg("name") = "mesh", py::arg("repair") = false)
+Arrays (V, F, E, areas, ...) are read-only views into the mesh, not copies. Meshes pickle
+(multiprocessing, joblib, Dask).)doc");
+  mesh.def(py::init(&mesh_from_arrays), py::arg("V"), py::arg("F"), py::arg("name") = "mesh",
+           py::arg("repair") = false)
+      // Pickled as its arrays, name and report; unpickling validates the arrays again (they
+      // describe a valid mesh, so nothing changes), as for any Mesh(V, F).
+      .def(py::pickle(
+          [](const PyMesh& self) {
+            return py::make_tuple(Eigen::MatrixX3d(self.V()), Eigen::MatrixX3i(self.F()), self.name,
+                                  report_state(self.report));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 4) throw InvalidArgument("not a gics.Mesh state");
+            auto made = mesh_from_arrays(t[0], t[1], t[2].cast<std::string>(), false);
+            made->report = report_from_state(t[3].cast<py::tuple>());
+            return made;
+          }))
       .def_property_readonly("n_vertices", &Mesh::n_vertices, "Number of vertices.")
       .def_property_readonly("n_faces", &Mesh::n_faces, "Number of triangles.")
       .def_property_readonly("n_edges", &Mesh::n_edges, "Number of edges.")
@@ -211,27 +261,33 @@ Arrays (V, F, E, areas, ...) are read-only views into the mesh, not copies.)doc"
 
   m.def(
       "read_mesh",
-      [](const std::filesystem::path& path, bool repair, long long max_faces) {
+      [](const std::filesystem::path& path, bool repair, long long max_faces, py::object progress) {
         BuildOptions options;
         options.repair = repair;
-        ReadLimits limits;
+        app::WorkLimits limits = python_limits();
         if (max_faces < 1) throw InvalidArgument("max_faces must be at least 1");
-        limits.max_faces = max_faces;
-        BuiltMesh built = [&] {
-          py::gil_scoped_release release;
-          return load_mesh(path, options, limits);
-        }();
+        limits.read.max_faces = max_faces;
+        BuiltMesh built = run_long(progress, [&](const Progress& p) {
+          limits.read.progress = p;
+          return app::load_input_mesh(limits, path.string(), options);
+        });
         return make_py_mesh(std::move(built.mesh), path.string(), std::move(built.report));
       },
       py::arg("path"), py::kw_only(), py::arg("repair") = false,
-      py::arg("max_faces") = ReadLimits::kDefaultMaxFaces, R"doc(
+      py::arg("max_faces") = ReadLimits::kDefaultMaxFaces, py::arg("progress") = py::none(),
+      R"doc(
 Reads a mesh file (.off ASCII or binary, .obj, .ply ASCII or binary, .stl) and validates it.
 
 Every count a file declares is checked against its bytes before anything is allocated; files
-declaring more than `max_faces` faces or vertices are refused. repair=True welds duplicate
-vertices and drops unreferenced ones. The result's `report` says what was found and repaired.
-Raises gics.IoError (missing, unreadable, unknown extension), gics.FormatError (malformed or
-truncated, with file:line) or gics.MeshError (not a usable manifold mesh).)doc");
+declaring more than `max_faces` faces or vertices are refused, and so are files larger than
+such a mesh can take or than half the physical memory (the file is read whole), and paths that
+are not regular files (a device, a FIFO: /dev/zero is refused at once). repair=True welds
+duplicate vertices and drops unreferenced ones. The result's `report` says what was found and
+repaired. progress(fraction) is called as the file is read and parsed (a quarter for reading
+8 MiB chunks, the rest for parsing); returning False raises gics.Cancelled, Ctrl-C stops it.
+Raises gics.IoError (missing, unreadable, not a regular file, larger than max_faces allows,
+unknown extension), gics.InvalidArgument (larger than the memory allowed), gics.FormatError
+(malformed or truncated, with file:line) or gics.MeshError (not a usable manifold mesh).)doc");
 
   m.def(
       "loop_subdivide",
@@ -250,9 +306,20 @@ truncated, with file:line) or gics.MeshError (not a usable manifold mesh).)doc")
   const auto named = [](const char* name) {
     return [name](Mesh&& made) { return make_py_mesh(std::move(made), name); };
   };
+  // A grid of a x b cells is (a + 1)(b + 1) vertices: refused above the memory budget (about
+  // 600 bytes a vertex with its faces, edges and measures) before anything is allocated, so that
+  // a typo such as nx=10**9 is an error, not minutes of swapping.
+  const auto check_grid = [](const char* name, double a, double b) {
+    const double vertices = (std::max(a, 0.0) + 1.0) * (std::max(b, 0.0) + 1.0);
+    app::check_memory(python_limits(), 600.0 * vertices,
+                      std::string(name) + " of about " +
+                          std::to_string(static_cast<long long>(std::min(vertices, 1e18))) +
+                          " vertices");
+  };
   proc.def(
           "plane_patch",
-          [named](double w, double h, int nx, int ny, double jitter, unsigned seed) {
+          [named, check_grid](double w, double h, int nx, int ny, double jitter, unsigned seed) {
+            check_grid("plane_patch", nx, ny);
             return named("plane_patch")(procedural::plane_patch(w, h, nx, ny, jitter, seed));
           },
           py::arg("width"), py::arg("height"), py::arg("nx"), py::arg("ny"),
@@ -261,32 +328,40 @@ truncated, with file:line) or gics.MeshError (not a usable manifold mesh).)doc")
           "has id j*(nx+1) + i. jitter in [0, 0.5) moves interior vertices in-plane.")
       .def(
           "icosphere",
-          [named](double r, int k) { return named("icosphere")(procedural::icosphere(r, k)); },
+          [named, check_grid](double r, int k) {
+            if (k >= 0 && k <= 30)
+              check_grid("icosphere", std::ldexp(1.0, k), 10.0 * std::ldexp(1.0, k));
+            return named("icosphere")(procedural::icosphere(r, k));
+          },
           py::arg("radius"), py::arg("subdivisions"),
           "Subdivided icosahedron on the sphere of `radius` at the origin: 10*4^k + 2 vertices.")
       .def(
           "uv_sphere",
-          [named](double r, int rings, int segments) {
+          [named, check_grid](double r, int rings, int segments) {
+            check_grid("uv_sphere", rings, segments);
             return named("uv_sphere")(procedural::uv_sphere(r, rings, segments));
           },
           py::arg("radius"), py::arg("rings"), py::arg("segments"), "Latitude-longitude sphere.")
       .def(
           "torus",
-          [named](double a, double b, int na, int nb) {
+          [named, check_grid](double a, double b, int na, int nb) {
+            check_grid("torus", na, nb);
             return named("torus")(procedural::torus(a, b, na, nb));
           },
           py::arg("major"), py::arg("minor"), py::arg("n_major"), py::arg("n_minor"),
           "Torus around the z axis.")
       .def(
           "cylinder",
-          [named](double r, double h, int na, int nl) {
+          [named, check_grid](double r, double h, int na, int nl) {
+            check_grid("cylinder", na, nl);
             return named("cylinder")(procedural::cylinder(r, h, na, nl));
           },
           py::arg("radius"), py::arg("height"), py::arg("n_around"), py::arg("n_along"),
           "Open cylinder around the z axis.")
       .def(
           "bent_strip",
-          [named](double l, double w, int nx, int ny, double angle) {
+          [named, check_grid](double l, double w, int nx, int ny, double angle) {
+            check_grid("bent_strip", nx, ny);
             return named("bent_strip")(procedural::bent_strip(l, w, nx, ny, angle));
           },
           py::arg("length"), py::arg("width"), py::arg("nx"), py::arg("ny"), py::arg("angle"),

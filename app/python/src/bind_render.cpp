@@ -55,28 +55,28 @@ void bind_render(py::module_& m) {
         o.flat = flat;
         o.columns = columns;
         o.own_scale = own_scale;
+        if (best < 0 || best > 1000) throw InvalidArgument("best must be 0 to 1000 matches");
         o.best = best;
         o.flags.samples = samples;
         o.flags.ls = ls;
         o.flags.normalized = normalized;
+        o.flags.cone_radius = cone_radius;
         o.flags.method = method;
         const SignatureOptions checked =
             signature_options(samples, ls, sampling, normalized, cone_radius);
         o.flags.sampling = py::isinstance<py::str>(sampling)
                                ? sampling.cast<std::string>()
                                : "pow:" + std::to_string(checked.sampling.exponent);
-        if (cache_dir.is_none() ||
-            (py::isinstance<py::bool_>(cache_dir) && !cache_dir.cast<bool>()))
-          o.no_cache = true;
-        else if (!py::isinstance<py::bool_>(cache_dir))
-          o.cache_dir = py::str(cache_dir).cast<std::string>();
+        const std::filesystem::path cache = cache_dir_of(cache_dir);
+        o.no_cache = cache.empty();
+        o.cache_dir = cache.string();
 
         const auto [width, height] = size;
         if (width < 1 || height < 1 || width > app::kMaxImageSide || height > app::kMaxImageSide)
           throw InvalidArgument("size must be (width, height), each 1 to " +
                                 std::to_string(app::kMaxImageSide) + " pixels");
         if (supersample < 1 || supersample > 8) throw InvalidArgument("supersample must be 1 to 8");
-        const app::WorkLimits limits;
+        const app::WorkLimits limits = python_limits();
         app::check_image_memory(limits, width, height, supersample);
         float pixel_scale = render::figure_scale(width, height);
         if (!scale.is_none() &&
@@ -104,7 +104,16 @@ void bind_render(py::module_& m) {
           input.names.push_back(given_names.empty() ? meshes[i]->name : given_names[i]);
         }
         if (!scalars.is_none()) {
-          for (py::handle s : scalars) {
+          // One array for one mesh may be given as itself, not as a list of one.
+          const bool one_array = py::isinstance<py::array>(scalars) &&
+                                 py::reinterpret_borrow<py::array>(scalars).ndim() == 1;
+          py::list per_mesh = one_array ? py::list() : py::list(scalars);
+          if (one_array) per_mesh.append(scalars);
+          if (per_mesh.size() != meshes.size())
+            throw InvalidArgument("scalars: give one 1-D array per mesh (" +
+                                  std::to_string(meshes.size()) + "), got " +
+                                  std::to_string(per_mesh.size()));
+          for (py::handle s : per_mesh) {
             const auto a =
                 py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(s);
             if (!a || a.ndim() != 1) throw InvalidArgument("scalars: one 1-D array per mesh");
@@ -157,21 +166,24 @@ void bind_render(py::module_& m) {
       py::arg("range") = py::none(), py::arg("up") = "auto", py::arg("isolines") = 14,
       py::arg("line_width") = 2.0f, py::arg("flat") = false, py::arg("columns") = 0,
       py::arg("own_scale") = false, py::arg("best") = 1, GICS_SIGNATURE_KWARGS,
-      py::arg("method") = "exact", py::arg("cache_dir") = true, py::arg("map_samples") = "auto",
-      py::arg("gl") = "auto", py::arg("progress") = py::none(), R"doc(
+      py::arg("method") = "heat", py::arg("cache_dir") = py::none(),
+      py::arg("map_samples") = "auto", py::arg("gl") = "auto", py::arg("progress") = py::none(),
+      R"doc(
 Renders what `gics render` draws into an (height, width, 4) uint8 RGBA array, headless (EGL).
 
 meshes: a Mesh or a list of them, one grid cell each, upright (`up`: auto, +y, -z, ...).
 source: on the first mesh; by default one mesh shows its geodesic field and isocontours, several
 show the D_GICS heatmap to the source's signature on every mesh, best matches marked.
 show: layers ("field", "signature-distance", "isolines", "curves", "wireframe").
-scalars: one per-vertex array per mesh to colour by (colormap, range=(min, max)).
+scalars: one per-vertex array per mesh to colour by (colormap, range=(min, max)); for one mesh
+the array itself.
 size=(width, height); scale: "auto" (text and lines proportional to the image) or a factor;
 view: front, back, left, right, top, bottom; camera=(azimuth, elevation, distance).
-method: the geodesics, "exact" as in `gics render`; the heatmap's all-vertex descriptors are then
-exact too, minutes per shape the first time: method="heat" takes seconds. cache_dir: where those
-descriptors are cached, True (the default) for the user cache that `gics` shares, a folder, or
-None to compute them without a cache. map_samples: "auto" (heatmaps of meshes of 20000 vertices
+method: the geodesics, "heat" as in `gics render` (work over every vertex defaults to heat, one
+field to exact: the package's rule); method="exact" makes the heatmap's all-vertex descriptors
+exact, minutes per shape the first time. cache_dir: None (the default: nothing is written) to
+compute those descriptors without a cache, True for the user cache that `gics` shares, or a
+folder. map_samples: "auto" (heatmaps of meshes of 20000 vertices
 or more from 2000 farthest-point samples, see gics.SampledTarget), "all" or a count.)doc");
 }
 

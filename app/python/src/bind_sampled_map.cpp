@@ -47,7 +47,7 @@ within one edge for 50 of 50 sources, from 12x fewer geodesic fields.)doc")
                            refine_vertices, descent_steps, descent_starts};
              t->descriptor_options.signature =
                  signature_options(n, ls, sampling, normalized, cone_radius, false);
-             t->descriptor_options.threads = threads;
+             t->descriptor_options.threads = checked_threads(threads);
              t->target = run_long(progress, [&](const Progress& p) {
                DescriptorOptions o = t->descriptor_options;
                o.progress = p;

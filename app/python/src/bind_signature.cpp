@@ -5,6 +5,7 @@
 #include "conversions.h"
 #include "python_call.h"
 
+#include "gics/app/work_limits.h"
 #include "gics/core/signature/curve_signature.h"
 #include "gics/core/signature/descriptor_io.h"
 #include "gics/core/signature/descriptors.h"
@@ -16,6 +17,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace gics::python {
 namespace {
@@ -31,7 +33,108 @@ Eigen::VectorXd field_of(const PyMesh& mesh, py::handle field_in) {
   if (!f || f.ndim() != 1 || f.shape(0) != mesh.n_vertices())
     throw InvalidArgument("field must be a 1-D array of one value per vertex (" +
                           std::to_string(mesh.n_vertices()) + ")");
+  // +inf marks vertices the source does not reach; a NaN is a mistake, not "unreachable".
+  for (py::ssize_t i = 0; i < f.shape(0); ++i)
+    if (std::isnan(f.data()[i]))
+      throw InvalidArgument("field is NaN at vertex " + std::to_string(i) +
+                            " (use inf for vertices the source does not reach)");
   return Eigen::Map<const Eigen::VectorXd>(f.data(), f.shape(0));
+}
+
+/// A 1-D float64 array of `what` (copied), finite unless `allow_inf`.
+Eigen::VectorXd vector_of(py::handle in, const std::string& what) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(in);
+  if (!a || a.ndim() != 1) throw InvalidArgument(what + " must be a 1-D array of numbers");
+  Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw InvalidArgument(what + "[" + std::to_string(i) + "] is not finite");
+  return v;
+}
+
+/// A signature from its parts, checked as signature() would make it: n >= 1 radii strictly
+/// ascending and non-negative, n finite non-negative lengths, d_max > 0, n counts or none.
+Signature make_signature(py::handle radii, py::handle lengths, double dmax, py::handle components) {
+  Signature s;
+  s.radii = vector_of(radii, "radii");
+  s.lengths = vector_of(lengths, "lengths");
+  if (s.radii.size() < 1) throw InvalidArgument("a signature needs at least one radius");
+  if (s.lengths.size() != s.radii.size())
+    throw InvalidArgument("lengths has " + std::to_string(s.lengths.size()) + " values for " +
+                          std::to_string(s.radii.size()) + " radii");
+  for (Eigen::Index i = 0; i < s.radii.size(); ++i) {
+    if (s.radii[i] < 0 || (i > 0 && !(s.radii[i] > s.radii[i - 1])))
+      throw InvalidArgument("radii must be non-negative and strictly ascending (radii[" +
+                            std::to_string(i) + "])");
+    if (s.lengths[i] < 0) throw InvalidArgument("lengths[" + std::to_string(i) + "] is negative");
+  }
+  if (!(dmax > 0) || !std::isfinite(dmax))
+    throw InvalidArgument("dmax must be positive and finite");
+  s.dmax = dmax;
+  if (!components.is_none()) {
+    const std::vector<int> c = to_ids(components, "components");
+    if (!c.empty() && static_cast<Eigen::Index>(c.size()) != s.radii.size())
+      throw InvalidArgument("components has " + std::to_string(c.size()) + " values for " +
+                            std::to_string(s.radii.size()) + " radii");
+    s.components = Eigen::Map<const Eigen::VectorXi>(c.data(), static_cast<Eigen::Index>(c.size()));
+  }
+  return s;
+}
+
+/// Descriptors from the state of __getstate__, checked for consistency.
+Descriptors descriptors_from_state(const py::tuple& state) {
+  if (state.size() != 9) throw InvalidArgument("not a gics.Descriptors state");
+  Descriptors d;
+  d.vertices = to_ids(state[0], "vertices");
+  d.lengths = state[1].cast<Eigen::MatrixXf>();
+  d.dmax = state[2].cast<Eigen::VectorXd>();
+  d.unit_radii = state[3].cast<Eigen::VectorXd>();
+  d.options.samples = state[4].cast<int>();
+  d.options.ls = state[5][py::int_(0)].cast<double>();
+  d.options.sampling = Sampling::power(state[5][py::int_(1)].cast<double>());
+  d.options.normalized = state[5][py::int_(2)].cast<bool>();
+  d.options.cone_radius = state[5][py::int_(3)].cast<double>();
+  d.options.components = false;
+  d.method = parse_method(state[6].cast<std::string>());
+  d.mesh_checksum = state[7].cast<std::string>();
+  const auto rows = static_cast<Eigen::Index>(d.vertices.size());
+  if (d.lengths.rows() != rows || d.dmax.size() != rows || d.lengths.cols() != d.options.samples ||
+      d.unit_radii.size() != d.options.samples)
+    throw InvalidArgument("not a consistent gics.Descriptors state");
+  return d;
+}
+
+py::tuple descriptors_state(const Descriptors& d) {
+  if (d.options.sampling.function)
+    throw InvalidArgument("descriptors with a custom sampling function cannot be pickled");
+  return py::make_tuple(to_numpy(std::vector<int>(d.vertices)), d.lengths, d.dmax, d.unit_radii,
+                        d.options.samples,
+                        py::make_tuple(d.options.ls, d.options.sampling.exponent,
+                                       d.options.normalized, d.options.cone_radius),
+                        std::string(to_string(d.method)), d.mesh_checksum, 1);
+}
+
+/// The signatures of `items`: a Descriptors (every row) or an iterable of Signature.
+std::vector<Signature> signatures_or_rows(py::handle items, const char* what) {
+  if (py::isinstance<Descriptors>(items)) {
+    const Descriptors& d = items.cast<const Descriptors&>();
+    std::vector<Signature> out;
+    out.reserve(d.vertices.size());
+    for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(d.vertices.size()); ++k)
+      out.push_back(d.signature(k));
+    return out;
+  }
+  if (!py::isinstance<py::iterable>(items) || py::isinstance<py::str>(items))
+    throw py::type_error(std::string(what) +
+                         " must be a gics.Descriptors or an iterable of gics.Signature");
+  std::vector<Signature> out;
+  for (py::handle item : items) {
+    if (!py::isinstance<Signature>(item))
+      throw py::type_error(std::string(what) + " must hold gics.Signature objects, got " +
+                           std::string(py::str(py::type::of(item).attr("__name__"))));
+    out.push_back(item.cast<Signature>());
+  }
+  return out;
 }
 
 py::dict options_dict(const SignatureOptions& o) {
@@ -44,17 +147,28 @@ py::dict options_dict(const SignatureOptions& o) {
   return d;
 }
 
-std::vector<Signature> signatures_of(py::iterable items) {
-  std::vector<Signature> out;
-  for (py::handle item : items) out.push_back(item.cast<Signature>());
-  return out;
-}
-
 }  // namespace
 
 void bind_signature(py::module_& m) {
-  py::class_<Signature>(m, "Signature",
-                        "A GICS signature: isocontour lengths at n radii of one source's field.")
+  py::class_<Signature>(m, "Signature", R"doc(
+A GICS signature: isocontour lengths at n radii of one source's field.
+
+Signature(radii, lengths, dmax, components=None) makes one from your own arrays (n radii
+strictly ascending, n non-negative lengths, d_max > 0), e.g. to compare a signature computed
+elsewhere with gics.signature_distance. Signatures pickle.)doc")
+      .def(py::init(&make_signature), py::arg("radii"), py::arg("lengths"), py::arg("dmax"),
+           py::arg("components") = py::none())
+      .def(py::pickle(
+          [](const Signature& s) {
+            return py::make_tuple(
+                s.radii, s.lengths, s.dmax,
+                to_numpy(std::vector<int>(s.components.data(),
+                                          s.components.data() + s.components.size())));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 4) throw InvalidArgument("not a gics.Signature state");
+            return make_signature(t[0], t[1], t[2].cast<double>(), t[3]);
+          }))
       .def_readonly("radii", &Signature::radii, "(n,) radii, ascending; the last is d_max.")
       .def_readonly("lengths", &Signature::lengths, "(n,) isocontour lengths l(r_i).")
       .def_readonly("components", &Signature::components,
@@ -70,7 +184,7 @@ void bind_signature(py::module_& m) {
       "signature",
       [](py::handle mesh_or_solver, py::object source, py::object field, int samples, double ls,
          py::handle sampling, bool normalized, double cone_radius, bool components,
-         const std::string& method, double cone_angle) {
+         const std::string& method, double cone_angle, py::object progress) {
         const SignatureOptions o =
             signature_options(samples, ls, sampling, normalized, cone_radius, components);
         if (source.is_none() == field.is_none())
@@ -83,12 +197,14 @@ void bind_signature(py::module_& m) {
         }
         const std::shared_ptr<BoundSolver> solver = solver_of(mesh_or_solver, method);
         const Source s = to_source(source);
-        py::gil_scoped_release release;
-        return signature(*solver->solver, s, o);
+        return run_long(progress, [&](const Progress& p) {
+          const DistanceField f = solver->solver->solve(s, p);
+          return source_signature(solver->solver->mesh(), f.values, s, o);
+        });
       },
       py::arg("mesh"), py::arg("source") = py::none(), py::kw_only(), py::arg("field") = py::none(),
       GICS_SIGNATURE_KWARGS, py::arg("components") = true, py::arg("method") = "exact",
-      py::arg("cone_angle") = 0.0, R"doc(
+      py::arg("cone_angle") = 0.0, py::arg("progress") = py::none(), R"doc(
 The GICS of a source (or of a given per-vertex field): isocontour lengths at n radii
 r_i = f(i l_s / n) d_max / f(l_s), f the sampling ("x", "x2", "x4", "pow:P" or an exponent).
 
@@ -96,12 +212,15 @@ mesh: a gics.Mesh (a solver of `method` is made) or a gics.GeodesicSolver (its m
 normalized=True divides radii and lengths by d_max (scale invariant; the paper does not).
 cone_radius=C > 0: below C mean edge lengths the length is theta*r, theta the source's cone angle
 (its angle sum), not the field's level-set polygon (the "r" variants, gics:x4r; issue 19). With
-field= the source is unknown: give its cone angle as cone_angle=.)doc");
+field= the source is unknown: give its cone angle as cone_angle=. progress(fraction) follows the
+source's field (the exact method's wavefront: seconds on 100k+ vertices); False cancels.)doc");
 
   m.def(
       "signature_radii",
       [](double dmax, int samples, double ls, py::handle sampling, bool normalized,
          double cone_radius) {
+        if (!(dmax > 0) || !std::isfinite(dmax))
+          throw InvalidArgument("dmax must be positive and finite");
         return signature_radii(dmax,
                                signature_options(samples, ls, sampling, normalized, cone_radius));
       },
@@ -139,8 +258,17 @@ describes vertices[k]), `dmax` each row's d_max, `unit_radii` the radii for d_ma
       .def_property_readonly(
           "options", [](const Descriptors& d) { return options_dict(d.options); },
           "The signature options: samples, ls, sampling, normalized.")
-      .def("signature", &Descriptors::signature, py::arg("row"),
-           "Row `row` as a gics.Signature (without component counts).")
+      .def(
+          "signature",
+          [](const Descriptors& d, py::handle row) {
+            return d.signature(static_cast<Eigen::Index>(
+                checked_index(row, "row", static_cast<long long>(d.vertices.size()))));
+          },
+          py::arg("row"),
+          "Row `row` (0 <= row < len(self); the row of vertex v is the index of v in\n"
+          "`vertices`) as a gics.Signature (without component counts).")
+      .def(py::pickle(&descriptors_state,
+                      [](const py::tuple& t) { return descriptors_from_state(t); }))
       .def(
           "save",
           [](const Descriptors& d, const std::filesystem::path& path) {
@@ -164,14 +292,16 @@ describes vertices[k]), `dmax` each row's d_max, `unit_radii` the radii for d_ma
          int threads, py::object batch, py::object cache_dir, py::object progress) {
         DescriptorOptions o;
         o.signature = signature_options(samples, ls, sampling, normalized, cone_radius, false);
-        o.threads = threads;
+        o.threads = checked_threads(threads);
         const std::shared_ptr<BoundSolver> solver = solver_of(mesh_or_solver, method);
-        // Cancellation is checked between batches: small ones where each source costs tens of
-        // milliseconds, so that Ctrl-C stops within a second; heat's batches are its
-        // multi-right-hand-side solves, cheap per source.
-        o.batch = batch.is_none() ? (solver->solver->method() == Method::heat ? 32 : 4)
-                                  : batch.cast<int>();
-        if (o.batch < 1) throw InvalidArgument("batch must be at least 1");
+        // Cancellation is checked between batches: by default about 0.1 s of work each
+        // (field_batch), so that Ctrl-C stops at once whatever the method and the mesh size.
+        if (!batch.is_none()) {
+          const long long b = to_index(batch, "batch");
+          if (b < 1 || b > 4096)
+            throw InvalidArgument("batch must be 1 to 4096 (None: about 0.1 s of work a batch)");
+          o.batch = static_cast<int>(b);
+        }
         const std::vector<int> ids = to_vertex_list(vertices, solver->mesh->n_vertices());
         if (!cache_dir.is_none() && !ids.empty())
           throw InvalidArgument("cache_dir caches all-vertex descriptors: give vertices=None");
@@ -188,7 +318,8 @@ describes vertices[k]), `dmax` each row's d_max, `unit_radii` the radii for d_ma
 GICS descriptors of `vertices` (None: all), as `gics descriptors` computes them: one field per
 vertex (method "heat" by default, batched), its signature a row of the float32 matrix.
 threads=0 uses one per core; the result depends neither on it nor on batch (sources per solver
-call; None: 32 for heat, 4 for the slower methods, so that a cancel takes effect at once). cache_dir: a folder (or True for
+call; None: about 0.1 s of work, 32 heat fields on small meshes down to one exact field, so
+that a cancel takes effect at once). cache_dir: a folder (or True for
 the user cache) to read matching all-vertex descriptors from, or to save them into.
 progress(fraction) is called as batches finish; returning False raises gics.Cancelled, and
 Ctrl-C stops the work within a batch (KeyboardInterrupt).)doc");
@@ -198,6 +329,9 @@ Ctrl-C stops the work within a batch (KeyboardInterrupt).)doc");
   m.def(
       "merge_descriptors",
       [](const std::vector<const Descriptors*>& parts) {
+        for (const Descriptors* part : parts)
+          if (!part)
+            throw py::type_error("merge_descriptors: every part must be a gics.Descriptors");
         py::gil_scoped_release release;
         return merge_descriptors(parts);
       },
@@ -288,12 +422,25 @@ loop does not repeat its first point). closed=True gives (points, is_closed) pai
 
   m.def(
       "signature_distance_matrix",
-      [](py::iterable a, py::iterable b) {
-        const std::vector<Signature> sa = signatures_of(a), sb = signatures_of(b);
-        py::gil_scoped_release release;
-        return signature_distance_matrix(sa, sb);
+      [](py::handle a, py::handle b, int threads, py::object progress) {
+        const std::vector<Signature> sa = signatures_or_rows(a, "a");
+        const std::vector<Signature> sb = signatures_or_rows(b, "b");
+        app::check_memory(python_limits(),
+                          8.0 * static_cast<double>(sa.size()) * static_cast<double>(sb.size()),
+                          "a distance matrix of " + std::to_string(sa.size()) + " x " +
+                              std::to_string(sb.size()) + " signatures");
+        const int workers = checked_threads(threads);
+        return run_long(progress, [&](const Progress& p) {
+          return signature_distance_matrix(sa, sb, p, workers);
+        });
       },
-      py::arg("a"), py::arg("b"), "(len(a), len(b)) matrix of D_GICS between signatures.");
+      py::arg("a"), py::arg("b"), py::kw_only(), py::arg("threads") = 0,
+      py::arg("progress") = py::none(), R"doc(
+(len(a), len(b)) float64 matrix of D_GICS between signatures: a and b are each a list of
+gics.Signature or a gics.Descriptors (all its rows, in row order). Rows are computed in
+parallel on `threads` workers (0: one per core); progress(fraction) is called as blocks of
+rows finish, returning False raises gics.Cancelled, Ctrl-C stops within a block. A matrix
+larger than half the physical memory is refused before it is allocated (InvalidArgument).)doc");
 }
 
 }  // namespace gics::python

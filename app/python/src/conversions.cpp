@@ -6,14 +6,24 @@
 
 #include <pybind11/stl/filesystem.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace gics::python {
 
 std::shared_ptr<PyMesh> make_py_mesh(Mesh&& mesh, std::string name, MeshReport report) {
   return std::make_shared<PyMesh>(std::move(mesh), std::move(name), std::move(report));
+}
+
+app::WorkLimits python_limits() {
+  app::WorkLimits limits;
+  limits.memory_option.clear();
+  return limits;
 }
 
 std::shared_ptr<BoundSolver> make_bound_solver(std::shared_ptr<PyMesh> mesh,
@@ -45,7 +55,38 @@ std::shared_ptr<PyMesh> mesh_of(py::handle mesh_or_solver) {
                        std::string(py::str(py::type::of(mesh_or_solver).attr("__name__"))));
 }
 
-namespace {
+long long to_index(py::handle object, const std::string& what) {
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(object.ptr()));
+  if (!index) throw py::error_already_set();
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  const bool negative = overflow < 0 || (overflow == 0 && v < 0);
+  if (overflow != 0 || negative)
+    throw InvalidArgument(what + " " + std::string(py::str(index)) + " is out of range" +
+                          (negative ? " (negative)" : ""));
+  return v;
+}
+
+long long checked_index(py::handle object, const std::string& what, long long size) {
+  if (!PyIndex_Check(object.ptr()) || PyBool_Check(object.ptr()))
+    throw py::type_error(what + " must be an int, got " +
+                         std::string(py::str(py::type::of(object).attr("__name__"))));
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(object.ptr()));
+  if (!index) throw py::error_already_set();
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  if (overflow != 0 || v < 0 || v >= size)
+    throw InvalidArgument(what + " " + std::string(py::str(index)) + " is out of range [0, " +
+                          std::to_string(size) + ")");
+  return v;
+}
+
+int checked_threads(int threads) {
+  if (threads < 0 || threads > kMaxThreads)
+    throw InvalidArgument("threads " + std::to_string(threads) + " is out of range [0, " +
+                          std::to_string(kMaxThreads) + "] (0: one per core)");
+  return threads;
+}
 
 bool is_integer(py::handle object) {
   if (PyBool_Check(object.ptr())) return false;
@@ -54,11 +95,19 @@ bool is_integer(py::handle object) {
   return py::isinstance(object, py::module_::import("numpy").attr("integer"));
 }
 
+namespace {
+
 int to_vertex_id(py::handle object) {
-  const long long v = object.cast<long long>();
-  if (v < 0 || v > std::numeric_limits<int>::max())
+  const long long v = to_index(object, "vertex");
+  if (v > std::numeric_limits<int>::max())
     throw InvalidArgument("vertex " + std::to_string(v) + " is out of range");
   return static_cast<int>(v);
+}
+
+bool is_integer_array(py::handle object) {
+  if (!py::isinstance<py::array>(object)) return false;
+  const char kind = py::reinterpret_borrow<py::array>(object).dtype().kind();
+  return kind == 'i' || kind == 'u';
 }
 
 void append_source(py::handle object, Source& out) {
@@ -68,6 +117,10 @@ void append_source(py::handle object, Source& out) {
     out.elements.emplace_back(object.cast<SurfacePoint>());
   } else if (is_integer(object)) {
     out.elements.emplace_back(to_vertex_id(object));
+  } else if (is_integer_array(object)) {
+    // numpy integer arrays of vertex ids, as a list of them would be (0-d: one vertex)
+    for (const int v : to_ids(py::reinterpret_borrow<py::array>(object).attr("ravel")(), "source"))
+      out.elements.emplace_back(v);
   } else if (py::isinstance<py::list>(object) || py::isinstance<py::tuple>(object)) {
     for (py::handle item : object) append_source(item, out);
   } else {
@@ -117,11 +170,32 @@ std::vector<int> to_vertex_list(py::handle object, int n_vertices) {
   return ids;
 }
 
+std::filesystem::path to_path(py::handle object, const std::string& what) {
+  if (!py::isinstance<py::str>(object) && !py::isinstance<py::bytes>(object) &&
+      !py::hasattr(object, "__fspath__"))
+    throw py::type_error(what + " must be a path (str or os.PathLike), got " +
+                         std::string(py::str(py::type::of(object).attr("__name__"))));
+  return object.cast<std::filesystem::path>();
+}
+
 std::filesystem::path cache_dir_of(py::handle cache_dir) {
   if (cache_dir.is_none()) return {};
-  if (py::isinstance<py::bool_>(cache_dir))
-    return cache_dir.cast<bool>() ? default_cache_dir() : std::filesystem::path();
-  return cache_dir.cast<std::filesystem::path>();
+  std::filesystem::path folder;
+  if (py::isinstance<py::bool_>(cache_dir)) {
+    if (!cache_dir.cast<bool>()) return {};
+    folder = default_cache_dir();
+  } else {
+    folder = to_path(cache_dir, "cache_dir");
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec || !std::filesystem::is_directory(folder, ec))
+    throw IoError("cache_dir " + folder.string() + ": cannot create the folder" +
+                  (ec ? ": " + ec.message() : ""));
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw IoError("cache_dir " + folder.string() +
+                  ": cannot write into the folder: " + std::strerror(errno));
+  return folder;
 }
 
 SignatureOptions signature_options(int samples, double ls, py::handle sampling, bool normalized,

@@ -3,6 +3,7 @@
 // bound to the meshes they need, and arrays handed to numpy without a copy.
 #pragma once
 
+#include "gics/app/work_limits.h"
 #include "gics/core/geodesic/geodesic.h"
 #include "gics/core/mesh/mesh.h"
 #include "gics/core/mesh/mesh_build.h"
@@ -31,6 +32,19 @@ struct PyMesh : Mesh {
 /// A new gics.Mesh.
 std::shared_ptr<PyMesh> make_py_mesh(Mesh&& mesh, std::string name, MeshReport report = {});
 
+/// The limits of Python calls: the defaults (half the physical memory), refusals naming no
+/// command-line option.
+app::WorkLimits python_limits();
+
+/// gics.Mesh(V, F, name, repair): V (n, 3) numbers and F (m, k >= 3) integers, validated.
+/// Throws TypeError on dtypes, InvalidArgument on shapes, MeshError on the mesh.
+std::shared_ptr<PyMesh> mesh_from_arrays(py::handle V, py::handle F, const std::string& name,
+                                         bool repair);
+
+/// The mesh of a (mesh, F) argument pair: mesh_of(mesh_or_V) when F is None, else a Mesh of the
+/// arrays (V, F) — the plain-array entry points, as potpourri3d and libigl take them.
+std::shared_ptr<PyMesh> mesh_argument(py::handle mesh_or_V, py::handle F);
+
 /// A solver with the mesh it is bound to: the Python object keeps the mesh alive however the
 /// caller drops its own reference (GeodesicSolver holds only a reference to it).
 struct BoundSolver {
@@ -49,9 +63,28 @@ std::shared_ptr<BoundSolver> solver_of(py::handle mesh_or_solver, const std::str
 /// The mesh of a Mesh or a GeodesicSolver. Throws TypeError otherwise.
 std::shared_ptr<PyMesh> mesh_of(py::handle mesh_or_solver);
 
-/// A source from a Source, a SurfacePoint, a vertex id (int), or a list or tuple of them (their
-/// union). Throws TypeError naming what was given.
+/// A source from a Source, a SurfacePoint, a vertex id (int or numpy integer), a numpy integer
+/// array of vertex ids, or a list or tuple of them (their union). Throws TypeError naming what
+/// was given, InvalidArgument on a negative or huge id.
 Source to_source(py::handle object);
+
+/// Whether `object` is a Python int (not a bool) or a numpy integer scalar.
+bool is_integer(py::handle object);
+
+/// A non-negative index from a Python int or numpy integer (operator.index), any size: throws
+/// InvalidArgument naming `what` when it is negative or does not fit 64 bits, TypeError when it
+/// is not an integer.
+long long to_index(py::handle object, const std::string& what);
+
+/// An index into something of `size` elements: throws InvalidArgument naming `what` and the
+/// valid range [0, size) when outside it, TypeError when not an integer (bool included).
+long long checked_index(py::handle object, const std::string& what, long long size);
+
+/// The most workers a threads= argument may ask for; the core uses at most one per core.
+inline constexpr int kMaxThreads = 1024;
+
+/// A threads= argument: 0 (one per core) to kMaxThreads, else InvalidArgument.
+int checked_threads(int threads);
 
 /// Ids from None (an empty list) or a 1-D sequence / integer array. Throws TypeError on
 /// non-integers (a float array is not truncated), InvalidArgument naming `what` on a negative id
@@ -62,8 +95,12 @@ std::vector<int> to_ids(py::handle object, const std::string& what);
 /// Throws InvalidArgument on an id out of [0, n_vertices) or an empty sequence.
 std::vector<int> to_vertex_list(py::handle object, int n_vertices);
 
+/// A path from a str, bytes or os.PathLike; TypeError naming `what` otherwise.
+std::filesystem::path to_path(py::handle object, const std::string& what);
+
 /// A cache_dir= argument: None or False (no cache: an empty path), True (the user cache,
-/// default_cache_dir()), or a folder.
+/// default_cache_dir()), or a folder, created if missing. Throws IoError when the folder cannot
+/// be created or written (the cache would otherwise silently keep nothing).
 std::filesystem::path cache_dir_of(py::handle cache_dir);
 
 /// Signature options from the keyword arguments shared by signature(), descriptors(), ...:

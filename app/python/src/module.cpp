@@ -43,6 +43,10 @@ void bind_errors(py::module_& m) {
       PyErr_SetString(internal.ptr(), e.what());
     } catch (const Error& e) {
       PyErr_SetString(error.ptr(), e.what());
+    } catch (const py::cast_error& e) {
+      // A value of the wrong type met deep inside a conversion (a list of the wrong things, a
+      // dict entry): a TypeError, as for a wrong argument, not pybind11's RuntimeError.
+      PyErr_SetString(PyExc_TypeError, e.what());
     }
   });
 }
