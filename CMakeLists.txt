@@ -1,6 +1,13 @@
 # SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
-project(gics VERSION 0.1.0 DESCRIPTION "Geodesic Iso-Curve Signature studio" LANGUAGES CXX)
+# The version is written once, as the Python package's __version__ (pyproject.toml reads it too).
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/app/python/gics/__init__.py" _gics_version REGEX "^__version__ = ")
+string(REGEX REPLACE "^__version__ = \"([0-9.]+)\".*$" "\\1" _gics_version "${_gics_version}")
+if(NOT _gics_version MATCHES "^[0-9]+(\\.[0-9]+)*$")
+  message(FATAL_ERROR "app/python/gics/__init__.py: no __version__ = \"X.Y.Z\" line")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS app/python/gics/__init__.py)
+project(gics VERSION ${_gics_version} DESCRIPTION "Geodesic Iso-Curve Signature studio" LANGUAGES CXX)
 
 option(GICS_BUILD_VIEWER "Build gics-viewer (Qt6)" ON)
 option(GICS_BUILD_TESTS "Build the GoogleTest suite" ON)
