@@ -42,7 +42,8 @@ add_executable(gics
 )
 target_link_libraries(gics PRIVATE gics::app CLI11::CLI11 nlohmann_json::nlohmann_json)
 gics_target_options(gics)
-target_compile_definitions(gics PRIVATE GICS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot-eval")
+target_compile_definitions(gics PRIVATE GICS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot-eval"
+                                        GICS_VERSION="${PROJECT_VERSION}")
 install(TARGETS gics RUNTIME DESTINATION bin)
 
 if(GICS_BUILD_VIEWER)

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
       "--max-faces and --max-memory may also follow the command."};
   app.require_subcommand(1);
   app.fallthrough();  // before the subcommands, which inherit it: top-level options after them
-  app.set_version_flag("--version", "gics 0.1.0");
+  app.set_version_flag("--version", "gics " GICS_VERSION);  // the project's (app/python/gics)
   gics::app::WorkLimits limits;
   // Every mesh read polls Ctrl-C. Before a command installs the handler, Ctrl-C ends the
   // process (the default action); after (distance-map reads its targets then), a read in

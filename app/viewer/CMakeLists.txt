@@ -33,6 +33,7 @@ gics_target_options(gics_viewer_lib)
 
 add_executable(gics-viewer main.cpp)
 target_link_libraries(gics-viewer PRIVATE gics_viewer_lib)
-target_compile_definitions(gics-viewer PRIVATE GICS_VIEWER_RESOURCES="${GICS_RESOURCES}")
+target_compile_definitions(gics-viewer PRIVATE GICS_VIEWER_RESOURCES="${GICS_RESOURCES}"
+                                               GICS_VERSION="${PROJECT_VERSION}")
 gics_target_options(gics-viewer)
 install(TARGETS gics-viewer RUNTIME DESTINATION bin)

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName("gics");
   QCoreApplication::setApplicationName("gics-viewer");
-  QCoreApplication::setApplicationVersion("0.1.0");
+  QCoreApplication::setApplicationVersion(GICS_VERSION);
 
   QCommandLineParser parser;
   parser.setApplicationDescription(
