@@ -112,6 +112,7 @@ def test_a_cancel_stops_the_call_within_half_a_second(name, spot, elephant, big,
                                                       heat_big):
     call = prepared(name, spot, elephant, big, exact_spot, heat_big)
     latency = stop_latency(call)
+    print(f"{name}: stopped {latency:.3f} s after the request")
     assert latency < WITHIN, f"{name}: {latency:.2f} s from the stop request to Cancelled"
 
 
@@ -157,4 +158,5 @@ def test_a_cancel_stops_one_long_operation_within_half_a_second(name, refined_el
                                                                 tmp_path_factory):
     call = single_call(name, refined_elephant, big, tmp_path_factory)
     latency = stop_latency(call)
+    print(f"{name}: stopped {latency:.3f} s after the request")
     assert latency < WITHIN, f"{name}: {latency:.2f} s from the stop request to Cancelled"
