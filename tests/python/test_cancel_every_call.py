@@ -5,6 +5,7 @@ work: the progress callable returns True until then and False at its first call 
 the call must raise gics.Cancelled within 0.5 s of that moment. Ctrl-C goes through the same
 flag (python_call.h; tests/python/test_threads_and_cancel.py sends a real SIGINT)."""
 
+import os
 import time
 
 import numpy as np
@@ -13,13 +14,17 @@ import pytest
 import gics
 
 ASK_AFTER = 0.1  # seconds into the call when the "user" asks to stop
-WITHIN = 0.5     # seconds the call may take to stop after that
+# Seconds the call may take to stop after that: 0.5 in the builds users run; the sanitizer
+# suite's instrumented code runs about 4x slower, so its bound is 4x too.
+SANITIZED = "libasan" in os.environ.get("LD_PRELOAD", "")
+WITHIN = 0.5 * (4 if SANITIZED else 1)
 
 
-def stop_latency(call):
-    """Runs call(progress) and returns the seconds from the stop request to gics.Cancelled."""
+def stop_latency(call, ask_after=ASK_AFTER):
+    """Runs call(progress) and returns the seconds from the stop request, `ask_after` seconds
+    into the call, to gics.Cancelled."""
     start = time.perf_counter()
-    asked = start + ASK_AFTER
+    asked = start + ask_after
     answers = []
 
     def progress(fraction):
@@ -124,6 +129,7 @@ def refined_elephant(optional_data_dir, big):
     return gics.read_mesh(path) if path is not None and path.is_file() else big
 
 
+ASK_EARLY = {"nearest_vertex_map": 0.02}  # calls over in well under a second
 SINGLE = ["GeodesicSolver.distance", "geodesic_distance", "signature", "laplacian_spectrum",
           "decimate", "nearest_vertex_map", "read_mesh"]
 
@@ -133,8 +139,9 @@ def single_call(name, mesh, big, tmp_path_factory):
         solver = gics.GeodesicSolver(gics.loop_subdivide(mesh, 1), "exact")  # seconds a solve
         return lambda p: solver.distance(0, progress=p)
     if name == "geodesic_distance":
-        finer = gics.loop_subdivide(mesh, 1)
-        return lambda p: gics.geodesic_distance(finer, 0, progress=p)
+        # The one-shot builds its solver first, unpolled (0.2 s at 177k): a 44k mesh's solve
+        # is the long part.
+        return lambda p: gics.geodesic_distance(mesh, 0, progress=p)
     if name == "signature":
         solver = gics.GeodesicSolver(gics.loop_subdivide(mesh, 1), "exact")
         return lambda p: gics.signature(solver, 0, progress=p)
@@ -144,7 +151,10 @@ def single_call(name, mesh, big, tmp_path_factory):
         finer = gics.loop_subdivide(mesh, 1)
         return lambda p: gics.decimate(finer, 1000, progress=p)
     if name == "nearest_vertex_map":
-        finer = gics.loop_subdivide(mesh, 2)  # the k-d tree makes it fast: 700k vertices
+        # With its k-d tree the whole map of 700k against 700k vertices lasts ~0.2 s (it took
+        # seconds when this test was written): asked to stop 20 ms in (ASK_EARLY), during the
+        # tree's unpolled build, it stops at the first block of queries.
+        finer = gics.loop_subdivide(mesh, 2)
         return lambda p: gics.nearest_vertex_map(finer, finer, progress=p)
     if name == "read_mesh":
         path = tmp_path_factory.mktemp("read") / "big.off"
@@ -157,6 +167,6 @@ def single_call(name, mesh, big, tmp_path_factory):
 def test_a_cancel_stops_one_long_operation_within_half_a_second(name, refined_elephant, big,
                                                                 tmp_path_factory):
     call = single_call(name, refined_elephant, big, tmp_path_factory)
-    latency = stop_latency(call)
+    latency = stop_latency(call, ASK_EARLY.get(name, ASK_AFTER))
     print(f"{name}: stopped {latency:.3f} s after the request")
     assert latency < WITHIN, f"{name}: {latency:.2f} s from the stop request to Cancelled"
