@@ -158,7 +158,9 @@ def single_call(name, mesh, big, tmp_path_factory):
         return lambda p: gics.nearest_vertex_map(finer, finer, progress=p)
     if name == "read_mesh":
         path = tmp_path_factory.mktemp("read") / "big.off"
-        gics.loop_subdivide(mesh, 1).write_off(path)  # tens of MiB of text: seconds to parse
+        # 700k vertices, ~60 MiB of text: about a second to parse (a 177k file could be read
+        # in under ASK_AFTER from a warm page cache)
+        gics.loop_subdivide(mesh, 2).write_off(path)
         return lambda p: gics.read_mesh(path, progress=p)
     raise KeyError(name)
 
