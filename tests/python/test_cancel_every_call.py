@@ -140,8 +140,9 @@ def single_call(name, mesh, big, tmp_path_factory):
         return lambda p: solver.distance(0, progress=p)
     if name == "geodesic_distance":
         # The one-shot builds its solver first, unpolled (0.2 s at 177k): a 44k mesh's solve
-        # is the long part.
-        return lambda p: gics.geodesic_distance(mesh, 0, progress=p)
+        # is the long part (without the shared corpus, `big` subdivided once: 44k too).
+        target = mesh if mesh.n_vertices >= 40000 else gics.loop_subdivide(mesh, 1)
+        return lambda p: gics.geodesic_distance(target, 0, progress=p)
     if name == "signature":
         solver = gics.GeodesicSolver(gics.loop_subdivide(mesh, 1), "exact")
         return lambda p: gics.signature(solver, 0, progress=p)

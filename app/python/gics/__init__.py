@@ -110,9 +110,16 @@ def _by_reference(function, module):
 
     # An overloaded function's docstring opens with "name(*args, **kwargs)": the overloads'
     # own signatures follow, so the line says nothing (and is not valid reStructuredText).
+    # The overloads' signature lines ("1. name(mesh: ..., *, progress: ...) -> ...") become
+    # literals, so that their "*" is not read as emphasis.
     opening = f"{function.__name__}(*args, **kwargs)\n"
     if call.__doc__ and call.__doc__.startswith(opening):
-        call.__doc__ = call.__doc__[len(opening):]
+        lines = call.__doc__[len(opening):].split("\n")
+        for i, line in enumerate(lines):
+            number, _, rest = line.partition(". ")
+            if number.isdigit() and rest.startswith(f"{function.__name__}("):
+                lines[i] = f"{number}. ``{rest}``"
+        call.__doc__ = "\n".join(lines)
     call.__module__ = module.__name__
     call.__qualname__ = function.__name__
     return call
