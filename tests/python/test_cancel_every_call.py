@@ -154,7 +154,7 @@ def single_call(name, mesh, big, tmp_path_factory):
     if name == "nearest_vertex_map":
         # With its k-d tree the whole map of 700k against 700k vertices lasts ~0.2 s (it took
         # seconds when this test was written): asked to stop 20 ms in (ASK_EARLY), during the
-        # tree's unpolled build, it stops at the first block of queries.
+        # tree's build, it stops at the next subtree of 4096 points.
         finer = gics.loop_subdivide(mesh, 2)
         return lambda p: gics.nearest_vertex_map(finer, finer, progress=p)
     if name == "read_mesh":

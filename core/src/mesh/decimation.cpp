@@ -68,7 +68,10 @@ class ModProgress : public OpenMesh::Decimater::ModBaseT<TriMesh> {
 /// least δ, and can neither beat nor tie the best.
 class NearestPoint {
  public:
-  explicit NearestPoint(const Eigen::MatrixX3d& P) : P_(P), ids_(static_cast<size_t>(P.rows())) {
+  /// `progress` (may be empty) is polled with 0 at every subtree of 4096 or more points, so that
+  /// a cancel does not wait for the whole build (half a second for 700k points).
+  NearestPoint(const Eigen::MatrixX3d& P, const Progress& progress)
+      : P_(P), ids_(static_cast<size_t>(P.rows())), progress_(progress) {
     std::iota(ids_.begin(), ids_.end(), 0);
     if (!ids_.empty()) build(0, static_cast<int>(ids_.size()));
   }
@@ -97,6 +100,7 @@ class NearestPoint {
     const int index = static_cast<int>(nodes_.size());
     nodes_.push_back({begin, end});
     if (end - begin <= kLeaf) return index;
+    if (progress_ && end - begin >= 4096 && !progress_(0.0)) throw Cancelled();
     Eigen::RowVector3d lo = P_.row(ids_[static_cast<size_t>(begin)]), hi = lo;
     for (int k = begin + 1; k < end; ++k) {
       lo = lo.cwiseMin(P_.row(ids_[static_cast<size_t>(k)]));
@@ -135,6 +139,7 @@ class NearestPoint {
   const Eigen::MatrixX3d& P_;
   std::vector<int> ids_;
   std::vector<Node> nodes_;
+  const Progress& progress_;
 };
 
 }  // namespace
@@ -211,7 +216,7 @@ Decimation decimate(const Mesh& mesh, int target_vertices, const DecimationOptio
 std::vector<int> nearest_vertex_map(const Mesh& low, const Mesh& high, const Progress& progress) {
   constexpr int kBlock = 4096;  // vertices of `low` between two calls of the progress
   if (progress && !progress(0.0)) throw Cancelled();
-  const NearestPoint nearest(high.V());
+  const NearestPoint nearest(high.V(), progress);
   std::vector<int> map(static_cast<size_t>(low.n_vertices()));
   for (int first = 0; first < low.n_vertices(); first += kBlock) {
     if (first > 0 && progress &&
