@@ -28,7 +28,7 @@ int field_batch(const GeodesicSolver& solver) {
   double seconds_per_vertex = 20e-6;  // exact
   switch (solver.method()) {
     case Method::heat:
-      seconds_per_vertex = 0.25e-6;
+      seconds_per_vertex = 0.05e-6;  // in a batch: 2.2 ms a field at 44k
       break;
     case Method::fmm:
       seconds_per_vertex = 2e-6;

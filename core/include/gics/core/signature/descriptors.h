@@ -25,8 +25,9 @@ struct DescriptorOptions {
 
 /// Sources per batch of fields of `solver` for about 0.1 s of one core's work, from 1 to 32:
 /// the batch a cancel waits for. From the cost per field measured on a 2-core machine (heat
-/// ~0.25 µs a vertex once factored, exact ~20 µs, fmm ~2 µs, dijkstra ~0.5 µs): 32 heat fields
-/// up to ~12k vertices, 2 at 177k; one exact field from ~5k vertices up.
+/// ~0.05 µs a vertex in a batch once factored, 2.2 ms at 44k; exact ~20 µs, fmm ~2 µs,
+/// dijkstra ~0.5 µs): 32 heat fields up to ~60k vertices, 11 at 177k, 2 at 711k (a batch of
+/// 9 cost 9% more than 32 at 44k); one exact field from ~5k vertices up.
 int field_batch(const GeodesicSolver& solver);
 
 /// The signatures of a set of vertices, as a matrix of lengths (one row per vertex) plus each
