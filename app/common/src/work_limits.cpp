@@ -3,7 +3,6 @@
 
 #include "gics/core/support/error.h"
 
-#include <cstdio>
 #include <filesystem>
 
 #include <unistd.h>
@@ -57,16 +56,6 @@ void check_memory(const WorkLimits& limits, double bytes, const std::string& wha
 
 double descriptor_bytes(double rows, int samples) {
   return rows * (8.0 * samples + 16.0);
-}
-
-std::string format_bytes(double bytes) {
-  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int unit = 0;
-  for (; bytes >= 1024.0 && unit < 6; ++unit) bytes /= 1024.0;
-  char text[64];
-  std::snprintf(text, sizeof text, unit > 0 && bytes < 10.0 ? "%.1f %s" : "%.0f %s", bytes,
-                units[unit]);
-  return text;
 }
 
 }  // namespace gics::app

@@ -3,6 +3,7 @@
 
 #include "gics/core/support/atomic_file.h"
 #include "gics/core/support/error.h"
+#include "gics/core/support/format_bytes.h"
 #include "readers.h"
 #include "support/regular_file.h"
 
@@ -19,13 +20,13 @@ void check_size(const std::string& name, const detail::RegularFile& file,
                 const ReadLimits& limits) {
   const std::uint64_t bound = limits.byte_limit();
   if (file.size() <= bound) return;
-  std::string message = name + ": the file is " + detail::format_size(file.size()) + " (" +
-                        std::to_string(file.size()) + " bytes), more than the ";
+  std::string message = name + ": the file is " + format_bytes(static_cast<double>(file.size())) +
+                        " (" + std::to_string(file.size()) + " bytes), more than the ";
   if (limits.max_bytes > 0)
-    message += detail::format_size(bound) + " (" + std::to_string(bound) +
+    message += format_bytes(static_cast<double>(bound)) + " (" + std::to_string(bound) +
                " bytes) allowed for a mesh file";
   else
-    message += detail::format_size(bound) + " a mesh of at most " +
+    message += format_bytes(static_cast<double>(bound)) + " a mesh of at most " +
                std::to_string(limits.max_faces) + " faces can take (" +
                std::to_string(ReadLimits::kBytesPerFace) + " bytes a face; raise the face limit)";
   throw IoError(message);

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 
 namespace gics::detail {
@@ -91,17 +90,6 @@ std::string RegularFile::read_all(const Progress* progress, std::size_t chunk_by
 
 std::string read_file(const std::string& path) {
   return RegularFile(path).read_all();
-}
-
-std::string format_size(std::uint64_t bytes) {
-  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  auto value = static_cast<double>(bytes);
-  int unit = 0;
-  for (; value >= 1024.0 && unit < 6; ++unit) value /= 1024.0;
-  char text[64];
-  std::snprintf(text, sizeof text, unit > 0 && value < 10.0 ? "%.1f %s" : "%.0f %s", value,
-                units[unit]);
-  return text;
 }
 
 }  // namespace gics::detail

@@ -47,7 +47,4 @@ class RegularFile {
 /// The whole of a regular file: RegularFile(path).read_all().
 std::string read_file(const std::string& path);
 
-/// "31.2 GiB", "512 MiB", "12 KiB", "100 bytes", for messages.
-std::string format_size(std::uint64_t bytes);
-
 }  // namespace gics::detail

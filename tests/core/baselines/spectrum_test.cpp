@@ -7,6 +7,8 @@
 #include "gics/core/support/error.h"
 #include "gics/core/support/progress.h"
 
+#include "progress_log.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -98,22 +100,8 @@ TEST(SpectrumTest, NonConvergenceIsAnError) {
   }
 }
 
-/// Every fraction a Progress was called with; `stop_at(n)` returns false from call n on.
-struct ProgressLog {
-  std::vector<double> fractions;
-  Progress accept() {
-    return [this](double f) {
-      fractions.push_back(f);
-      return true;
-    };
-  }
-  Progress stop_at(std::size_t n) {
-    return [this, n](double f) {
-      fractions.push_back(f);
-      return fractions.size() < n;
-    };
-  }
-};
+using test::expect_rising_to_one;
+using test::ProgressLog;
 
 // The progress is polled all along (every Lanczos step at least: more calls than the Krylov
 // dimension) with fractions rising to 1, and changes nothing in the result, bit for bit.
@@ -125,14 +113,7 @@ TEST_F(SphereSpectrumTest, ProgressRisesToOneAndChangesNothing) {
   EXPECT_EQ(polled.eigenvalues, plain.eigenvalues);
   EXPECT_EQ(polled.eigenvectors, plain.eigenvectors);
   EXPECT_EQ(polled.mass, plain.mass);
-  const std::vector<double>& f = log.fractions;
-  ASSERT_GT(f.size(), 81u);
-  EXPECT_EQ(f.front(), 0.0);
-  EXPECT_EQ(f.back(), 1.0);
-  for (std::size_t i = 1; i < f.size(); ++i) {
-    EXPECT_GE(f[i], f[i - 1]) << "call " << i;
-    EXPECT_LE(f[i], 1.0) << "call " << i;
-  }
+  expect_rising_to_one(log.fractions, 82);  // more calls than the Krylov dimension
 }
 
 // The call that returns false is the last, wherever it falls: before or after the

@@ -13,6 +13,8 @@
 #include "cgal_geodesic.h"
 #include "test_paths.h"
 
+#include "progress_log.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -456,33 +458,8 @@ TEST(ExactSolver, UnreachedComponentIsInfiniteAndSolveManyMatchesSolve) {
   EXPECT_EQ(make_solver(mesh, Method::exact)->method(), Method::exact);
 }
 
-/// Every fraction a Progress was called with; `stop_at(n)` returns false from call n on.
-struct ProgressLog {
-  std::vector<double> fractions;
-  Progress accept() {
-    return [this](double f) {
-      fractions.push_back(f);
-      return true;
-    };
-  }
-  Progress stop_at(std::size_t n) {
-    return [this, n](double f) {
-      fractions.push_back(f);
-      return fractions.size() < n;
-    };
-  }
-};
-
-/// 0 first, 1 last, non-decreasing in between.
-void expect_rising_to_one(const std::vector<double>& f) {
-  ASSERT_GE(f.size(), 2u);
-  EXPECT_EQ(f.front(), 0.0);
-  EXPECT_EQ(f.back(), 1.0);
-  for (std::size_t i = 1; i < f.size(); ++i) {
-    EXPECT_GE(f[i], f[i - 1]) << "call " << i;
-    EXPECT_LE(f[i], 1.0) << "call " << i;
-  }
-}
+using test::expect_rising_to_one;
+using test::ProgressLog;
 
 // With a progress the solve polls it all along (every few thousand windows), and gives the
 // same distances and windows bit for bit, whether it releases windows or keeps them.

@@ -13,6 +13,8 @@
 
 #include "test_paths.h"
 
+#include "progress_log.h"
+
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -66,33 +68,8 @@ TEST(Decimation, NearestVertexMapRecoversTheCollapseMap) {
   for (int k = 0; k < sphere.n_vertices(); ++k) EXPECT_EQ(self[k], k);
 }
 
-/// Every fraction a Progress was called with; `stop_at(n)` returns false from call n on.
-struct ProgressLog {
-  std::vector<double> fractions;
-  Progress accept() {
-    return [this](double f) {
-      fractions.push_back(f);
-      return true;
-    };
-  }
-  Progress stop_at(std::size_t n) {
-    return [this, n](double f) {
-      fractions.push_back(f);
-      return fractions.size() < n;
-    };
-  }
-};
-
-/// 0 first, 1 last, non-decreasing in between.
-void expect_rising_to_one(const std::vector<double>& f) {
-  ASSERT_GE(f.size(), 2u);
-  EXPECT_EQ(f.front(), 0.0);
-  EXPECT_EQ(f.back(), 1.0);
-  for (std::size_t i = 1; i < f.size(); ++i) {
-    EXPECT_GE(f[i], f[i - 1]) << "call " << i;
-    EXPECT_LE(f[i], 1.0) << "call " << i;
-  }
-}
+using test::expect_rising_to_one;
+using test::ProgressLog;
 
 // The progress is polled along the collapses (through a decimater module that allows every
 // collapse) and changes nothing: the same mesh and map, with normal flips refused or not.

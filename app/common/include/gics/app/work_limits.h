@@ -6,6 +6,7 @@
 #pragma once
 
 #include "gics/core/mesh/mesh_io.h"
+#include "gics/core/support/format_bytes.h"  // format_bytes: the memory checks' messages
 
 #include <cstdint>
 #include <string>
@@ -36,8 +37,5 @@ void check_memory(const WorkLimits& limits, double bytes, const std::string& wha
 /// Memory of a descriptor matrix of `rows` vertices and n samples: the float32 lengths, their
 /// row-major copy for the file, d_max and ids: rows × (8 n + 16) bytes.
 double descriptor_bytes(double rows, int samples);
-
-/// "3.2 GiB", "512 MiB", "12 KiB".
-std::string format_bytes(double bytes);
 
 }  // namespace gics::app
