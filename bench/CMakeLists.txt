@@ -18,6 +18,7 @@ gics_add_bench(signature_bench signature_bench.cpp)
 
 gics_add_bench(exact_bench exact_bench.cpp)
 target_link_libraries(exact_bench PRIVATE CGAL::CGAL)
+gics_add_bench(path_bench path_bench.cpp)
 
 # The CGAL peers share tests/support/cgal_mesh.h (a gics::Mesh as a CGAL Surface_mesh).
 foreach(peer fmm_bench heat_bench exact_bench)

@@ -10,10 +10,12 @@ add_library(gics_core STATIC
   src/mesh/off_reader.cpp src/mesh/ply_reader.cpp src/mesh/procedural.cpp src/mesh/soup_checks.cpp
   src/mesh/soup_importer.cpp src/mesh/stl_reader.cpp src/mesh/topology.cpp
   # geodesic/: sources, the solver interface and its four solvers with their linear algebra
-  src/geodesic/cholesky.cpp src/geodesic/dijkstra_solver.cpp src/geodesic/exact_field.cpp
+  src/geodesic/cholesky.cpp src/geodesic/descent_path.cpp src/geodesic/dijkstra_solver.cpp
+  src/geodesic/exact_field.cpp
   src/geodesic/exact_level_sets.cpp src/geodesic/exact_solver.cpp src/geodesic/exact_windows.cpp
   src/geodesic/fmm_solver.cpp
-  src/geodesic/geodesic.cpp src/geodesic/heat_solver.cpp src/geodesic/intrinsic_delaunay.cpp
+  src/geodesic/geodesic.cpp src/geodesic/geodesic_path.cpp src/geodesic/heat_solver.cpp
+  src/geodesic/intrinsic_delaunay.cpp
   src/geodesic/laplacian.cpp src/geodesic/solver_factory.cpp src/geodesic/source.cpp
   # signature/: isocontours, the signature and its distance, all-vertex descriptors and their files
   src/signature/curve_signature.cpp src/signature/descriptor_io.cpp src/signature/descriptors.cpp

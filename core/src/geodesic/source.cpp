@@ -60,8 +60,8 @@ Eigen::Vector3d clean_bary(const Eigen::Vector3d& b) {
   return c / c.sum();
 }
 
-/// Every face that contains the point: its own face, the neighbour across the edge it lies
-/// on, or the one-ring of the vertex it sits at. Sorted.
+}  // namespace
+
 std::vector<int> touching_faces(const Mesh& mesh, const SurfacePoint& p) {
   const TriMesh& m = mesh.halfedges();
   const Eigen::Vector3d b = clean_bary(p.bary);
@@ -86,7 +86,6 @@ std::vector<int> touching_faces(const Mesh& mesh, const SurfacePoint& p) {
   return faces;
 }
 
-/// The barycentrics of p with respect to `face`, which must be one of touching_faces(p).
 Eigen::Vector3d bary_in_face(const Mesh& mesh, const SurfacePoint& p, int face) {
   const Eigen::Vector3d b = clean_bary(p.bary);
   if (face == p.face) return b;
@@ -100,6 +99,8 @@ Eigen::Vector3d bary_in_face(const Mesh& mesh, const SurfacePoint& p, int face) 
   }
   return out;
 }
+
+namespace {
 
 /// A face containing both points (preferring p's own face, then q's), or -1.
 int common_face(const Mesh& mesh, const SurfacePoint& p, const SurfacePoint& q) {

@@ -25,6 +25,7 @@ struct ExactOptions {
 namespace detail {
 struct ExactFieldData;
 }
+struct GeodesicPath;
 
 /// One exact solve with its windows kept: the distance at every surface point, not only at the
 /// vertices (for isocontours drawn exactly and for the Princeton error). Cheap to copy (shared,
@@ -68,6 +69,7 @@ class ExactField {
 
  private:
   friend class ExactSolver;
+  friend GeodesicPath exact_path(const ExactField& field, const SurfacePoint& target);
   DistanceField vertices_;
   std::shared_ptr<const detail::ExactFieldData> data_;
 };

@@ -52,6 +52,13 @@ Eigen::Vector3d position(const Mesh& mesh, const SurfacePoint& p);
 /// The surface point of vertex v (a face of its one-ring with a unit barycentric).
 SurfacePoint vertex_point(const Mesh& mesh, int v);
 
+/// Every face that contains the point, sorted: its own face, the neighbour across the edge it
+/// lies on, or the one-ring of the vertex it sits at (barycentrics up to 1e-9 count as 0).
+std::vector<int> touching_faces(const Mesh& mesh, const SurfacePoint& p);
+
+/// The barycentrics of p with respect to `face`, which must be one of touching_faces(p).
+Eigen::Vector3d bary_in_face(const Mesh& mesh, const SurfacePoint& p, int face);
+
 /// A straight piece of a source inside one face: from a to b (a == b for an isolated point).
 struct SourceSegment {
   int face = -1;

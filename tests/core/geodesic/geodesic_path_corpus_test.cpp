@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// Exact paths on every mesh of the shared corpus (../shared/data/single): each traced length
+// equals its field to 1e-12 and, on meshes up to 10k vertices, CGAL's exact distance to 1e-9.
+#include "gics/core/geodesic/exact_solver.h"
+#include "gics/core/geodesic/geodesic_path.h"
+#include "gics/core/mesh/mesh_io.h"
+
+#include "cgal_geodesic.h"
+#include "test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+#include <vector>
+
+namespace gics {
+namespace {
+
+std::vector<SurfacePoint> random_points(const Mesh& mesh, int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> face(0, mesh.n_faces() - 1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<SurfacePoint> points;
+  for (int i = 0; i < count; ++i) {
+    double u = unit(rng), v = unit(rng);
+    if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
+    points.push_back({face(rng), Eigen::Vector3d(1.0 - u - v, u, v)});
+  }
+  return points;
+}
+
+TEST(ExactPathCorpus, EqualsTheFieldAndCgal) {
+  GICS_REQUIRE_DATA();
+  int meshes = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::data_dir() / "single")) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".off" && ext != ".obj" && ext != ".ply") continue;
+    const Mesh mesh = load_mesh(entry.path()).mesh;
+    const std::string name = entry.path().filename().string();
+    const ExactSolver solver(mesh);
+    const int source = mesh.n_vertices() / 3;
+    const ExactField field = solver.solve_field(Source::vertex(source));
+    const std::vector<SurfacePoint> targets = random_points(mesh, 200, 5);
+    std::vector<double> lengths;
+    for (const SurfacePoint& t : targets) {
+      const GeodesicPath path = exact_path(field, t);
+      const double d = field.distance_at(t);
+      ASSERT_TRUE(path.reachable()) << name;
+      EXPECT_NEAR(path.length, d, 1e-12 * d) << name;
+      lengths.push_back(path.length);
+    }
+    if (mesh.n_vertices() <= 10'000) {
+      const std::vector<SurfacePoint> some(targets.begin(), targets.begin() + 30);
+      const std::vector<double> reference = test::CgalGeodesic(mesh).from_vertex_at(source, some);
+      for (std::size_t i = 0; i < some.size(); ++i)
+        EXPECT_NEAR(lengths[i], reference[i], 1e-9 * reference[i]) << name;
+    }
+    ++meshes;
+  }
+  EXPECT_GE(meshes, 10);
+}
+
+}  // namespace
+}  // namespace gics
