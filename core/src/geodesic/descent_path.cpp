@@ -11,8 +11,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <functional>
 #include <optional>
+#include <queue>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gics {
@@ -89,8 +92,24 @@ class Descent {
         }
         break;
       }
-      const std::optional<Spot> next = spot.vertex >= 0 ? from_vertex(spot.vertex) : from_point(spot);
-      if (!next) break;  // a local minimum of the field that is not on the source
+      std::optional<Spot> next = spot.vertex >= 0 ? from_vertex(spot.vertex) : from_point(spot);
+      if (!next) {
+        // A local minimum off the source (the heat method's smoothing leaves some beside it):
+        // on to the source along the shortest edge path from the nearest corner.
+        std::vector<int> chain;
+        if (spot.vertex < 0) chain.push_back(nearest_corner(spot));
+        const auto rest = edge_path_to_source(spot.vertex >= 0 ? spot.vertex : chain[0]);
+        if (!rest) return {};
+        chain.insert(chain.end(), rest->begin(), rest->end());
+        for (const int v : chain) {
+          const SurfacePoint p = vertex_point(mesh_, v);
+          spot = Spot{p.face, p.bary, v};
+          where.push_back(at(spot));
+          points.push_back(p);
+        }
+        GICS_CHECK(source_piece(spot) != nullptr, "descent_path: no edge path to the source");
+        continue;
+      }
       spot = *next;
       where.push_back(at(spot));
       points.push_back(point(spot));
@@ -115,6 +134,45 @@ class Descent {
   }
   std::vector<int> faces_of(const Spot& s) const {
     return touching_faces(mesh_, s.vertex >= 0 ? vertex_point(mesh_, s.vertex) : point(s));
+  }
+
+  int nearest_corner(const Spot& s) const {
+    int k = 0;
+    s.bary.maxCoeff(&k);
+    return mesh_.F()(s.face, k);
+  }
+
+  /// Dijkstra on the edges from v to the nearest vertex whose faces hold a source piece: the
+  /// vertices after v, that one last; empty when v's own faces hold one, nullopt when no edge
+  /// path leads there (a field finite on a component the source is not on).
+  std::optional<std::vector<int>> edge_path_to_source(int v) const {
+    const TriMesh& m = mesh_.halfedges();
+    std::vector<double> dist(static_cast<std::size_t>(mesh_.n_vertices()), kInf);
+    std::vector<int> parent(static_cast<std::size_t>(mesh_.n_vertices()), -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    dist[static_cast<std::size_t>(v)] = 0.0;
+    queue.push({0.0, v});
+    while (!queue.empty()) {
+      const auto [d, u] = queue.top();
+      queue.pop();
+      if (d > dist[static_cast<std::size_t>(u)]) continue;
+      if (source_piece(Spot{-1, Vec3::Zero(), u}) != nullptr) {
+        std::vector<int> chain;
+        for (int w = u; w != v; w = parent[static_cast<std::size_t>(w)]) chain.push_back(w);
+        return std::vector<int>(chain.rbegin(), chain.rend());
+      }
+      for (const auto wh : m.vv_range(TriMesh::VertexHandle(u))) {
+        const int w = wh.idx();
+        const double dw = d + (mesh_.V().row(w) - mesh_.V().row(u)).norm();
+        if (dw < dist[static_cast<std::size_t>(w)]) {
+          dist[static_cast<std::size_t>(w)] = dw;
+          parent[static_cast<std::size_t>(w)] = u;
+          queue.push({dw, w});
+        }
+      }
+    }
+    return std::nullopt;
   }
 
   /// The nearest source piece among those inside a face holding the spot, or null.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Exact paths on every mesh of the shared corpus (../shared/data/single): each traced length
-// equals its field to 1e-12 and, on meshes up to 10k vertices, CGAL's exact distance to 1e-9.
+// equals its field to 1e-12 and, on meshes up to 10k vertices, CGAL's exact distance to 1e-9;
+// heat descent paths end on the source and are at most a quarter longer.
 #include "gics/core/geodesic/exact_solver.h"
 #include "gics/core/geodesic/geodesic_path.h"
 #include "gics/core/mesh/mesh_io.h"
@@ -10,7 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -28,6 +32,12 @@ std::vector<SurfacePoint> random_points(const Mesh& mesh, int count, unsigned se
     points.push_back({face(rng), Eigen::Vector3d(1.0 - u - v, u, v)});
   }
   return points;
+}
+
+int index_of_max(const Eigen::Vector3d& b) {
+  Eigen::Index k = 0;
+  b.maxCoeff(&k);
+  return static_cast<int>(k);
 }
 
 TEST(ExactPathCorpus, EqualsTheFieldAndCgal) {
@@ -56,6 +66,21 @@ TEST(ExactPathCorpus, EqualsTheFieldAndCgal) {
       for (std::size_t i = 0; i < some.size(); ++i)
         EXPECT_NEAR(lengths[i], reference[i], 1e-9 * reference[i]) << name;
     }
+    // Heat descent paths: on the surface, so never shorter than the exact distance, and within
+    // the heat method's error of it.
+    const std::unique_ptr<GeodesicSolver> heat = make_solver(mesh, Method::heat);
+    const DistanceField heat_field = heat->solve(Source::vertex(source));
+    double worst = 0.0;
+    for (std::size_t i = 0; i < 50; ++i) {
+      const GeodesicPath path = descent_path(mesh, Source::vertex(source), heat_field, targets[i]);
+      ASSERT_TRUE(path.reachable()) << name;
+      EXPECT_EQ(path.points.front().bary.maxCoeff(), 1.0) << name << ": ends off the source";
+      EXPECT_EQ(mesh.F()(path.points.front().face, index_of_max(path.points.front().bary)), source);
+      EXPECT_GE(path.length, lengths[i] * (1.0 - 1e-12)) << name;
+      worst = std::max(worst, path.length / lengths[i]);
+    }
+    std::printf("%-24s heat descent / exact length: worst %.3f\n", name.c_str(), worst);
+    EXPECT_LT(worst, 1.25) << name;
     ++meshes;
   }
   EXPECT_GE(meshes, 10);

@@ -307,5 +307,25 @@ TEST(DescentPath, EndsOnAPointSourceAndRefusesBadFields) {
   EXPECT_FALSE(descent_path(mesh, Source::point(p), unreached, t).reachable());
 }
 
+TEST(DescentPath, GoesOnFromALocalMinimumOffTheSource) {
+  // A dip in the field at a vertex away from the source, as the heat method leaves beside
+  // its sources: the descent falls into it and must still end on the source.
+  const Mesh mesh = procedural::plane_patch(2.0, 1.0, 20, 10);
+  const int source = 5 * 21 + 2, dip = 5 * 21 + 15;
+  const std::unique_ptr<GeodesicSolver> fmm = make_solver(mesh, Method::fmm);
+  DistanceField field = fmm->solve(Source::vertex(source));
+  field.values[dip] = 0.1;
+  const SurfacePoint target{mesh.n_faces() - 1, Eigen::Vector3d(0.3, 0.3, 0.4)};
+  const GeodesicPath path = descent_path(mesh, Source::vertex(source), field, target);
+  expect_well_formed(mesh, path, target);
+  const Eigen::MatrixX3d x = path_positions(mesh, path);
+  bool through_dip = false;
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    through_dip |= (x.row(i) - mesh.V().row(dip)).norm() < 1e-12;
+  EXPECT_TRUE(through_dip);
+  EXPECT_LT((x.row(0) - mesh.V().row(source)).norm(), 1e-12);
+  EXPECT_GE(path.length, (position(mesh, target) - mesh.V().row(source).transpose()).norm());
+}
+
 }  // namespace
 }  // namespace gics

@@ -47,12 +47,14 @@ GeodesicPath exact_path(const ExactField& field, const SurfacePoint& target);
 /// A path to `target` by steepest descent of a per-vertex field (heat, fmm, Dijkstra; linear
 /// in each face): inside a face it follows −∇d; where the descent leaves a face into one whose
 /// gradient sends it back it runs along their edge; from a vertex it takes the steepest way
-/// down (into a face or along an edge); it ends where it reaches the source (a source vertex,
-/// or a face holding a source piece, joined straight to the piece's nearest point) or a local
-/// minimum of the field. Approximate: the length is that of the polyline, generally above the
-/// field's value at the target, and the path is not a shortest one; documented as such.
+/// down (into a face or along an edge); it ends where it reaches a face holding a source piece,
+/// joined straight to the piece's nearest point. A local minimum off the source (the heat
+/// method's smoothing leaves some beside it) goes on along the shortest edge path to the
+/// source. Approximate: the length is that of the polyline, at least the exact distance and
+/// in general above the field's value at the target; not a shortest path.
 /// Throws InvalidArgument for a field of the wrong size or with NaNs, an invalid source or
-/// target; an unreachable (infinite) target gives an empty path.
+/// target; an unreachable target (infinite, or on a component without the source) gives an
+/// empty path.
 GeodesicPath descent_path(const Mesh& mesh, const Source& source, const DistanceField& field,
                           const SurfacePoint& target);
 
