@@ -315,7 +315,7 @@ TEST(DescentPath, GoesOnFromALocalMinimumOffTheSource) {
   const std::unique_ptr<GeodesicSolver> fmm = make_solver(mesh, Method::fmm);
   DistanceField field = fmm->solve(Source::vertex(source));
   field.values[dip] = 0.1;
-  const SurfacePoint target{mesh.n_faces() - 1, Eigen::Vector3d(0.3, 0.3, 0.4)};
+  const SurfacePoint target{vertex_point(mesh, dip).face, Eigen::Vector3d(0.3, 0.3, 0.4)};
   const GeodesicPath path = descent_path(mesh, Source::vertex(source), field, target);
   expect_well_formed(mesh, path, target);
   const Eigen::MatrixX3d x = path_positions(mesh, path);
