@@ -34,6 +34,7 @@ add_executable(gics
   cli/isocontours_command.cpp
   cli/main.cpp
   cli/match_curves_command.cpp
+  cli/path_command.cpp
   cli/progress_bar.cpp
   cli/render_command.cpp
   cli/signature_command.cpp

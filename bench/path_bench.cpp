@@ -47,9 +47,8 @@ Case& get_case(const std::string& name) {
 
 void BM_PathSolve(benchmark::State& state, const std::string& name) {
   Case& c = get_case(name);
-  const double ms = gics::bench::ms_per_item(state, 1, [&] {
-    benchmark::DoNotOptimize(c.solver->solve_field(gics::Source::vertex(0)));
-  });
+  const double ms = gics::bench::ms_per_item(
+      state, 1, [&] { benchmark::DoNotOptimize(c.solver->solve_field(gics::Source::vertex(0))); });
   gics::bench::timings()[name + "/solve"] = ms;
   state.counters["ms_per_solve"] = ms;
   state.counters["vertices"] = c.mesh.n_vertices();

@@ -153,6 +153,8 @@ gics_add_test(cli_limits_test SOURCES app/cli_limits_test.cpp)
 add_dependencies(cli_limits_test gics)
 gics_add_test(cli_outputs_test SOURCES app/cli_outputs_test.cpp)
 add_dependencies(cli_outputs_test gics)
+gics_add_test(cli_path_test SOURCES app/cli_path_test.cpp)
+add_dependencies(cli_path_test gics)
 gics_add_test(cli_render_test SOURCES app/cli_render_test.cpp)
 target_link_libraries(cli_render_test PRIVATE gics::render)
 add_dependencies(cli_render_test gics)
@@ -223,6 +225,8 @@ if(GICS_BUILD_VIEWER)
   if(XVFB_RUN)
     gics_add_viewer_test(viewer_test SOURCES app/viewer_test.cpp
                          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+    # Where it leaves the screenshots of its measurements, for a look.
+    target_compile_definitions(viewer_test PRIVATE GICS_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
     # A real session timed (minutes): label slow, out of the default run.
     gics_add_viewer_test(viewer_session_test SOURCES app/viewer_session_test.cpp
                          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)

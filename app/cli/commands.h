@@ -16,6 +16,10 @@ void add_info_command(CLI::App& app, const app::WorkLimits& limits);
 /// one distance field, to a file or one value a line on stdout.
 void add_geodesic_command(CLI::App& app, const app::WorkLimits& limits);
 
+/// `gics path MESH --source S --target T [--target T2 ...] [--method M] [--out FILE]`: the
+/// shortest path to each target (FILE.obj, .poly or .json), a summary line each on stdout.
+void add_path_command(CLI::App& app, const app::WorkLimits& limits);
+
 /// `gics signature MESH --source S [options] [--out FILE.csv] [--json]`: one signature.
 void add_signature_command(CLI::App& app, const app::WorkLimits& limits);
 

@@ -31,6 +31,12 @@ std::string bary_text(double x) {
 
 }  // namespace
 
+void write_poly_points(std::ostream& out, const std::vector<SurfacePoint>& points) {
+  out << "# one surface point a line: FACE B0 B1 (B2 = 1 - B0 - B1)\n";
+  for (const SurfacePoint& p : points)
+    out << p.face << ' ' << bary_text(p.bary[0]) << ' ' << bary_text(p.bary[1]) << '\n';
+}
+
 void write_crest_folder(const std::filesystem::path& dir, const CrestLines& lines) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -47,10 +53,8 @@ void write_crest_folder(const std::filesystem::path& dir, const CrestLines& line
     write_file_atomically(dir / curve_name(i, lines.lines.size()), [&](std::ostream& out) {
       out << "# gics crest line " << i << ": " << to_string(l.type) << ", strength "
           << format_value(l.strength) << ", length " << format_value(l.length) << ", "
-          << l.points.size() << " points" << (l.closed ? ", closed" : "") << '\n'
-          << "# one surface point a line: FACE B0 B1 (B2 = 1 - B0 - B1)\n";
-      for (const SurfacePoint& p : l.points)
-        out << p.face << ' ' << bary_text(p.bary[0]) << ' ' << bary_text(p.bary[1]) << '\n';
+          << l.points.size() << " points" << (l.closed ? ", closed" : "") << '\n';
+      write_poly_points(out, l.points);
     });
     index.push_back({{"file", curve_name(i, lines.lines.size())},
                      {"type", std::string(to_string(l.type))},

@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   gics::cli::add_work_limit_options(app, limits);
   gics::cli::add_info_command(app, limits);
   gics::cli::add_geodesic_command(app, limits);
+  gics::cli::add_path_command(app, limits);
   gics::cli::add_signature_command(app, limits);
   gics::cli::add_descriptors_command(app, limits);
   gics::cli::add_distance_map_command(app, limits);

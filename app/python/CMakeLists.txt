@@ -13,6 +13,7 @@ pybind11_add_module(_gics MODULE NO_EXTRAS
   src/bind_evaluation.cpp
   src/bind_evaluation_records.cpp
   src/bind_geodesic.cpp
+  src/bind_geodesic_path.cpp
   src/bind_mesh.cpp
   src/bind_render.cpp
   src/bind_sampled_map.cpp

@@ -10,6 +10,7 @@ add_library(gics_viewer_lib STATIC
   main_window_export.cpp
   main_window_files.cpp
   main_window_menus.cpp
+  main_window_tools.cpp
   parameters_dock.cpp
   params_io.cpp
   plot_widget.cpp
@@ -18,6 +19,7 @@ add_library(gics_viewer_lib STATIC
   session_descriptors.cpp
   session_file.cpp
   session_heatmaps.cpp
+  session_paths.cpp
   session_scene.cpp
   session_soft_map.cpp
   session_source.cpp

@@ -2,7 +2,8 @@
 // The viewer's main window: menus, the viewport, the shape list, parameters and signature plot
 // docks, the status bar with the descriptor progress and its Cancel button, drag and drop,
 // settings, error reporting and the scripted steps of the command line.
-// Defined in main_window.cpp and main_window_menus.cpp, _docks.cpp, _files.cpp, _export.cpp.
+// Defined in main_window.cpp and main_window_menus.cpp, _tools.cpp, _docks.cpp, _files.cpp,
+// _export.cpp.
 #pragma once
 
 #include "session.h"
@@ -98,6 +99,8 @@ class MainWindow : public QMainWindow {
   QAction* cancel_action() const { return cancel_action_; }
   QAction* crest_action() const { return crest_action_; }
   QAction* soft_map_action() const { return soft_map_action_; }
+  QAction* measure_action() const { return measure_action_; }
+  QAction* snap_sketch_action() const { return snap_sketch_action_; }
 
  signals:
   void script_finished(int exit_code);
@@ -109,6 +112,9 @@ class MainWindow : public QMainWindow {
 
  private:
   void build_menus();
+  /// The Tools toolbar and the Source menu's tools: sketch mode (`sketch`, made in
+  /// build_menus()), snap to geodesics, measure mode, Clear measurements.
+  void build_tools(QMenu* source, QAction* sketch);
   void build_docks();
   void build_status_bar();
   void show_error(const QString& message);
@@ -145,6 +151,8 @@ class MainWindow : public QMainWindow {
   QAction* trackball_action_ = nullptr;
   QAction* crest_action_ = nullptr;
   QAction* soft_map_action_ = nullptr;
+  QAction* measure_action_ = nullptr;
+  QAction* snap_sketch_action_ = nullptr;
   bool use_settings_ = true;
   bool dialogs_ = true;
   bool repair_without_asking_ = false;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The main window's menu bar: File, View, Source and Help, and the actions they hold.
+// The main window's menu bar: File, View, Source and Help, and the actions they hold (the
+// measure and sketch tools: main_window_tools.cpp).
 #include "main_window.h"
 
 #include "parameters_dock.h"
@@ -25,12 +26,14 @@ const char* const kShortcutHelp =
     "  left click: pick the source (the nearest vertex unless unticked)\n"
     "  left drag: rotate (turntable; View → trackball)   right or middle drag: pan\n"
     "  wheel: zoom   Shift+click: add a sketch point\n"
+    "  measure mode: click A, then B on the same shape (the exact geodesic, its length)\n"
     "  hover: vertex readout in the status bar\n"
     "\n"
     "Keys\n"
-    "  F: fit every shape   P: pin the signature   S: sketch mode\n"
-    "  Enter: finish the sketch   Backspace: remove its last point   Esc: cancel it\n"
-    "  Ctrl+Z: undo the source (pick, sketch or clear)\n"
+    "  F: fit every shape   P: pin the signature   S: sketch mode   M: measure mode\n"
+    "  G: snap the sketch to geodesics (points joined by exact shortest paths)\n"
+    "  Enter: finish the sketch   Backspace: remove its last point   Esc: cancel it (or A)\n"
+    "  Ctrl+Z: undo the last measurement or source (pick, sketch or clear)\n"
     "  Ctrl+O: open   Ctrl+S: quick save image   Ctrl+W: close shape   Ctrl+Q: quit\n"
     "  F1: this help\n"
     "\n"
@@ -188,9 +191,10 @@ void MainWindow::build_menus() {
   }
 
   QMenu* source = menuBar()->addMenu("&Source");
-  QAction* undo = source->addAction("&Undo source", QKeySequence::Undo, this, [this] {
-    if (!session_.undo_source()) statusBar()->showMessage("nothing to undo", 3000);
-  });
+  QAction* undo =
+      source->addAction("&Undo (measurement or source)", QKeySequence::Undo, this, [this] {
+        if (!session_.undo()) statusBar()->showMessage("nothing to undo", 3000);
+      });
   undo->setObjectName("undo_source");
   source->addAction("&Pin signature", QKeySequence(Qt::Key_P), this,
                     [this] { session_.pin_source(); });
@@ -203,12 +207,15 @@ void MainWindow::build_menus() {
   sketch->setShortcut(QKeySequence(Qt::Key_S));
   connect(sketch, &QAction::toggled, this, [this](bool on) {
     viewport_->set_sketch_mode(on);
-    statusBar()->showMessage(
-        on ? "sketch mode: click points, Enter or double-click to finish" : "sketch mode off",
-        5000);
+    if (on || !measure_action_->isChecked())  // else measure mode took over and says so
+      statusBar()->showMessage(
+          on ? "sketch mode: click points, Enter or double-click to finish" : "sketch mode off",
+          5000);
   });
   source->addAction("&Finish sketch (Enter)", this, [this] { session_.sketch_finish(); });
   source->addAction("&Undo sketch point (Backspace)", this, [this] { session_.sketch_undo(); });
+  source->addSeparator();
+  build_tools(source, sketch);
   source->addSeparator();
   source->addAction("Compute &descriptors", this,
                     [this] { session_.compute_missing_descriptors(); });

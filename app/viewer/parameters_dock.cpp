@@ -88,6 +88,12 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
   cf->addRow("cone model below", cone_radius_);
   snap_ = new QCheckBox("click picks the nearest vertex");
   cf->addRow(snap_);
+  snap_sketch_ = new QCheckBox("sketch snaps to geodesics");
+  snap_sketch_->setObjectName("snap_sketch");
+  snap_sketch_->setToolTip(
+      "Join the sketched points by exact geodesics (an exact solve from each point, off the UI "
+      "thread) instead of shortest edge paths");
+  cf->addRow(snap_sketch_);
   matches_ = new QSpinBox;
   matches_->setRange(0, 100);
   cf->addRow("best matches", matches_);
@@ -172,8 +178,8 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
     range_min_->setValue(current_min_);
     range_max_->setValue(current_max_);
   });
-  for (QCheckBox* c : {normalized_, snap_, auto_range_, heatmap_, isolines_, curves_, markers_,
-                       overlays_, plot_overlay_, wireframe_, crest_lines_})
+  for (QCheckBox* c : {normalized_, snap_, snap_sketch_, auto_range_, heatmap_, isolines_, curves_,
+                       markers_, overlays_, plot_overlay_, wireframe_, crest_lines_})
     connect(c, &QCheckBox::toggled, this, &ParametersWidget::on_edit);
   set_params(ViewerParams{});
 }
@@ -196,20 +202,21 @@ void ParametersWidget::update_enabled() {
 
 void ParametersWidget::set_params(const ViewerParams& p) {
   const QSignalBlocker blockers[] = {
-      QSignalBlocker(samples_),          QSignalBlocker(sampling_),
-      QSignalBlocker(exponent_),         QSignalBlocker(ls_),
-      QSignalBlocker(method_),           QSignalBlocker(normalized_),
-      QSignalBlocker(cone_radius_),      QSignalBlocker(snap_),
-      QSignalBlocker(matches_),          QSignalBlocker(colormap_),
-      QSignalBlocker(curve_colormap_),   QSignalBlocker(auto_range_),
-      QSignalBlocker(range_min_),        QSignalBlocker(range_max_),
-      QSignalBlocker(contours_),         QSignalBlocker(isoline_width_),
-      QSignalBlocker(curve_width_),      QSignalBlocker(heatmap_),
-      QSignalBlocker(isolines_),         QSignalBlocker(curves_),
-      QSignalBlocker(markers_),          QSignalBlocker(overlays_),
-      QSignalBlocker(plot_overlay_),     QSignalBlocker(wireframe_),
-      QSignalBlocker(crest_lines_),      QSignalBlocker(crest_threshold_),
-      QSignalBlocker(crest_min_length_), QSignalBlocker(crest_types_)};
+      QSignalBlocker(samples_),         QSignalBlocker(sampling_),
+      QSignalBlocker(exponent_),        QSignalBlocker(ls_),
+      QSignalBlocker(method_),          QSignalBlocker(normalized_),
+      QSignalBlocker(cone_radius_),     QSignalBlocker(snap_),
+      QSignalBlocker(snap_sketch_),     QSignalBlocker(matches_),
+      QSignalBlocker(colormap_),        QSignalBlocker(curve_colormap_),
+      QSignalBlocker(auto_range_),      QSignalBlocker(range_min_),
+      QSignalBlocker(range_max_),       QSignalBlocker(contours_),
+      QSignalBlocker(isoline_width_),   QSignalBlocker(curve_width_),
+      QSignalBlocker(heatmap_),         QSignalBlocker(isolines_),
+      QSignalBlocker(curves_),          QSignalBlocker(markers_),
+      QSignalBlocker(overlays_),        QSignalBlocker(plot_overlay_),
+      QSignalBlocker(wireframe_),       QSignalBlocker(crest_lines_),
+      QSignalBlocker(crest_threshold_), QSignalBlocker(crest_min_length_),
+      QSignalBlocker(crest_types_)};
   samples_->setValue(p.samples);
   int sampling = 3;
   for (int i = 0; i < 3; ++i)
@@ -221,6 +228,7 @@ void ParametersWidget::set_params(const ViewerParams& p) {
   normalized_->setChecked(p.normalized);
   cone_radius_->setValue(p.cone_radius);
   snap_->setChecked(p.snap_to_vertex);
+  snap_sketch_->setChecked(p.snap_sketch);
   matches_->setValue(p.best_matches);
   colormap_->setCurrentIndex(static_cast<int>(p.colormap));
   curve_colormap_->setCurrentIndex(static_cast<int>(p.curve_colormap));
@@ -255,6 +263,7 @@ ViewerParams ParametersWidget::params() const {
   p.normalized = normalized_->isChecked();
   p.cone_radius = cone_radius_->value();
   p.snap_to_vertex = snap_->isChecked();
+  p.snap_sketch = snap_sketch_->isChecked();
   p.best_matches = matches_->value();
   p.colormap = render::kColormaps[static_cast<std::size_t>(std::max(0, colormap_->currentIndex()))];
   p.curve_colormap =

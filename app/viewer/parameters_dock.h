@@ -44,6 +44,7 @@ class ParametersWidget : public QWidget {
   QCheckBox* normalized_;
   QDoubleSpinBox* cone_radius_;
   QCheckBox* snap_;
+  QCheckBox* snap_sketch_;
   QSpinBox* matches_;
   QComboBox* colormap_;
   QComboBox* curve_colormap_;

@@ -24,6 +24,7 @@ QVariantMap params_to_map(const ViewerParams& p) {
           {"normalized", p.normalized},
           {"cone_radius", p.cone_radius},
           {"snap_to_vertex", p.snap_to_vertex},
+          {"snap_sketch", p.snap_sketch},
           {"best_matches", p.best_matches},
           {"auto_range", p.auto_range},
           {"range_min", p.range_min},
@@ -61,6 +62,7 @@ ViewerParams params_from_map(const QVariantMap& m) {
   p.normalized = get("normalized", p.normalized);
   p.cone_radius = std::max(0.0, get("cone_radius", p.cone_radius));
   p.snap_to_vertex = get("snap_to_vertex", p.snap_to_vertex);
+  p.snap_sketch = get("snap_sketch", p.snap_sketch);
   p.best_matches = get("best_matches", p.best_matches);
   p.auto_range = get("auto_range", p.auto_range);
   p.range_min = get("range_min", p.range_min);

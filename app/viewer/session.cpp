@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The Session's state and wiring: shapes, parameters, layout, pins, the sketch. The background
-// jobs live in session_source.cpp, session_descriptors.cpp, session_crest_lines.cpp and
-// session_soft_map.cpp; what the state shows in session_scene.cpp.
+// jobs live in session_source.cpp, session_paths.cpp, session_descriptors.cpp,
+// session_crest_lines.cpp and session_soft_map.cpp; what the state shows in session_scene.cpp.
 #include "session.h"
 
 #include "lazy_solver.h"
@@ -38,6 +38,7 @@ Session::Session(QObject* parent)
       max_descriptor_jobs_(std::max(1, QThread::idealThreadCount())) {
   // the running jobs, plus the estimate and the disk-cache reads that start beside them
   descriptor_pool_.setMaxThreadCount(max_descriptor_jobs_ + 2);
+  path_pool_.setMaxThreadCount(1);
   progress_timer_.setInterval(100);
   connect(&progress_timer_, &QTimer::timeout, this, &Session::poll_progress);
   state_.scene.background = {1.0f, 1.0f, 1.0f, 1.0f};
@@ -49,6 +50,12 @@ Session::~Session() {
   if (source_job_) {  // a solve cannot be interrupted: wait for it
     source_job_->watcher.disconnect();
     source_job_->watcher.waitForFinished();
+  }
+  path_queue_.clear();
+  if (path_job_) {
+    path_job_->cancel->store(true);
+    path_job_->watcher.disconnect();
+    path_job_->watcher.waitForFinished();
   }
   if (soft_map_job_) {
     soft_map_job_->cancel->store(true);
@@ -167,6 +174,7 @@ void Session::close_shape(std::size_t index) {
     if (job->shape_id == id) job->cancel->store(true);
   if (state_.source && state_.source->shape_id == id) state_.source.reset();
   if (state_.sketch && state_.sketch->shape_id == id) state_.sketch.reset();
+  drop_shape_paths(id);
   if (state_.curve_query && state_.curve_query->shape_id == id) state_.curve_query.reset();
   if (state_.soft_map && (state_.soft_map->source_id == id || state_.soft_map->target_id == id))
     clear_soft_map();
@@ -255,6 +263,7 @@ void Session::set_params(const ViewerParams& params) {
     emit shapes_changed();
     start_next_descriptor_job();
   }
+  if (params.snap_sketch != old.snap_sketch) update_sketch_paths();
   if (params.crest_differs(old)) clear_crest_lines();
   if (params.show_crest_lines && (!old.show_crest_lines || params.crest_differs(old)))
     compute_crest_lines();

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // gics::viewer::Session: owns the AppState and every change to it — loading shapes, picking a
-// source, sketching, parameters — and the background jobs (the source, descriptors, crest
-// lines, soft maps; one session_*.cpp each, records in session_jobs.h). Widgets call it and
+// source, sketching, measuring, parameters — and the background jobs (the source, geodesic
+// paths, descriptors, crest lines, soft maps; one session_*.cpp each, records in
+// session_jobs.h). Widgets call it and
 // repaint on changed(); it never touches GL, so it runs under QT_QPA_PLATFORM=offscreen.
 #pragma once
 
@@ -13,6 +14,7 @@
 #include <QThreadPool>
 #include <QTimer>
 
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -61,7 +63,8 @@ class Session : public QObject {
   void wait_for_source();
   /// Removes the source (recorded for undo_source unless `remember` is false).
   void clear_source(bool remember = true);
-  /// Back to the source before the last pick, sketch or clear (Ctrl+Z); false when none.
+  /// Back to the source before the last pick, sketch or clear (Ctrl+Z, through undo(), when no
+  /// measurement came after it); false when none.
   bool undo_source();
   std::size_t undo_depth() const { return source_history_.size(); }
   /// Keeps the current source's signature in the plot.
@@ -69,12 +72,34 @@ class Session : public QObject {
   void clear_pins();
 
   /// Shift-click: adds a point to the polyline being sketched (a new sketch when on another
-  /// shape); the points are joined along the surface.
+  /// shape); the points are joined along the surface: by shortest edge paths, or with
+  /// ViewerParams::snap_sketch by exact geodesics, each computed off the UI thread from the
+  /// point before (session_paths.cpp).
   void sketch_add(std::size_t shape, int face, const Eigen::Vector3d& bary);
   void sketch_undo();
-  /// Makes the sketched polyline the source (needs two points). Returns whether it did.
+  /// Makes the sketched polyline the source (needs two points). Returns whether it did; a
+  /// snapped sketch whose geodesics are computing becomes the source once they are done.
   bool sketch_finish();
   void sketch_cancel();
+
+  /// Measure mode (session_paths.cpp): the first click gives A, the second (on the same shape)
+  /// B and a Measurement whose exact geodesic is computed off the UI thread, one path at a time
+  /// (changed() once it shows). A click on another shape starts again from A there.
+  void measure_click(std::size_t shape, int face, const Eigen::Vector3d& bary);
+  /// Drops a waiting A (Esc).
+  void measure_cancel();
+  /// Removes every measurement; those computing are cancelled.
+  void clear_measurements();
+  /// Measurement i's readout: its geodesic length, the straight-line distance |A − B| and their
+  /// ratio, in the units of the shape's file (the display scale does not enter).
+  QString measurement_text(std::size_t i) const;
+  /// Whether geodesic paths (measurements, snapped sketch segments) are waiting or computing;
+  /// wait_for_paths() blocks until none is (and shows them), for scripted use and tests.
+  bool paths_busy() const;
+  void wait_for_paths();
+  /// Ctrl+Z: removes the last measurement or undoes the last source change (undo_source()),
+  /// whichever came last. False when there is nothing to undo.
+  bool undo();
 
   void set_params(const ViewerParams& params);
   /// Shows or hides shape `index` (a hidden shape gives its cell to the others).
@@ -212,13 +237,19 @@ class Session : public QObject {
     std::function<void()> then;
     bool undo = false;  // restores an earlier source: not itself recorded for undo
   };
-  // Earlier sources, newest last (none: there was no source), for undo_source().
+  // Earlier sources, newest last (none: there was no source), for undo_source(); `step` orders
+  // them among the measurements for undo().
   struct SourceRecord {
     std::uint64_t shape_id = 0;
     Source source;
     std::string label;
   };
-  std::vector<std::optional<SourceRecord>> source_history_;
+  struct SourceUndo {
+    std::optional<SourceRecord> record;
+    std::uint64_t step = 0;
+  };
+  std::vector<SourceUndo> source_history_;
+  std::uint64_t undo_step_ = 0;  // the last step given to a source change or a measurement
   RepairQuestion ask_repair_;
   QString curve_matches_;  // the last curve-matching report, shown while the query lasts  // none:
                            // never repair (the mesh loads as it is)
@@ -231,6 +262,30 @@ class Session : public QObject {
   /// The heatmaps of every shape, or of shape `only` (its descriptors arrived: the others keep
   /// their maps and refinements).
   void recompute_heatmaps(std::optional<std::uint64_t> only = std::nullopt);
+  /// A geodesic path to compute (session_paths.cpp): measurement `measurement`'s, or, when that
+  /// is 0, segment `segment` of the sketch (from its click `segment` to the next).
+  struct PathRequest {
+    std::uint64_t shape_id = 0;
+    std::uint64_t measurement = 0;
+    std::size_t segment = 0;
+    SurfacePoint from, to;
+  };
+  struct PathJob;
+  void request_path(PathRequest request);
+  void start_next_path_job();
+  void path_job_finished();
+  /// Drops the waiting requests `which` selects and cancels the running one if it is one.
+  void cancel_paths(const std::function<bool(const PathRequest&)>& which);
+  /// Requests the sketch's missing segments when snapped; cancels them when not.
+  void update_sketch_paths();
+  /// What close_shape() drops of shape `id`: its measurements, paths and waiting A.
+  void drop_shape_paths(std::uint64_t id);
+  /// The sketch's polyline as drawn and as the source: snapped or by edge paths.
+  SurfacePolyline sketched_polyline(const ViewerShape& shape, const SketchState& sketch) const;
+  /// Adds a measurement of shape `shape_id` from a to b and queues its path.
+  void add_measurement(std::uint64_t shape_id, const SurfacePoint& a, const SurfacePoint& b);
+  std::unique_ptr<PathJob> path_job_;
+  std::deque<PathRequest> path_queue_;
   void refresh_scene();  // quantities and style into the render::Scene
   void refresh_overlays();
   ViewerShape* shape_by_id(std::uint64_t id);
@@ -250,6 +305,9 @@ class Session : public QObject {
   // Descriptor and estimate jobs run on their own threads: Qt paints with the global pool's, so
   // long jobs there would freeze the window until one finished.
   QThreadPool descriptor_pool_;
+  // Geodesic paths run one at a time on a thread of their own (an exact solve keeps every
+  // window: ~200 MB on a 44k-vertex mesh), never behind descriptor jobs.
+  QThreadPool path_pool_;
   bool exact_confirmed_ =
       false;  // the user said go for exact descriptors (until the method changes)
   struct EstimateJob;

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The Session as a small JSON file (File → Save session / Open session): the shapes by path with
 // their visibility, the parameters, the up axis and scale mode, the layout, the cameras, the
-// source and the pinned signatures. Meshes are read again from their paths; descriptors come
-// from the disk cache.
+// source, the pinned signatures and the measurements (their points; the paths are computed
+// again). Meshes are read again from their paths; descriptors come from the disk cache. Keys
+// added later ("measurements") are optional, so older files load as they did.
 #include "session.h"
 
 #include "params_io.h"
@@ -145,6 +146,14 @@ QByteArray Session::save_session() const {
                             {"dmax", p.signature.dmax},
                             {"color", QJsonArray{p.color[0], p.color[1], p.color[2], p.color[3]}}});
   root["pins"] = pins;
+  QJsonArray measurements;
+  for (const Measurement& m : state_.measurements)
+    if (const auto index = state_.index_of(m.shape_id))
+      measurements.append(QJsonObject{{"shape", static_cast<int>(*index)},
+                                      {"a", point_json(m.a)},
+                                      {"b", point_json(m.b)},
+                                      {"length", m.done ? m.path.length : -1.0}});
+  root["measurements"] = measurements;
   return QJsonDocument(root).toJson();
 }
 
@@ -210,6 +219,28 @@ QStringList Session::restore_session(const QByteArray& json) {
     if (pin.signature.radii.size() == pin.signature.lengths.size() &&
         pin.signature.radii.size() > 0)
       state_.pinned.push_back(std::move(pin));
+  }
+  for (const QJsonValue& v : root["measurements"].toArray()) {  // their paths: queued
+    const QJsonObject o = v.toObject();
+    const int saved = o["shape"].toInt(-1);
+    const int index = saved >= 0 && saved < static_cast<int>(index_of_saved.size())
+                          ? index_of_saved[static_cast<std::size_t>(saved)]
+                          : -1;
+    const auto a = point_from(o["a"]), b = point_from(o["b"]);
+    bool valid = index >= 0 && a && b;
+    if (valid) {
+      try {
+        const Mesh& mesh = *state_.shapes[static_cast<std::size_t>(index)].mesh;
+        validate(Source::point(*a), mesh);
+        validate(Source::point(*b), mesh);
+      } catch (const std::exception&) {
+        valid = false;
+      }
+    }
+    if (valid)
+      add_measurement(state_.shapes[static_cast<std::size_t>(index)].id(), *a, *b);
+    else
+      problems << "a measurement could not be restored";
   }
   if (root.contains("source")) {
     const QJsonObject s = root["source"].toObject();

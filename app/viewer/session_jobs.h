@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Private to the Session's files (session*.cpp): the records of its background jobs — the
-// source, descriptors, crest lines, soft maps — each created and finished in its own file, and
-// the colour the source is drawn in.
+// source, geodesic paths, descriptors, crest lines, soft maps — each created and finished in its
+// own file, and the colour the source is drawn in.
 #pragma once
 
 #include "session.h"
@@ -41,6 +41,22 @@ struct Session::SourceJob {
   SourceRequest request;
   QElapsedTimer timer;
   QFutureWatcher<SourceJobResult> watcher;
+};
+
+/// One geodesic path (session_paths.cpp): an exact solve from the request's `from` and the path
+/// traced back from `to`.
+struct PathJobResult {
+  GeodesicPath path;
+  std::shared_ptr<const ExactSolver> solver;  ///< the one it used (built when the shape had none)
+  std::string error;
+  bool cancelled = false;
+  double seconds = 0.0;
+};
+
+struct Session::PathJob {
+  PathRequest request;
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+  QFutureWatcher<PathJobResult> watcher;
 };
 
 struct DescriptorJobResult {

@@ -19,6 +19,9 @@ const render::Rgba kCurrentColor = {0.05f, 0.05f, 0.05f, 1.0f};
 // (it was black, invisible on viridis' dark end) and on light ones.
 const render::Rgba kSketchColor = {1.0f, 0.55f, 0.0f, 1.0f};
 const render::Rgba kMatchColor = app::kMatchMarkerColor;
+// Measured geodesics: a bright cyan, brighter than viridis' blues and absent from magma (a
+// hot pink was lost on magma's purples).
+const render::Rgba kMeasureColor = {0.0f, 0.85f, 1.0f, 1.0f};
 const render::Rgba kRidgeColor = {0.95f, 0.55f, 0.0f, 1.0f};
 const render::Rgba kValleyColor = {0.0f, 0.6f, 0.45f, 1.0f};
 
@@ -42,6 +45,30 @@ bool same_markers(const std::vector<render::Marker>& a, const std::vector<render
       a.begin(), a.end(), b.begin(), b.end(), [](const render::Marker& x, const render::Marker& y) {
         return x.position == y.position && x.color == y.color && x.size_px == y.size_px;
       });
+}
+
+// The point halfway along a polyline (by length): where a measurement's label is anchored.
+Eigen::Vector3d path_midpoint(const std::vector<Eigen::Vector3d>& p) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) total += (p[i] - p[i - 1]).norm();
+  double left = 0.5 * total;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const double d = (p[i] - p[i - 1]).norm();
+    if (d >= left && d > 0.0) return p[i - 1] + (left / d) * (p[i] - p[i - 1]);
+    left -= d;
+  }
+  return p.back();
+}
+
+// The path's label, two short lines ("#1  0.523412", "straight 0.40123  ×1.305") that fit in a
+// small cell.
+std::string measurement_label(std::size_t i, const Measurement& m) {
+  return QString("#%1  %2\nstraight %3  ×%4")
+      .arg(i + 1)
+      .arg(m.path.length, 0, 'g', 6)
+      .arg(m.straight, 0, 'g', 6)
+      .arg(m.path.length / m.straight, 0, 'f', 3)
+      .toStdString();
 }
 
 }  // namespace
@@ -148,7 +175,7 @@ void Session::refresh_scene() {
                                         [](const ViewerShape& x) { return x.crest_best >= 0; });
     if (is_source && p.show_curves && !curve_mode) curves = state_.source->curves;
     if (state_.sketch && state_.sketch->shape_id == s.id() && !state_.sketch->clicks.empty()) {
-      const SurfacePolyline line = sketch_polyline(*s.mesh, state_.sketch->clicks);
+      const SurfacePolyline line = sketched_polyline(s, *state_.sketch);
       render::Curve c;
       c.color = kSketchColor;
       for (const SurfacePoint& q : line.points)
@@ -170,6 +197,18 @@ void Session::refresh_scene() {
         if (c.points.size() >= 2) curves.push_back(std::move(c));
       }
     }
+    std::vector<render::Label> labels;
+    for (std::size_t i = 0; i < state_.measurements.size(); ++i) {
+      const Measurement& m = state_.measurements[i];
+      if (m.shape_id != s.id() || !m.done || m.positions.size() < 2) continue;
+      render::Curve c;
+      c.color = kMeasureColor;
+      for (const Eigen::Vector3d& q : m.positions) c.points.push_back(q.cast<float>());
+      curves.push_back(std::move(c));
+      labels.push_back(
+          {path_midpoint(m.positions).cast<float>(), measurement_label(i, m), kMeasureColor});
+    }
+    s.view->set_labels(std::move(labels));
     if (!same_curves(curves, s.view->curves())) s.view->set_curves(std::move(curves));
     // markers: the source, the best matches, the sketch's clicks
     std::vector<render::Marker> markers;
@@ -193,6 +232,13 @@ void Session::refresh_scene() {
     if (state_.sketch && state_.sketch->shape_id == s.id())
       for (const SurfacePoint& q : state_.sketch->clicks)
         markers.push_back({position(*s.mesh, q).cast<float>(), kSketchColor, 9.0f});
+    for (const Measurement& m : state_.measurements)  // A and B, also while computing
+      if (m.shape_id == s.id())
+        for (const SurfacePoint& q : {m.a, m.b})
+          markers.push_back({position(*s.mesh, q).cast<float>(), kMeasureColor, 9.0f});
+    if (state_.measure_start && state_.measure_start->shape_id == s.id())
+      markers.push_back(
+          {position(*s.mesh, state_.measure_start->a).cast<float>(), kMeasureColor, 11.0f});
     if (!same_markers(markers, s.view->markers())) s.view->set_markers(std::move(markers));
   }
   // one style for every shape, so one colorbar reads them all
@@ -251,6 +297,17 @@ void Session::refresh_overlays() {
   // to replace them for good).
   if (state_.curve_query && !curve_matches_.isEmpty())
     o.text.push_back(curve_matches_.toStdString());
+  // The last measurements' readouts (each path's label repeats its numbers).
+  constexpr std::size_t kShownMeasurements = 3;
+  const std::size_t n = state_.measurements.size();
+  const std::size_t first = n > kShownMeasurements ? n - kShownMeasurements : 0;
+  if (first > 0)
+    o.text.push_back(std::to_string(first) + " earlier measurement" + (first == 1 ? "" : "s") +
+                     " (Ctrl+Z removes the last, Source → Clear measurements all)");
+  for (std::size_t i = first; i < n; ++i) o.text.push_back(measurement_text(i).toStdString());
+  if (state_.measure_start)
+    if (const auto index = state_.index_of(state_.measure_start->shape_id))
+      o.text.push_back("measure: A on " + state_.shapes[*index].name() + ", click B");
   o.plot = p.show_plot_overlay;
   o.plot_title = "signature";
   o.plot_x_label = app::radius_axis_label(p.normalized);

@@ -215,17 +215,17 @@ void Session::recompute_source(std::function<void()> then) {
 
 void Session::remember_source() {
   constexpr std::size_t kUndoDepth = 100;
+  SourceUndo undo{std::nullopt, ++undo_step_};
   if (state_.source)
-    source_history_.push_back(
-        SourceRecord{state_.source->shape_id, state_.source->source, state_.source->label});
-  else
-    source_history_.push_back(std::nullopt);
+    undo.record =
+        SourceRecord{state_.source->shape_id, state_.source->source, state_.source->label};
+  source_history_.push_back(std::move(undo));
   if (source_history_.size() > kUndoDepth) source_history_.erase(source_history_.begin());
 }
 
 bool Session::undo_source() {
   while (!source_history_.empty()) {
-    const std::optional<SourceRecord> record = source_history_.back();
+    const std::optional<SourceRecord> record = source_history_.back().record;
     source_history_.pop_back();
     if (!record) {
       clear_source(false);
@@ -260,8 +260,12 @@ void Session::clear_source(bool remember) {
 void Session::sketch_add(std::size_t shape, int face, const Eigen::Vector3d& bary) {
   if (shape >= state_.shapes.size()) return;
   const std::uint64_t id = state_.shapes[shape].id();
-  if (!state_.sketch || state_.sketch->shape_id != id) state_.sketch = SketchState{id, {}};
+  if (!state_.sketch || state_.sketch->shape_id != id) {
+    state_.sketch = SketchState{id, {}, {}, false};
+    update_sketch_paths();  // the old sketch's paths are not needed any more
+  }
   state_.sketch->clicks.push_back(SurfacePoint{face, bary});
+  update_sketch_paths();
   emit message(QString("sketch: %1 point%2 (Enter or double-click to finish, Backspace to undo)")
                    .arg(state_.sketch->clicks.size())
                    .arg(state_.sketch->clicks.size() == 1 ? "" : "s"));
@@ -273,12 +277,14 @@ void Session::sketch_undo() {
   if (!state_.sketch) return;
   state_.sketch->clicks.pop_back();
   if (state_.sketch->clicks.empty()) state_.sketch.reset();
+  update_sketch_paths();
   refresh_scene();
   emit changed();
 }
 
 void Session::sketch_cancel() {
   state_.sketch.reset();
+  update_sketch_paths();
   refresh_scene();
   emit changed();
 }
@@ -288,15 +294,30 @@ bool Session::sketch_finish() {
   const auto index = state_.index_of(state_.sketch->shape_id);
   if (!index) return false;
   const ViewerShape& s = state_.shapes[*index];
-  SurfacePolyline line = sketch_polyline(*s.mesh, state_.sketch->clicks);
+  SketchState& sketch = *state_.sketch;
+  const bool snapped = state_.params.snap_sketch;
+  if (snapped && std::any_of(sketch.paths.begin(), sketch.paths.end(),
+                             [](const auto& path) { return !path.has_value(); })) {
+    sketch.finish_requested = true;  // path_job_finished() finishes it with the last path
+    emit message("sketch: finishing once its geodesics are computed …");
+    return true;
+  }
+  if (snapped && std::any_of(sketch.paths.begin(), sketch.paths.end(),
+                             [](const auto& path) { return !path->reachable(); })) {
+    sketch.finish_requested = false;
+    emit error("a polyline needs its points on one connected piece of the surface");
+    return false;
+  }
+  SurfacePolyline line = sketched_polyline(s, sketch);
   if (line.points.size() < 2) {
     emit error("a polyline needs two distinct points on one connected piece of the surface");
     return false;
   }
-  const std::size_t clicks = state_.sketch->clicks.size();
+  const std::size_t clicks = sketch.clicks.size();
   state_.sketch.reset();
   return set_source(*index, Source::polyline(std::move(line)),
-                    s.name() + " polyline (" + std::to_string(clicks) + " clicks)");
+                    s.name() + (snapped ? " geodesic polyline (" : " polyline (") +
+                        std::to_string(clicks) + " clicks)");
 }
 
 }  // namespace gics::viewer

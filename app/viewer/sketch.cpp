@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "sketch.h"
 
+#include "gics/core/support/error.h"
+
 #include <algorithm>
 #include <limits>
 #include <queue>
@@ -54,6 +56,16 @@ std::vector<int> edge_path(const Mesh& mesh, int a, int b) {
 }
 
 SurfacePolyline sketch_polyline(const Mesh& mesh, const std::vector<SurfacePoint>& clicks) {
+  return snapped_polyline(mesh, clicks,
+                          std::vector<std::optional<GeodesicPath>>(
+                              clicks.empty() ? 0 : clicks.size() - 1, std::nullopt));
+}
+
+SurfacePolyline snapped_polyline(const Mesh& mesh, const std::vector<SurfacePoint>& clicks,
+                                 const std::vector<std::optional<GeodesicPath>>& paths) {
+  if (paths.size() + 1 != std::max<std::size_t>(clicks.size(), 1))
+    throw InvalidArgument("snapped_polyline: " + std::to_string(paths.size()) + " paths for " +
+                          std::to_string(clicks.size()) + " clicks");
   SurfacePolyline line;
   const auto add = [&](const SurfacePoint& p) {
     if (line.points.empty() || !same_point(mesh, line.points.back(), p)) line.points.push_back(p);
@@ -61,6 +73,11 @@ SurfacePolyline sketch_polyline(const Mesh& mesh, const std::vector<SurfacePoint
   for (std::size_t i = 0; i < clicks.size(); ++i) {
     add(clicks[i]);
     if (i + 1 == clicks.size()) break;
+    if (paths[i] && paths[i]->reachable()) {
+      // the path's ends are the clicks (perhaps expressed in a neighbouring face)
+      for (const SurfacePoint& p : paths[i]->points) add(p);
+      continue;
+    }
     const std::vector<int> path =
         edge_path(mesh, nearest_corner(mesh, clicks[i]), nearest_corner(mesh, clicks[i + 1]));
     for (const int v : path) add(vertex_point(mesh, v));

@@ -8,7 +8,9 @@
 #include "gics/core/applications/crest_lines.h"
 #include "gics/core/applications/curvature.h"
 #include "gics/core/applications/soft_map.h"
+#include "gics/core/geodesic/exact_solver.h"
 #include "gics/core/geodesic/geodesic.h"
+#include "gics/core/geodesic/geodesic_path.h"
 #include "gics/core/geodesic/source.h"
 #include "gics/core/mesh/mesh.h"
 #include "gics/core/signature/descriptors.h"
@@ -37,6 +39,7 @@ struct ViewerParams {
   bool normalized = false;         ///< radii and lengths divided by d_max
   double cone_radius = 0.0;        ///< the cone model below this many mean edges; 0 = off
   bool snap_to_vertex = true;      ///< a click picks the nearest vertex, else the surface point
+  bool snap_sketch = false;        ///< sketch points joined by exact geodesics, not edge paths
   int best_matches = 5;            ///< markers on each shape at the k smallest D_GICS
   // style
   render::Colormap colormap = render::Colormap::viridis;      ///< heatmap and distance field
@@ -92,7 +95,10 @@ struct ViewerShape {
   std::string path;  ///< the file it came from
   std::shared_ptr<const Mesh> mesh;
   std::shared_ptr<const GeodesicSolver> solver;  ///< for ViewerParams::method
-  std::shared_ptr<render::ShapeView> view;       ///< what the renderer draws
+  /// For geodesic paths (measurements, snapped sketches), whatever the method: the shape's own
+  /// solver when the method is exact, else built by the first path job (off the UI thread).
+  std::shared_ptr<const ExactSolver> exact_solver;
+  std::shared_ptr<render::ShapeView> view;  ///< what the renderer draws
   DescriptorStatus descriptor_status = DescriptorStatus::missing;
   std::shared_ptr<const Descriptors> descriptors;  ///< null unless ready: nothing partial
   /// Instead of `descriptors` on big shapes (Session::map_samples_of()): farthest-point samples
@@ -169,6 +175,27 @@ struct SoftMapState {
 struct SketchState {
   std::uint64_t shape_id = 0;
   std::vector<SurfacePoint> clicks;  ///< the points clicked, in order
+  /// ViewerParams::snap_sketch: paths[i] is the exact geodesic clicks[i] → clicks[i + 1], none
+  /// while it is computed (the edge path stands in meanwhile); empty when not snapped.
+  std::vector<std::optional<GeodesicPath>> paths;
+  bool finish_requested = false;  ///< Enter was pressed while paths were computing
+};
+
+/// A geodesic measured in measure mode: the exact shortest path between two clicked points.
+struct Measurement {
+  std::uint64_t id = 0;  ///< unique; its place in the undo order (Session::undo)
+  std::uint64_t shape_id = 0;
+  SurfacePoint a, b;                       ///< the points clicked, A first
+  double straight = 0.0;                   ///< |A − B|, in the mesh's units
+  bool done = false;                       ///< false while its exact solve waits or runs
+  GeodesicPath path;                       ///< when done: A → B (empty: B is on another piece)
+  std::vector<Eigen::Vector3d> positions;  ///< the path's points in space (path_positions)
+};
+
+/// Measure mode's first click, waiting for the second.
+struct MeasureStart {
+  std::uint64_t shape_id = 0;
+  SurfacePoint a;
 };
 
 struct AppState {
@@ -178,6 +205,8 @@ struct AppState {
   std::optional<SketchState> sketch;
   std::optional<CurveQuery> curve_query;
   std::optional<SoftMapState> soft_map;
+  std::vector<Measurement> measurements;  ///< oldest first, those computing included
+  std::optional<MeasureStart> measure_start;
   ViewerParams params;
   render::Scene scene;
   float heatmap_max = 0.0f;  ///< largest finite D_GICS over all shapes (auto range)

@@ -213,14 +213,21 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   button_ = Qt::NoButton;
   if (!click) return;
   const auto hit = pick_at(event->position().toPoint());
-  const bool sketching = sketch_mode_ || (event->modifiers() & Qt::ShiftModifier);
+  const bool shift = event->modifiers() & Qt::ShiftModifier;
+  const bool sketching = sketch_mode_ || shift;
+  const bool measuring = measure_mode_ && !shift;
   if (!hit) {
-    if (sketching) emit status("sketch: that click missed the shapes; click on a surface");
+    if (measuring)
+      emit status("measure: that click missed the shapes; click on a surface");
+    else if (sketching)
+      emit status("sketch: that click missed the shapes; click on a surface");
     return;
   }
   const Eigen::Vector3d bary =
       hit->barycentric.cast<double>() / hit->barycentric.cast<double>().sum();
-  if (sketching)
+  if (measuring)
+    session_.measure_click(hit->shape, static_cast<int>(hit->face), bary);
+  else if (sketching)
     session_.sketch_add(hit->shape, static_cast<int>(hit->face), bary);
   else
     session_.pick(hit->shape, static_cast<int>(hit->face), bary,
@@ -252,6 +259,7 @@ void Viewport::keyPressEvent(QKeyEvent* event) {
       return;
     case Qt::Key_Escape:
       session_.sketch_cancel();
+      session_.measure_cancel();
       return;
     default:
       QOpenGLWidget::keyPressEvent(event);

@@ -2,7 +2,8 @@
 // The 3D viewport: one QOpenGLWidget that draws the Session's scene through gics::render into
 // Qt's framebuffer. Mouse: left-drag rotates (turntable, or trackball), right- or middle-drag
 // pans, the wheel zooms; a click picks the source, shift-click adds a sketch point, a
-// double-click or Enter finishes the sketch, Backspace undoes its last point.
+// double-click or Enter finishes the sketch, Backspace undoes its last point; in measure mode a
+// click gives a measurement's A, then its B.
 #pragma once
 
 #include "gics/render/renderer.h"
@@ -32,6 +33,9 @@ class Viewport : public QOpenGLWidget {
   void set_trackball(bool on) { trackball_ = on; }
   /// Sketch mode: plain clicks add polyline points too (as shift-clicks always do).
   void set_sketch_mode(bool on) { sketch_mode_ = on; }
+  /// Measure mode: plain clicks are a measurement's A, then its B (shift-clicks still sketch).
+  void set_measure_mode(bool on) { measure_mode_ = on; }
+  bool measure_mode() const { return measure_mode_; }
   bool trackball() const { return trackball_; }
 
   /// Frame size in device pixels (what the renderer draws and picks in).
@@ -85,6 +89,7 @@ class Viewport : public QOpenGLWidget {
   QString gl_error_;
   bool trackball_ = false;
   bool sketch_mode_ = false;
+  bool measure_mode_ = false;
   QPoint press_pos_, last_pos_;
   Qt::MouseButton button_ = Qt::NoButton;
   bool dragged_ = false;

@@ -198,6 +198,42 @@ void draw_plot(const Painter& p, const Scene& scene, const CellRect& r) {
   p.list.PopClipRect();
 }
 
+// Each shape's labels in its cell: a box (one line of text a '\n'-separated line) beside the
+// anchor, above and to the right of it, kept inside the cell, with a leader line from the anchor
+// to the box's nearest point. Anchors behind the eye are skipped; labels are not hidden by the
+// surface (MeshLab's measurements show through too), so one on the far side still reads.
+void draw_labels(const Painter& p, const Scene& scene, const FrameLayout& L) {
+  const float s = p.s, pad = 3.0f * s, line = std::max(1.0f, 1.5f * s);
+  for (std::size_t i = 0; i < scene.shapes.size() && i < L.cells.size(); ++i) {
+    const ShapeView& shape = *scene.shapes[i];
+    const CellRect& r = L.cells[i];
+    if (!shape.visible || r.empty() || shape.labels().empty()) continue;
+    const glm::mat4 m = Renderer::projection(scene, i, r) * Renderer::model_view(scene, i);
+    const float x0 = static_cast<float>(r.x), y0 = static_cast<float>(r.y);
+    const float x1 = x0 + static_cast<float>(r.width), y1 = y0 + static_cast<float>(r.height);
+    p.list.PushClipRect(v2(x0, y0), v2(x1, y1), true);
+    for (const Label& label : shape.labels()) {
+      const Eigen::Vector3f& q = label.position;
+      const glm::vec4 clip = m * glm::vec4(q.x(), q.y(), q.z(), 1.0f);
+      if (clip.w <= 0.0f || label.text.empty()) continue;
+      const float ax = x0 + (0.5f * clip.x / clip.w + 0.5f) * static_cast<float>(r.width);
+      const float ay = y0 + (0.5f - 0.5f * clip.y / clip.w) * static_cast<float>(r.height);
+      const ImVec2 size = ImGui::GetFont()->CalcTextSizeA(p.f, 1e9f, 0.0f, label.text.c_str());
+      const float w = size.x + 2.0f * pad, h = size.y + 2.0f * pad;
+      const float bx = std::clamp(ax + 10.0f * s, x0 + 2.0f * s, std::max(x0, x1 - w - 2.0f * s));
+      const float by =
+          std::clamp(ay - 10.0f * s - h, y0 + 2.0f * s, std::max(y0, y1 - h - 2.0f * s));
+      const ImU32 edge = to_u32(label.color);
+      p.list.AddLine(v2(ax, ay), v2(std::clamp(ax, bx, bx + w), std::clamp(ay, by, by + h)), kInk,
+                     line);
+      p.list.AddRectFilled(v2(bx, by), v2(bx + w, by + h), IM_COL32(255, 255, 255, 230), 2.0f * s);
+      p.list.AddRect(v2(bx, by), v2(bx + w, by + h), edge, 2.0f * s, 0, line);
+      p.text(bx + pad, by + pad, kInk, label.text);
+    }
+    p.list.PopClipRect();
+  }
+}
+
 }  // namespace
 
 OverlayPainter::OverlayPainter() {
@@ -277,6 +313,7 @@ void OverlayPainter::draw(const Scene& scene, const FrameLayout& L, int width, i
       y += 1.3f * p.f;
     }
   }
+  draw_labels(p, scene, L);
   if (!L.plot.empty()) draw_plot(p, scene, L.plot);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

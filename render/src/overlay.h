@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The 2D overlays (colorbar with ticks, shape names, text lines, the signature plot), drawn with
 // Dear ImGui's OpenGL 3 backend into the panels of the frame's layout (layout.h), so they never
-// cover a shape and screenshots include them. Text is the embedded vector font (font.h),
-// rasterized at the frame's pixel size.
+// cover a shape and screenshots include them; and the shapes' labels (ShapeView::labels), the
+// one overlay drawn inside the cells, beside the points they name. Text is the embedded vector
+// font (font.h), rasterized at the frame's pixel size.
 #pragma once
 
 #include "gics/render/layout.h"

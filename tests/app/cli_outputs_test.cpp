@@ -53,6 +53,7 @@ TEST(CliOutputs, OutputPathsAreCheckedBeforeTheInputIsRead) {
       {"geodesic " + a + " -s v:0 -o " + none + "/g.npy", "no such folder"},
       {"descriptors " + a + " -o " + none + "/d.npy", "no such folder"},
       {"isocontours " + a + " -s v:0 -r 1 -o " + none + "/c.obj", "no such folder"},
+      {"path " + a + " -s v:0 -t v:1 -o " + none + "/p.json", "no such folder"},
       {"decimate " + a + " -n 10 -o " + none + "/d.off", "no such folder"},
       {"match-curves " + a + " c " + b + " c -o " + none + "/m.csv", "no such folder"},
       {"render " + a + " -o " + none + "/r.png", "no such folder"},

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
 // gics-viewer end to end, with GL (run under xvfb-run): the main window, loading through the
-// menu's code, clicking a vertex, the heatmap on every shape, sketching, export, bad files and
-// cancelling descriptors.
+// menu's code, clicking a vertex, the heatmap on every shape, sketching, export, bad files,
+// cancelling descriptors, measuring geodesics and sketches snapped to them.
 #include "main_window.h"
 #include "plot_widget.h"
 #include "shape_row.h"
 #include "sketch.h"
 #include "viewport.h"
 
+#include "gics/core/geodesic/exact_solver.h"
+#include "gics/core/geodesic/geodesic_path.h"
 #include "gics/core/mesh/mesh_build.h"
 #include "gics/core/signature/descriptor_io.h"
 #include "gics/render/image.h"
@@ -21,6 +23,8 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -78,6 +82,37 @@ class ViewerTest : public QObject {
     return q ? *q : QPoint(-1, -1);
   }
   QString statusBar_text() { return window_->statusBar()->currentMessage(); }
+  // The centre of shape `shape`'s cell, moved by `offset` (widget pixels).
+  QPoint cell_point(std::size_t shape, QPoint offset = {}) {
+    const auto r = render::Renderer::cell_rect(session().scene(), window_->viewport().width(),
+                                               window_->viewport().height(), shape);
+    return QPoint(r.x + r.width / 2, r.y + r.height / 2) + offset;
+  }
+  // The surface point of shape `shape` under widget position `at`, as a click there picks it.
+  std::optional<SurfacePoint> surface_point_at(QPoint at, std::size_t shape) {
+    const auto hit = window_->viewport().pick_at(at);
+    if (!hit || hit->shape != shape) return std::nullopt;
+    const Eigen::Vector3d b = hit->barycentric.cast<double>();
+    return SurfacePoint{static_cast<int>(hit->face), b / b.sum()};
+  }
+  // A click on shape `shape` at `offset` from its cell's centre; the point it picks.
+  std::optional<SurfacePoint> click_on(std::size_t shape, QPoint offset) {
+    const QPoint at = cell_point(shape, offset);
+    const std::optional<SurfacePoint> p = surface_point_at(at, shape);
+    if (p) QTest::mouseClick(&window_->viewport(), Qt::LeftButton, {}, at);
+    return p;
+  }
+  // The exact geodesic distance between two surface points: an exact solve from a.
+  static double exact_distance(const Mesh& mesh, const SurfacePoint& a, const SurfacePoint& b) {
+    return ExactSolver(mesh).solve_field(Source::point(a)).distance_at(b);
+  }
+  static double relative_error(double x, double expected) {
+    return std::abs(x - expected) / std::max(std::abs(expected), 1e-300);
+  }
+  void activate() {
+    window_->activateWindow();  // shortcuts go to the active window
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  }
   void wait_for_descriptors() { QTRY_VERIFY_WITH_TIMEOUT(!session().descriptors_busy(), 120000); }
 
  private slots:
@@ -529,6 +564,195 @@ class ViewerTest : public QObject {
     session().set_up_axis(std::nullopt);
     session().set_visible(1, true);
     session().clear_pins();
+  }
+
+  void measure_mode_traces_the_exact_geodesic() {
+    activate();
+    QTest::keyClick(window_.get(), Qt::Key_M);  // the real shortcut
+    QVERIFY(window_->measure_action()->isChecked());
+    QVERIFY(window_->viewport().measure_mode());
+    const AppState& state = session().state();
+    const std::optional<std::string> source_before =
+        state.source ? std::optional(state.source->label) : std::nullopt;
+    const std::optional<SurfacePoint> a = click_on(0, QPoint(-40, -25));
+    QVERIFY2(a, "A on spot");
+    QVERIFY(state.measure_start && state.measure_start->shape_id == state.shapes[0].id());
+    QVERIFY(state.measurements.empty());
+    // B: the layout may have moved with the readout line A added, so B is picked after it
+    const std::optional<SurfacePoint> b = click_on(0, QPoint(35, 30));
+    QVERIFY2(b, "B on spot");
+    QVERIFY(!state.measure_start);
+    QCOMPARE(state.measurements.size(), std::size_t{1});
+    QVERIFY(session().paths_busy() || state.measurements[0].done);  // off the UI thread
+    QTRY_VERIFY_WITH_TIMEOUT(!session().paths_busy(), 60000);       // the event loop runs
+    const Measurement& m = state.measurements[0];
+    QVERIFY(m.done && m.path.reachable() && m.path.exact);
+    QCOMPARE(m.a.face, a->face);
+    QVERIFY((m.a.bary - a->bary).norm() < 1e-9);
+    QCOMPARE(m.b.face, b->face);
+    QVERIFY((m.b.bary - b->bary).norm() < 1e-9);
+    const Mesh& spot = *state.shapes[0].mesh;
+    const double expected = exact_distance(spot, m.a, m.b);
+    const double straight = (position(spot, m.a) - position(spot, m.b)).norm();
+    qInfo("measured %.12g (exact solve %.12g), straight %.12g, %zu path points", m.path.length,
+          expected, straight, m.path.points.size());
+    QVERIFY2(
+        relative_error(m.path.length, expected) <= 1e-9,
+        qPrintable(QString("%1 vs %2").arg(m.path.length, 0, 'g', 17).arg(expected, 0, 'g', 17)));
+    QVERIFY(relative_error(m.straight, straight) <= 1e-12);
+    QVERIFY(m.path.length >= straight * (1.0 - 1e-12));
+    validate(Source::polyline(SurfacePolyline{m.path.points}), spot);  // on the surface
+    // the readout: in the status bar once done, and in the viewport's text lines
+    const QString readout = session().measurement_text(0);
+    for (const QString& part :
+         {QString::number(expected, 'g', 6), QString::number(straight, 'g', 6),
+          QString::number(expected / straight, 'f', 4), QString("units of spot.obj")})
+      QVERIFY2(readout.contains(part), qPrintable(readout + " lacks " + part));
+    QVERIFY2(statusBar_text().contains(QString::number(expected, 'g', 6)),
+             qPrintable(statusBar_text()));
+    const auto& text = state.scene.overlays.text;
+    QVERIFY(std::find(text.begin(), text.end(), readout.toStdString()) != text.end());
+    // drawn: the path as a curve on spot, its label at the midpoint, A and B marked
+    const render::ShapeView& view = *state.shapes[0].view;
+    QVERIFY(std::any_of(view.curves().begin(), view.curves().end(), [&](const render::Curve& c) {
+      return c.points.size() == m.positions.size();
+    }));
+    QCOMPARE(view.labels().size(), std::size_t{1});
+    QVERIFY(
+        QString::fromStdString(view.labels()[0].text).contains(QString::number(expected, 'g', 6)));
+    // a pick as a source is untouched by measuring
+    QVERIFY((state.source ? std::optional(state.source->label) : std::nullopt) == source_before);
+  }
+
+  void measurements_stay_until_undone_and_a_session_keeps_them() {
+    const AppState& state = session().state();
+    QCOMPARE(state.measurements.size(), std::size_t{1});
+    const std::uint64_t first_id = state.measurements[0].id;
+    const double first_length = state.measurements[0].path.length;
+    // A on spot, then a click on bob: A starts again there, and says so
+    QVERIFY(click_on(0, QPoint(10, -30)));
+    QVERIFY(state.measure_start && state.measure_start->shape_id == state.shapes[0].id());
+    QVERIFY(click_on(1, QPoint(-30, -20)));
+    QVERIFY(state.measure_start && state.measure_start->shape_id == state.shapes[1].id());
+    QVERIFY2(statusBar_text().contains("A is now on bob"), qPrintable(statusBar_text()));
+    QVERIFY(click_on(1, QPoint(30, 25)));
+    QCOMPARE(state.measurements.size(), std::size_t{2});
+    session().wait_for_paths();
+    QCOMPARE(state.measurements[0].id, first_id);  // the first one stays
+    QCOMPARE(state.measurements[0].path.length, first_length);
+    const Measurement& second = state.measurements[1];
+    QCOMPARE(second.shape_id, state.shapes[1].id());
+    QVERIFY(relative_error(second.path.length,
+                           exact_distance(*state.shapes[1].mesh, second.a, second.b)) <= 1e-9);
+    // What it looks like, in the default colormap: the export path (File → Export image) and
+    // the whole window.
+    ViewerParams style = state.params;
+    style.colormap = render::Colormap::viridis;
+    session().set_params(style);
+    window_->viewport().repaint();
+    const QString shots = QStringLiteral(GICS_TEST_OUTPUT);
+    render::ExportOptions o;
+    o.width = 960;
+    o.height = 540;
+    QVERIFY(window_->export_image(shots + "/viewer_measure.png", o));
+    QVERIFY(window_->save_window_screenshot(shots + "/viewer_measure_window.png"));
+    // Ctrl+Z removes the last measurement (not the source)
+    const std::optional<std::string> source =
+        state.source ? std::optional(state.source->label) : std::nullopt;
+    activate();
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(state.measurements.size(), std::size_t{1});
+    QCOMPARE(state.measurements[0].id, first_id);
+    QVERIFY((state.source ? std::optional(state.source->label) : std::nullopt) == source);
+    QVERIFY(state.shapes[1].view->labels().empty());
+    // saved with the session and restored (the path computed again: the same length)
+    const QString path = cache_.filePath("measure.gics.json");
+    QVERIFY(window_->save_session(path));
+    window_->findChild<QAction*>("clear_measurements")->trigger();
+    QVERIFY(state.measurements.empty());
+    QVERIFY(window_->open_session(path));
+    session().wait_for_paths();
+    session().wait_for_source();
+    QCOMPARE(state.measurements.size(), std::size_t{1});
+    QCOMPARE(state.measurements[0].shape_id, state.shapes[0].id());
+    QVERIFY(state.measurements[0].done);
+    QVERIFY(relative_error(state.measurements[0].path.length, first_length) <= 1e-12);
+    // a session file from before measurements (no such key) still opens, with none
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
+    f.close();
+    QVERIFY(root.contains("measurements"));
+    root.remove("measurements");
+    QVERIFY(session().restore_session(QJsonDocument(root).toJson()).isEmpty());
+    session().wait_for_source();
+    QVERIFY(state.measurements.empty());
+    // Esc drops a waiting A
+    QVERIFY(click_on(0, QPoint(0, 0)));
+    QVERIFY(state.measure_start);
+    QTest::keyClick(&window_->viewport(), Qt::Key_Escape);
+    QVERIFY(!state.measure_start);
+    // Clear measurements while one computes: cancelled, and nothing comes back
+    QVERIFY(click_on(0, QPoint(-30, -20)));
+    QVERIFY(click_on(0, QPoint(30, 20)));
+    QCOMPARE(state.measurements.size(), std::size_t{1});
+    window_->findChild<QAction*>("clear_measurements")->trigger();
+    QVERIFY(state.measurements.empty());
+    QTRY_VERIFY_WITH_TIMEOUT(!session().paths_busy(), 10000);
+    QVERIFY(state.measurements.empty());
+  }
+
+  void a_sketch_snapped_to_geodesics_is_the_source() {
+    activate();
+    QTest::keyClick(window_.get(), Qt::Key_G);  // snap the sketch to geodesics
+    const AppState& state = session().state();
+    QVERIFY(state.params.snap_sketch);
+    QVERIFY(window_->findChild<QCheckBox*>("snap_sketch")->isChecked());
+    QTest::keyClick(window_.get(), Qt::Key_S);  // sketch mode: measure mode goes off
+    QVERIFY(window_->findChild<QAction*>("sketch_mode")->isChecked());
+    QVERIFY(!window_->measure_action()->isChecked());
+    QVERIFY(!window_->viewport().measure_mode());
+    for (const QPoint offset : {QPoint(-40, -20), QPoint(0, 25), QPoint(40, -15)})
+      QVERIFY(click_on(0, offset));
+    QVERIFY(state.sketch && state.sketch->clicks.size() == 3);
+    const std::vector<SurfacePoint> clicks = state.sketch->clicks;
+    QTest::keyClick(&window_->viewport(), Qt::Key_Return);  // finishes once the paths are in
+    QVERIFY(!state.sketch || state.sketch->finish_requested);
+    session().wait_for_paths();
+    session().wait_for_source();
+    QVERIFY(!state.sketch);
+    QVERIFY(state.source.has_value());
+    QVERIFY2(state.source->label.find("geodesic polyline (3 clicks)") != std::string::npos,
+             state.source->label.c_str());
+    QCOMPARE(state.source->source.elements.size(), std::size_t{1});
+    const auto* line = std::get_if<SurfacePolyline>(&state.source->source.elements[0]);
+    QVERIFY(line && line->points.size() > clicks.size());
+    const Mesh& spot = *state.shapes[0].mesh;
+    double length = 0.0;
+    for (std::size_t i = 1; i < line->points.size(); ++i)
+      length += (position(spot, line->points[i]) - position(spot, line->points[i - 1])).norm();
+    const double expected =
+        exact_distance(spot, clicks[0], clicks[1]) + exact_distance(spot, clicks[1], clicks[2]);
+    qInfo("snapped sketch: %zu points, length %.12g, exact distances' sum %.12g",
+          line->points.size(), length, expected);
+    QVERIFY2(relative_error(length, expected) <= 1e-9,
+             qPrintable(QString("%1 vs %2").arg(length, 0, 'g', 17).arg(expected, 0, 'g', 17)));
+    // the source of isocontours, signature and heatmaps, as a sketch is
+    QVERIFY(state.curve_query && state.curve_query->line == -1);
+    QCOMPARE(state.source->signature.lengths.size(), Eigen::Index{kSamples});
+    QVERIFY(!state.shapes[0].view->curves().empty());
+    wait_for_descriptors();  // the sessions opened above read them back from the cache
+    for (const ViewerShape& shape : state.shapes)
+      QCOMPARE(shape.heatmap.size(), Eigen::Index{shape.mesh->n_vertices()});
+    render::ExportOptions o;
+    o.width = 960;
+    o.height = 540;
+    QVERIFY(
+        window_->export_image(QStringLiteral(GICS_TEST_OUTPUT "/viewer_snapped_sketch.png"), o));
+    QTest::keyClick(window_.get(), Qt::Key_S);
+    QTest::keyClick(window_.get(), Qt::Key_G);
+    QVERIFY(!state.params.snap_sketch);
+    QVERIFY(!window_->findChild<QAction*>("sketch_mode")->isChecked());
   }
 
   void cleanupTestCase() { window_.reset(); }

@@ -334,10 +334,16 @@ class ViewerWidgetsTest : public QObject {
     p.colormap = render::Colormap::turbo;
     p.show_isolines = false;
     p.cone_radius = 1.25;
+    p.snap_sketch = true;
     widget.set_params(p);
     const ViewerParams q = widget.params();
     QCOMPARE(q.cone_radius, 1.25);
     QCOMPARE(params_from_map(params_to_map(p)).cone_radius, 1.25);
+    QVERIFY(q.snap_sketch);  // the dock keeps it (a dock edit would otherwise reset it)
+    QVERIFY(params_from_map(params_to_map(p)).snap_sketch);
+    ViewerParams unsnapped = p;
+    unsnapped.snap_sketch = false;
+    QVERIFY(!unsnapped.computation_differs(p));  // a sketch option: no new descriptors
     ViewerParams no_cone = p;
     no_cone.cone_radius = 0.0;
     QVERIFY(no_cone.computation_differs(p));  // new descriptors, not a restyle

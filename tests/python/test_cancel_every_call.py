@@ -130,8 +130,8 @@ def refined_elephant(optional_data_dir, big):
 
 
 ASK_EARLY = {"nearest_vertex_map": 0.02}  # calls over in well under a second
-SINGLE = ["GeodesicSolver.distance", "geodesic_distance", "signature", "laplacian_spectrum",
-          "decimate", "nearest_vertex_map", "read_mesh"]
+SINGLE = ["GeodesicSolver.distance", "geodesic_distance", "GeodesicSolver.path", "geodesic_path",
+          "signature", "laplacian_spectrum", "decimate", "nearest_vertex_map", "read_mesh"]
 
 
 def single_call(name, mesh, big, tmp_path_factory):
@@ -143,6 +143,14 @@ def single_call(name, mesh, big, tmp_path_factory):
         # is the long part (without the shared corpus, `big` subdivided once: 44k too).
         target = mesh if mesh.n_vertices >= 40000 else gics.loop_subdivide(mesh, 1)
         return lambda p: gics.geodesic_distance(target, 0, progress=p)
+    if name in ("GeodesicSolver.path", "geodesic_path"):
+        # The exact solve that the path is traced through (keeping its windows: 44k vertices,
+        # not 177k, whose windows would take gigabytes).
+        target = mesh if mesh.n_vertices >= 40000 else gics.loop_subdivide(mesh, 1)
+        if name == "geodesic_path":
+            return lambda p: gics.geodesic_path(target, 0, target.n_vertices - 1, progress=p)
+        solver = gics.GeodesicSolver(target, "exact")
+        return lambda p: solver.path(0, target.n_vertices - 1, progress=p)
     if name == "signature":
         solver = gics.GeodesicSolver(gics.loop_subdivide(mesh, 1), "exact")
         return lambda p: gics.signature(solver, 0, progress=p)

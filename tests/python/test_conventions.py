@@ -315,7 +315,7 @@ def test_work_over_every_vertex_defaults_to_heat_and_no_cache(function):
 
 
 @pytest.mark.parametrize("function", [gics.signature, gics.geodesic_distance,
-                                      gics.curve_signatures])
+                                      gics.curve_signatures, gics.geodesic_path])
 def test_one_field_defaults_to_exact(function):
     assert _default(function, "method") == "'exact'", function.__name__
 

@@ -461,6 +461,18 @@ def strategies(c):
                                             noncontig(np.array([0, 5, 9])), [[0, 1], [2]], []])))
 
     s.source = source
+
+    def target(mesh):
+        """A path target: a vertex id, a SurfacePoint or a (face, bary) pair."""
+        pair = st.tuples(s.face(mesh), bary_valid)
+        return p(st.one_of(vid(mesh), st.builds(gics.SurfacePoint, s.face(mesh), bary_valid), pair,
+                           pair.map(list)),
+                 st.one_of(vid_edges(mesh), points(mesh, [mesh.n_faces, -1, 10**20], [[0.2, 0.3, 0.5]]),
+                           points(mesh, [0], bary_bad_values), st.tuples(face_edges(mesh), bary_valid),
+                           st.tuples(s.face(mesh), bary_bad), st.sampled_from([(0,), (0, 1, 2), [1.5, [1, 0]],
+                                                                               np.array([0, 1])])))
+
+    s.target = target
     s.mesh = p(st.sampled_from(c.meshes), [c.solvers["heat"], "mesh.off", c.descriptor_sets[0]])
     s.mesh_or_solver = p(st.sampled_from(c.meshes + list(c.solvers.values()) + [c.patch_solver]), ["mesh.off"])
     s.fast_mesh_or_solver = p(st.sampled_from([c.patch, c.torus, c.mesh, c.patch_solver,
@@ -763,7 +775,7 @@ def build_table():
         T[f"CrestLine.{attr}"] = (lambda attr: lambda c, s: Spec(
             obj=lambda c: st.sampled_from(c.crest), attr=attr, prop=True, check=check_crest_prop(attr)))(attr)
     T["CrestLine.__repr__"] = lambda c, s: Spec(obj=lambda c: st.sampled_from(c.crest), attr="__repr__")
-    for cls in ("CrestLine", "Descriptor", "Descriptors", "Signature"):  # no constructor from Python
+    for cls in ("CrestLine", "Descriptor", "Descriptors", "GeodesicPath", "Signature"):  # no constructor
         T[cls] = (lambda cls: lambda c, s: Spec(fn(cls), kw={"a": s.junk, "b": s.junk}, max_kw=2))(cls)
 
     def sparse_spec(name, diagonal):
@@ -822,6 +834,83 @@ def build_table():
                                                    check=lambda r, call, c: expect(r in c.solvers, r))
     T["GeodesicSolver.__repr__"] = lambda c, s: Spec(obj=lambda c: st.sampled_from(list(c.solvers.values())),
                                                      attr="__repr__")
+
+    def vertex_bound(pname, mesh_of_call):
+        """oob bound of a target (or list of targets) parameter: only for vertex ids (a pair's face may
+        exceed the vertex count)."""
+        def bound(c, call):
+            value = call.get(pname)
+            items = list(value) if isinstance(value, (list, tuple, np.ndarray)) and pname.endswith("s") else [value]
+            if not items or not all(is_int(v) for v in items):
+                raise ValueError("not vertex ids")
+            return mesh_of_call(c, call).n_vertices
+        return bound
+
+    def check_path(r, mesh):
+        expect(isinstance(r, G.GeodesicPath), repr(r))
+        k = len(r)
+        expect(k >= 1 and r.points.shape == (k, 3) and np.isfinite(r.points).all(), f"points {r.points.shape}")
+        expect(r.faces.shape == (k,) and r.faces.dtype == np.int32 and r.faces.min() >= 0
+               and r.faces.max() < mesh.n_faces, f"faces {r.faces}")
+        expect(r.barycentric.shape == (k, 3) and np.allclose(r.barycentric.sum(axis=1), 1.0), "barycentric")
+        expect(math.isfinite(r.length) and r.length >= 0, repr(r.length))
+
+    def check_solver_path(r, call, c):
+        check_path(r, call.obj.mesh)
+        src, tgt = call.get("source"), call.get("target")
+        if call.obj.method == "exact" and is_int(src) and is_int(tgt):
+            d = call.obj.distance(src)[int(tgt)]
+            expect(r.exact and abs(r.length - d) <= 1e-12 * max(1.0, d), f"length {r.length}, distance {d}")
+
+    T["GeodesicSolver.path"] = lambda c, s: Spec(
+        obj=lambda c: st.sampled_from(list(c.solvers.values())), attr="path",
+        args=[("source", s.source(c.mesh)), ("target", s.target(c.mesh))], kw={"progress": s.progress},
+        neg=("source", "target"),
+        oob={"source": lambda c, call: call.obj.mesh.n_vertices,
+             "target": vertex_bound("target", lambda c, call: call.obj.mesh)},
+        check=check_solver_path)
+
+    def check_solver_paths(r, call, c):
+        expect(isinstance(r, list) and len(r) == len(list(call.get("targets"))), repr(r))
+        for path in r:
+            check_path(path, call.obj.mesh)
+    T["GeodesicSolver.paths"] = lambda c, s: Spec(
+        obj=lambda c: st.sampled_from(list(c.solvers.values())), attr="paths",
+        args=[("source", s.source(c.mesh)),
+              ("targets", s.p(st.one_of(st.lists(valid_of(s.target(c.mesh)), max_size=3),
+                                        st.builds(lambda xs: np.array(xs, dtype=np.int64),
+                                                  st.lists(st.integers(0, c.mesh.n_vertices - 1), max_size=3))),
+                              st.lists(full_of(s.target(c.mesh)), max_size=3)))],
+        kw={"progress": s.progress}, neg=("source", "targets"),
+        oob={"source": lambda c, call: call.obj.mesh.n_vertices,
+             "targets": vertex_bound("targets", lambda c, call: call.obj.mesh)},
+        check=check_solver_paths)
+    T["geodesic_path"] = lambda c, s: Spec(
+        fn("geodesic_path"), [("mesh", pick(s, [c.mesh], [None, c.solvers["heat"], "mesh.off", c.patch])),
+                              ("a", s.source(c.mesh)), ("b", s.target(c.mesh))],
+        kw={"method": s.method, "progress": s.progress}, neg=("a", "b"),
+        oob={"a": lambda c, call: call.get("mesh").n_vertices,
+             "b": vertex_bound("b", lambda c, call: call.get("mesh"))},
+        check=lambda r, call, c: check_path(r, call.get("mesh")))
+
+    def check_path_attr(attr):
+        def check(r, call, c):
+            path = call.obj
+            if attr in ("points", "barycentric"):
+                expect(r.shape == (len(path), 3) and r.dtype == np.float64 and not r.flags.writeable, f"{attr} {r.shape}")
+            elif attr == "faces":
+                expect(r.shape == (len(path),) and r.dtype == np.int32 and not r.flags.writeable, f"faces {r.shape}")
+            elif attr == "length":
+                expect(math.isfinite(r) and r >= 0, repr(r))
+            elif attr == "exact":
+                expect(isinstance(r, bool), repr(r))
+            elif attr == "source":
+                expect(isinstance(r, G.Source) and len(r) == 1, repr(r))
+        return check
+    for attr in ("barycentric", "exact", "faces", "length", "points", "source", "__len__", "__repr__"):
+        T[f"GeodesicPath.{attr}"] = (lambda attr: lambda c, s: Spec(
+            obj=lambda c: st.sampled_from(c.geo_paths), attr=attr, prop=not attr.startswith("__"),
+            check=check_path_attr(attr)))(attr)
     T["geodesic_distance"] = lambda c, s: Spec(
         fn("geodesic_distance"), [("mesh", pick(s, [c.mesh], [None, c.solvers["heat"], "mesh.off", c.patch])),
                                   ("source", s.source(c.mesh))], kw={"method": s.method},
@@ -1260,6 +1349,9 @@ class Fixtures:
         self.curves = [self.crest[0], name(self.crest[0].source, "crest[0].source"),
                        name(gics.polyline([int(x) for x in self.torus.E[0]], self.torus), "torus_polyline")]
         self.all_sources = self.sources[id(self.mesh)] + [self.curves[1]]
+        self.geo_paths = [name(gics.geodesic_path(self.mesh, 0, 100), "geodesic_path(mesh, 0, 100)"),
+                          name(self.patch_solver.path(3, (7, [0.2, 0.3])), "patch_solver.path(3, (7, [0.2, 0.3]))"),
+                          name(self.solvers["exact"].path(5, 5), "solver_exact.path(5, 5)")]
         self.signatures = [
             name(gics.signature(self.mesh, 0, samples=16), "signature(mesh, 0, samples=16)"),
             name(gics.signature(self.solvers["heat"], 5), "signature(solver_heat, 5)"),

@@ -7,6 +7,7 @@ The whole core in-process, with numpy arrays in and out::
     mesh = gics.read_mesh("man.off")
     solver = gics.GeodesicSolver(mesh, method="exact")
     d = solver.distance(gics.vertex(0))              # (n,) float64
+    path = solver.path(0, 1000)                      # GeodesicPath: .points (k, 3), .length
     sig = gics.signature(solver, gics.vertex(0))     # radii, lengths, components, dmax
     desc = gics.descriptors(mesh, method="heat")     # (n, 100) float32 matrix
     heat = gics.distance_map(sig, desc)              # D_GICS to every vertex
@@ -41,6 +42,7 @@ from ._gics import (  # noqa: F401  (re-exported)
     Descriptors,
     Error,
     FormatError,
+    GeodesicPath,
     GeodesicSolver,
     InternalError,
     InvalidArgument,
@@ -62,6 +64,7 @@ from ._gics import (  # noqa: F401  (re-exported)
     evaluate,
     evaluate_queries,
     geodesic_distance,
+    geodesic_path,
     hks,
     hog,
     identity_correspondence,

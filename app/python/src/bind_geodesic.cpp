@@ -21,20 +21,6 @@
 namespace gics::python {
 namespace {
 
-SurfacePoint make_point(int face, py::handle bary_in) {
-  if (face < 0)
-    throw InvalidArgument("face " + std::to_string(face) + " is out of range (negative)");
-  const auto b = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(bary_in);
-  if (!b || !(b.size() == 2 || b.size() == 3) || b.ndim() != 1)
-    throw InvalidArgument("bary must hold 3 barycentric coordinates (or 2: b2 = 1 - b0 - b1)");
-  SurfacePoint p;
-  p.face = face;
-  const double* d = b.data();
-  p.bary = b.size() == 3 ? Eigen::Vector3d(d[0], d[1], d[2])
-                         : Eigen::Vector3d(d[0], d[1], 1.0 - d[0] - d[1]);
-  return p;
-}
-
 std::string describe(const SourceElement& e) {
   std::ostringstream out;
   if (const int* v = std::get_if<int>(&e)) {

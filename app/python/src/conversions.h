@@ -68,6 +68,10 @@ std::shared_ptr<PyMesh> mesh_of(py::handle mesh_or_solver);
 /// was given, InvalidArgument on a negative or huge id.
 Source to_source(py::handle object);
 
+/// gics.SurfacePoint(face, bary): bary holds 3 barycentrics, or 2 (b2 = 1 - b0 - b1). Throws
+/// InvalidArgument on a negative face or a bary of another size (the mesh checks the rest).
+SurfacePoint make_point(int face, py::handle bary);
+
 /// Whether `object` is a Python int (not a bool) or a numpy integer scalar.
 bool is_integer(py::handle object);
 

@@ -59,6 +59,7 @@ PYBIND11_MODULE(_gics, m) {
   bind_errors(m);
   bind_mesh(m);
   bind_geodesic(m);
+  bind_geodesic_path(m);
   bind_signature(m);
   bind_sampled_map(m);
   bind_baselines(m);

@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <queue>
 #include <string>
@@ -183,7 +183,8 @@ class Descent {
     for (const int f : faces_of(s))
       for (const int i : face_pieces_[static_cast<std::size_t>(f)]) {
         const double dist = (nearest_on(pieces_[static_cast<std::size_t>(i)], x) - x).norm();
-        if (dist < best_distance) best_distance = dist, best = &pieces_[static_cast<std::size_t>(i)];
+        if (dist < best_distance)
+          best_distance = dist, best = &pieces_[static_cast<std::size_t>(i)];
       }
     return best;
   }
@@ -195,7 +196,8 @@ class Descent {
     for (const int f : faces_of(s)) {
       const Vec3 b = bary_of(f, y);
       const double error = -std::min(b.minCoeff(), 0.0);
-      if (error < best_error) best_error = error, best = {f, b.cwiseMax(0.0) / b.cwiseMax(0.0).sum()};
+      if (error < best_error)
+        best_error = error, best = {f, b.cwiseMax(0.0) / b.cwiseMax(0.0).sum()};
     }
     return best;
   }
@@ -203,7 +205,8 @@ class Descent {
   Vec3 bary_of(int f, const Vec3& y) const {
     const Vec3 p0 = corner(f, 0), e1 = corner(f, 1) - p0, e2 = corner(f, 2) - p0, r = y - p0;
     const double a = e1.dot(e1), b = e1.dot(e2), c = e2.dot(e2), det = a * c - b * b;
-    const double u = (c * r.dot(e1) - b * r.dot(e2)) / det, v = (a * r.dot(e2) - b * r.dot(e1)) / det;
+    const double u = (c * r.dot(e1) - b * r.dot(e2)) / det,
+                 v = (a * r.dot(e2) - b * r.dot(e1)) / det;
     return {1.0 - u - v, u, v};
   }
 
@@ -219,9 +222,9 @@ class Descent {
     for (int i = 0; i < 3; ++i) {
       const double di = d_[mesh_.F()(f, i)];
       if (!std::isfinite(di)) return false;
-      grad_phi[static_cast<std::size_t>(i)] =
-          n.cross(p[static_cast<std::size_t>((i + 2) % 3)] - p[static_cast<std::size_t>((i + 1) % 3)]) /
-          (twice_area * twice_area);
+      grad_phi[static_cast<std::size_t>(i)] = n.cross(p[static_cast<std::size_t>((i + 2) % 3)] -
+                                                      p[static_cast<std::size_t>((i + 1) % 3)]) /
+                                              (twice_area * twice_area);
       g += di * grad_phi[static_cast<std::size_t>(i)];
     }
     slope = g.norm();
@@ -257,7 +260,8 @@ class Descent {
       bool enters = true;  // a zero barycentric must not fall
       for (int i = 0; i < 3; ++i)
         if (b[i] == 0.0 && rate[i] < 0.0) enters = false;
-      if (enters && slope > best_slope) best_face = f, best_b = b, best_rate = rate, best_slope = slope;
+      if (enters && slope > best_slope)
+        best_face = f, best_b = b, best_rate = rate, best_slope = slope;
     }
     if (best_face >= 0) return leave(best_face, best_b, best_rate);
     // A valley edge (or a flat face): to the lowest corner with positive weight below here.

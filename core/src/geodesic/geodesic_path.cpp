@@ -76,7 +76,8 @@ class Tracer {
     }
     path.length = length;
     path.points.reserve(spots.size());
-    for (auto it = spots.rbegin(); it != spots.rend(); ++it) path.points.push_back({it->face, it->bary});
+    for (auto it = spots.rbegin(); it != spots.rend(); ++it)
+      path.points.push_back({it->face, it->bary});
     return path;
   }
 
@@ -141,7 +142,8 @@ class Tracer {
     for (int g = layout_.face_halfedge[static_cast<std::size_t>(s.face)], k = 0; k < 3;
          ++k, g = he(g).next) {
       if (s.bary[(k + 2) % 3] != 0.0) continue;  // not on halfedge k
-      const int opposite = he(g).opposite, face = layout_.face_of[static_cast<std::size_t>(opposite)];
+      const int opposite = he(g).opposite,
+                face = layout_.face_of[static_cast<std::size_t>(opposite)];
       if (face < 0) continue;
       Eigen::Vector3d b = Eigen::Vector3d::Zero();
       for (int o = layout_.face_halfedge[static_cast<std::size_t>(face)], j = 0; j < 3;
@@ -173,7 +175,8 @@ class Tracer {
                     vertex_spot(e.from)});
         // Back along the ray of a window entering the face across this edge.
         const double slack = kSlack * e.length;
-        const auto first = static_cast<std::size_t>(data_.window_offsets[static_cast<std::size_t>(g)]),
+        const auto first =
+                       static_cast<std::size_t>(data_.window_offsets[static_cast<std::size_t>(g)]),
                    last = static_cast<std::size_t>(
                        data_.window_offsets[static_cast<std::size_t>(g) + 1]);
         for (std::size_t i = first; i < last; ++i) {

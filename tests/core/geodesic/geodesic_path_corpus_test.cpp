@@ -43,7 +43,8 @@ int index_of_max(const Eigen::Vector3d& b) {
 TEST(ExactPathCorpus, EqualsTheFieldAndCgal) {
   GICS_REQUIRE_DATA();
   int meshes = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::data_dir() / "single")) {
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(test::data_dir() / "single")) {
     const std::string ext = entry.path().extension().string();
     if (ext != ".off" && ext != ".obj" && ext != ".ply") continue;
     const Mesh mesh = load_mesh(entry.path()).mesh;

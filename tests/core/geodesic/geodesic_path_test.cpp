@@ -13,8 +13,8 @@
 #include "cgal_geodesic.h"
 #include "test_paths.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <numbers>
@@ -91,7 +91,8 @@ TEST(ExactPath, CylinderUnrolls) {
     expect_well_formed(mesh, path, vertex_point(mesh, v));
     const double dz = mesh.V()(v, 2) - mesh.V()(2 * ring, 2);
     const double around = std::min(i, n - i) * chord;
-    EXPECT_NEAR(path.length, std::hypot(around, dz), kRel * std::hypot(around, dz)) << j << "," << i;
+    EXPECT_NEAR(path.length, std::hypot(around, dz), kRel * std::hypot(around, dz))
+        << j << "," << i;
   }
 }
 
@@ -156,7 +157,8 @@ TEST(ExactPath, EverySourceKind) {
   const Mesh mesh = procedural::icosphere(1.0, 3);
   const ExactSolver solver(mesh);
   const SurfacePoint p{17, Eigen::Vector3d(0.2, 0.5, 0.3)};
-  const SurfacePolyline line{{{40, Eigen::Vector3d(0.6, 0.2, 0.2)}, {40, Eigen::Vector3d(0.2, 0.2, 0.6)}}};
+  const SurfacePolyline line{
+      {{40, Eigen::Vector3d(0.6, 0.2, 0.2)}, {40, Eigen::Vector3d(0.2, 0.2, 0.6)}}};
   const std::vector<Source> sources{Source::vertex(5), Source::point(p), Source::polyline(line),
                                     Source{{SourceElement(100), SourceElement(p)}}};
   for (const Source& source : sources) {
@@ -211,8 +213,8 @@ TEST(ExactPath, EqualsItsFieldOnEveryBundledMesh) {
     const SurfacePoint p{mesh.n_faces() / 3, Eigen::Vector3d(0.25, 0.25, 0.5)};
     const SurfacePolyline line{{{mesh.n_faces() / 2, Eigen::Vector3d(0.8, 0.1, 0.1)},
                                 {mesh.n_faces() / 2, Eigen::Vector3d(0.1, 0.1, 0.8)}}};
-    for (const Source& source : {Source::vertex(mesh.n_vertices() / 5), Source::point(p),
-                                 Source::polyline(line)}) {
+    for (const Source& source :
+         {Source::vertex(mesh.n_vertices() / 5), Source::point(p), Source::polyline(line)}) {
       const ExactField field = solver.solve_field(source);
       for (const SurfacePoint& t : random_points(mesh, 100, 21)) {
         const GeodesicPath path = exact_path(field, t);
@@ -274,14 +276,16 @@ TEST(DescentPath, ApproximatesTheStraightSegmentOnAPlane) {
   for (const Method method : {Method::heat, Method::fmm, Method::exact}) {
     const std::unique_ptr<GeodesicSolver> solver = make_solver(mesh, method);
     const std::vector<SurfacePoint> targets = random_points(mesh, 10, 4);
-    const std::vector<GeodesicPath> paths = geodesic_paths(*solver, Source::vertex(source), targets);
+    const std::vector<GeodesicPath> paths =
+        geodesic_paths(*solver, Source::vertex(source), targets);
     for (std::size_t i = 0; i < targets.size(); ++i) {
       expect_well_formed(mesh, paths[i], targets[i]);
       EXPECT_EQ(paths[i].exact, method == Method::exact);
       const double straight = (position(mesh, targets[i]) - s).norm();
       EXPECT_GE(paths[i].length, straight * (1.0 - 1e-12));
       // A descent of a field accurate to a few percent on this grid zigzags a little.
-      EXPECT_LT(paths[i].length, straight * 1.05 + 2.0 * mesh.mean_edge_length()) << to_string(method);
+      EXPECT_LT(paths[i].length, straight * 1.05 + 2.0 * mesh.mean_edge_length())
+          << to_string(method);
       EXPECT_LT((path_positions(mesh, paths[i]).row(0).transpose() - s).norm(), 1e-12);
     }
   }

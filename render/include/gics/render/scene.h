@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // What the renderer draws: shapes laid out in a grid of cells, each with its own quantities
-// (a per-vertex scalar, curves, point markers), one scalar style shared by all shapes (so one
-// colorbar reads every cell), cameras and overlays. Plain data with version counters: the
+// (a per-vertex scalar, curves, point markers, text labels), one scalar style shared by all shapes
+// (so one colorbar reads every cell), cameras and overlays. Plain data with version counters: the
 // renderer re-uploads a buffer only when its version changed (STYLE.md §11–12).
 #pragma once
 
@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace gics {
@@ -57,6 +58,14 @@ struct Marker {
   float size_px = 12.0f;
 };
 
+/// Text anchored at a point of the shape (a measured path's length at its midpoint), drawn with
+/// the overlays over the shape's cell, in a box edged in `color` so it reads on any colormap.
+struct Label {
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();
+  std::string text;
+  Rgba color{0.1f, 0.1f, 0.1f, 1.0f};
+};
+
 /// One shape and its quantities. Setters bump the version the renderer checks.
 class ShapeView {
  public:
@@ -84,6 +93,9 @@ class ShapeView {
   const std::vector<Curve>& curves() const { return curves_; }
   void set_markers(std::vector<Marker> markers);
   const std::vector<Marker>& markers() const { return markers_; }
+  /// Drawn by the overlay pass each frame: nothing is uploaded, so no version.
+  void set_labels(std::vector<Label> labels) { labels_ = std::move(labels); }
+  const std::vector<Label>& labels() const { return labels_; }
 
   std::uint64_t scalar_version() const { return scalar_version_; }
   std::uint64_t curves_version() const { return curves_version_; }
@@ -109,6 +121,7 @@ class ShapeView {
   std::vector<float> scalar_;
   std::vector<Curve> curves_;
   std::vector<Marker> markers_;
+  std::vector<Label> labels_;
   std::uint64_t scalar_version_ = 0, curves_version_ = 0, markers_version_ = 0;
 };
 
