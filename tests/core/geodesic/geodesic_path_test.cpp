@@ -45,7 +45,9 @@ std::vector<SurfacePoint> random_points(const Mesh& mesh, int count, unsigned se
 /// of the segments in space.
 void expect_well_formed(const Mesh& mesh, const GeodesicPath& path, const SurfacePoint& target) {
   ASSERT_TRUE(path.reachable());
-  if (path.points.size() >= 2) EXPECT_NO_THROW(validate(Source::polyline({path.points}), mesh));
+  if (path.points.size() >= 2) {
+    EXPECT_NO_THROW(validate(Source::polyline({path.points}), mesh));
+  }
   EXPECT_EQ(path.points.back().face, target.face);
   EXPECT_TRUE(path.points.back().bary.isApprox(target.bary, 1e-12));
   const Eigen::MatrixX3d x = path_positions(mesh, path);
