@@ -222,6 +222,15 @@ if(GICS_BUILD_VIEWER)
   gics_add_viewer_test(viewer_widgets_test SOURCES app/viewer_widgets_test.cpp
                        ENVIRONMENT QT_QPA_PLATFORM=offscreen)
   find_program(XVFB_RUN xvfb-run)
+  # --help and --version print and exit without a display (no platform plugin is loaded).
+  foreach(_flag help version)
+    add_test(NAME viewer_${_flag}_without_display
+             COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM
+                     $<TARGET_FILE:gics-viewer> spot.obj --${_flag})
+    set_tests_properties(viewer_${_flag}_without_display PROPERTIES LABELS fast TIMEOUT 60)
+  endforeach()
+  set_tests_properties(viewer_help_without_display PROPERTIES PASS_REGULAR_EXPRESSION "--screenshot")
+  set_tests_properties(viewer_version_without_display PROPERTIES PASS_REGULAR_EXPRESSION "gics-viewer [0-9]")
   if(XVFB_RUN)
     gics_add_viewer_test(viewer_test SOURCES app/viewer_test.cpp
                          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)

@@ -14,6 +14,7 @@
 #include <QRegularExpression>
 
 #include <cstdio>
+#include <memory>
 
 #ifndef GICS_VIEWER_RESOURCES
 #define GICS_VIEWER_RESOURCES ""
@@ -37,9 +38,14 @@ int main(int argc, char** argv) {
   // gics::render needs an OpenGL 3.3 core context; ask before the application exists.
   gics::viewer::Viewport::request_gl_format();
 
+  // --help and --version print and exit: they need no display, so no QApplication (whose
+  // platform plugin would abort without one), wherever they stand on the command line.
+  bool info_only = false;
+  for (int i = 1; i < argc; ++i)
+    for (const char* flag : {"-h", "--help", "--help-all", "-v", "--version"})
+      info_only = info_only || QString(argv[i]) == flag;
   // Without a display Qt would abort; say what to do instead (`gics render` needs none).
-  const bool wants_help = argc > 1 && (QString(argv[1]) == "--help" || QString(argv[1]) == "-h");
-  if (!wants_help && qEnvironmentVariableIsEmpty("DISPLAY") &&
+  if (!info_only && qEnvironmentVariableIsEmpty("DISPLAY") &&
       qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
       qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
     std::fprintf(
@@ -48,7 +54,9 @@ int main(int argc, char** argv) {
         "xvfb-run for screenshots, or render the scene with `gics render MESH... -o FILE.png`\n");
     return 1;
   }
-  QApplication app(argc, argv);
+  const std::unique_ptr<QCoreApplication> app = info_only
+                                                    ? std::make_unique<QCoreApplication>(argc, argv)
+                                                    : std::make_unique<QApplication>(argc, argv);
   QCoreApplication::setOrganizationName("gics");
   QCoreApplication::setApplicationName("gics-viewer");
   QCoreApplication::setApplicationVersion(GICS_VERSION);
@@ -90,7 +98,7 @@ int main(int argc, char** argv) {
       "N", "auto");
   parser.addOptions({pick, screenshot, size, window_shot, plot, crest, match_curve, soft_map,
                      map_samples, log, quit});
-  parser.process(app);
+  parser.process(*app);
 
   gics::viewer::Script script;
   script.pick = parser.value(pick);
@@ -143,5 +151,5 @@ int main(int argc, char** argv) {
   window.show();
   window.open_files(meshes);
   if (scripted) window.run_script(script);
-  return app.exec();
+  return app->exec();
 }
