@@ -83,6 +83,7 @@ CLI::Option* add_method_option(CLI::App* cmd, std::string& method) {
 }
 
 void add_work_limit_options(CLI::App& top, app::WorkLimits& limits) {
+  limits.read.limit_option = "--max-faces";  // what the readers' refusals tell the user to raise
   top.add_option("--max-faces", limits.read.max_faces,
                  "Refuse mesh files that declare more faces (or vertices) than this, before "
                  "reading them")

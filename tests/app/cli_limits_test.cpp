@@ -230,6 +230,7 @@ TEST(CliLimits, MaxFacesReachesTheReadersBeforeOrAfterTheCommand) {
     const auto r = run_command(gics(args));
     EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
     EXPECT_NE(r.err.find("100"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(raise it with --max-faces)"), std::string::npos) << r.err;
   }
   EXPECT_EQ(run_command(gics("info " + torus().string() + " --max-faces 480")).exit_code, 0);
   EXPECT_EQ(run_command(gics("info " + torus().string() + " --max-faces 0")).exit_code, 2);

@@ -280,3 +280,13 @@ def test_mesh_arrays_are_read_only_views(spot):
             a.setflags(write=True)
     # Views of the mesh's own memory: the same buffer each time.
     assert spot.V.__array_interface__["data"][0] == spot.V.__array_interface__["data"][0]
+
+
+def test_a_refused_face_count_names_max_faces_not_the_cli_option(tmp_path):
+    # The readers named the CLI's --max-faces, which Python does not have.
+    path = tmp_path / "t.off"
+    path.write_text("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+    with pytest.raises(gics.FormatError) as info:
+        gics.read_mesh(str(path), max_faces=3)
+    assert "(raise it with max_faces=)" in str(info.value)
+    assert "--max-faces" not in str(info.value)

@@ -267,6 +267,7 @@ Arrays (V, F, E, areas, ...) are read-only views into the mesh, not copies. Mesh
         app::WorkLimits limits = python_limits();
         if (max_faces < 1) throw InvalidArgument("max_faces must be at least 1");
         limits.read.max_faces = max_faces;
+        limits.read.limit_option = "max_faces=";
         BuiltMesh built = run_long(progress, [&](const Progress& p) {
           limits.read.progress = p;
           return app::load_input_mesh(limits, path.string(), options);

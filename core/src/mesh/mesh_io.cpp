@@ -28,7 +28,7 @@ void check_size(const std::string& name, const detail::RegularFile& file,
   else
     message += format_bytes(static_cast<double>(bound)) + " a mesh of at most " +
                std::to_string(limits.max_faces) + " faces can take (" +
-               std::to_string(ReadLimits::kBytesPerFace) + " bytes a face; raise the face limit)";
+               std::to_string(ReadLimits::kBytesPerFace) + " bytes a face)" + limits.raise_hint();
   throw IoError(message);
 }
 
@@ -49,6 +49,10 @@ std::uint64_t ReadLimits::byte_limit() const {
   const auto faces = static_cast<std::uint64_t>(max_faces);
   constexpr std::uint64_t most = std::numeric_limits<std::uint64_t>::max();
   return faces > most / kBytesPerFace ? most : faces * kBytesPerFace;
+}
+
+std::string ReadLimits::raise_hint() const {
+  return limit_option.empty() ? std::string() : " (raise it with " + limit_option + ")";
 }
 
 PolygonSoup read_polygon_soup(const std::filesystem::path& path, const ReadLimits& limits) {

@@ -21,7 +21,7 @@ PolygonSoup read_obj(const std::string& path, const std::string& text, const Rea
                             "' is not a number");
       if (static_cast<long long>(soup.points.size()) >= limits.max_faces)
         throw FormatError(at(path, lines.line()) + "more than " + std::to_string(limits.max_faces) +
-                          " vertices, the limit (see --max-faces)");
+                          " vertices, the limit" + limits.raise_hint());
       soup.points.push_back(p);
     } else if (t[0] == "f") {
       std::vector<long long> polygon;
@@ -43,7 +43,7 @@ PolygonSoup read_obj(const std::string& path, const std::string& text, const Rea
                           " corners; a face needs at least 3");
       if (static_cast<long long>(soup.polygons.size()) >= limits.max_faces)
         throw FormatError(at(path, lines.line()) + "more than " + std::to_string(limits.max_faces) +
-                          " faces, the limit (see --max-faces)");
+                          " faces, the limit" + limits.raise_hint());
       soup.polygons.push_back(std::move(polygon));
       face_lines.push_back(lines.line());
     }

@@ -105,7 +105,7 @@ PolygonSoup read_off_binary(const std::string& path, std::string_view data, size
       throw FormatError(path + ": the header declares " + std::to_string(c->vertices) +
                         " vertices and " + std::to_string(c->faces) +
                         " faces, more than the limit of " + std::to_string(limits.max_faces) +
-                        " (see --max-faces)");
+                        limits.raise_hint());
   if (!big_fits) return read_data(path, data, offset, false, vertex_floats, limits.progress);
   try {
     return read_data(path, data, offset, true, vertex_floats, limits.progress);

@@ -51,7 +51,7 @@ PolygonSoup read_off(const std::string& path, const std::string& text, const Rea
   if (nv > limits.max_faces || nf > limits.max_faces)
     throw FormatError(at(path, lines.line()) + "the header declares " + std::to_string(nv) +
                       " vertices and " + std::to_string(nf) + " faces, more than the limit of " +
-                      std::to_string(limits.max_faces) + " (see --max-faces)");
+                      std::to_string(limits.max_faces) + limits.raise_hint());
 
   PolygonSoup soup;
   // Reserve no more than the text can hold: a vertex line takes at least 6 bytes ("0 0 0\n"),

@@ -291,7 +291,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& text, const Rea
     if (e.count > limits.max_faces)
       throw FormatError(at(path, e.line) + "the header declares " + std::to_string(e.count) + " " +
                         e.name.substr(0, 40) + " elements, more than the limit of " +
-                        std::to_string(limits.max_faces) + " (see --max-faces)");
+                        std::to_string(limits.max_faces) + limits.raise_hint());
     const long long record = min_record_bytes(e, header.format, &e == faces ? corners : -1);
     needed = checked_add(needed, checked_multiply(e.count, record));
   }

@@ -96,7 +96,7 @@ long long check_ascii_stl(const std::string& path, const std::string& text,
         throw FormatError(at(path, lines.line()) + "malformed: 'facet normal' needs three numbers");
       if (++facets > limits.max_faces)
         throw FormatError(at(path, lines.line()) + "more than " + std::to_string(limits.max_faces) +
-                          " facets, the limit (see --max-faces)");
+                          " facets, the limit" + limits.raise_hint());
       expect = Expect::outer_loop;
     } else if (expect == Expect::outer_loop && k == "outer" && t.size() == 2 && t[1] == "loop") {
       expect = Expect::vertex;
@@ -162,7 +162,7 @@ PolygonSoup read_stl(const std::string& path, const std::string& text, const Rea
   if (count > limits.max_faces)
     throw FormatError(path + ": the binary STL header declares " + std::to_string(count) +
                       " triangles, more than the limit of " + std::to_string(limits.max_faces) +
-                      " (see --max-faces)");
+                      limits.raise_hint());
   return read_with_openmesh(path);
 }
 

@@ -157,10 +157,11 @@ TEST(ReadBounds, AFileAboveTheByteBoundIsRefusedWithItsSizeAndTheBound) {
       "padded.off", tetra_off + "#" + std::string(1024 - tetra_off.size(), 'x'));
   ReadLimits faces;
   faces.max_faces = 2;
-  expect_refused_at_once(
-      padded, faces,
-      {"the file is 1.0 KiB (1025 bytes)",
-       "more than the 1.0 KiB a mesh of at most 2 faces can take", "raise the face limit"});
+  faces.limit_option = "--max-faces";
+  expect_refused_at_once(padded, faces,
+                         {"the file is 1.0 KiB (1025 bytes)",
+                          "more than the 1.0 KiB a mesh of at most 2 faces can take",
+                          "(512 bytes a face) (raise it with --max-faces)"});
 }
 
 TEST(ReadBounds, AHugeSparseFileIsRefusedBeforeAByteOfItIsRead) {
@@ -170,7 +171,7 @@ TEST(ReadBounds, AHugeSparseFileIsRefusedBeforeAByteOfItIsRead) {
   expect_refused_at_once(path, {},
                          {"the file is 60 GiB (64424509440 bytes)",
                           "more than the 48 GiB a mesh of at most 100000000 faces can take "
-                          "(512 bytes a face; raise the face limit)"});
+                          "(512 bytes a face)"});
 }
 
 // ---- Progress and cancellation, in every format.

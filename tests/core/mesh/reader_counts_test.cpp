@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace gics {
 namespace {
@@ -210,19 +212,40 @@ TEST(AsciiOffReader, RefusesCountsTheBytesCannotHoldWithoutReservingThem) {
 }
 
 TEST(ReadLimits, EveryReaderRefusesMoreFacesThanTheCeiling) {
-  const ReadLimits three{3};
-  expect_refused("l.ply", ascii_ply(), {"limit of 3", "--max-faces"}, three);
-  expect_refused("l.off",
-                 "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
-                 {"limit of 3"}, three);
-  expect_refused("lb.off", binary_off(true), {"limit of 3"}, three);
+  ReadLimits three{3};
+  three.limit_option = "--max-faces";
+  const char* hint = "(raise it with --max-faces)";
+  expect_refused("l.ply", ascii_ply(), {"limit of 3", hint}, three);
+  const std::string off =
+      "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  expect_refused("l.off", off, {"limit of 3", hint}, three);
+  expect_refused("lb.off", binary_off(true), {"limit of 3", hint}, three);
   expect_refused("l.obj",
                  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n",
-                 {"limit (see --max-faces)"}, three);
+                 {"the limit (raise it with --max-faces)"}, three);
   std::string stl(80, ' ');
   put(stl, std::uint32_t{4}, false);
   stl.append(4 * 50, '\0');
-  expect_refused("l.stl", stl, {"4 triangles", "limit of 3"}, three);
+  expect_refused("l.stl", stl, {"4 triangles", "limit of 3", hint}, three);
+}
+
+TEST(ReadLimits, RefusalsNameNoOptionTheCallerDoesNotHave) {
+  // The viewer has no --max-faces: without a limit_option the message names none (it named
+  // the CLI's option everywhere before).
+  const ReadLimits three{3};
+  const std::string off =
+      "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"n.off", off}, {"n.ply", ascii_ply()}, {"nb.off", binary_off(true)}}) {
+    try {
+      const std::filesystem::path path = test::write_temp_file(name, text);
+      (void)read_polygon_soup(path, three);
+      ADD_FAILURE() << name << " was read";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).find("--max-faces"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("limit of 3"), std::string::npos) << e.what();
+    }
+  }
 }
 
 /// An ASCII STL tetrahedron, one facet per 7 lines after the "solid" line.

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <ostream>
+#include <string>
 
 namespace gics {
 
@@ -41,8 +42,14 @@ struct ReadLimits {
   /// gics::Cancelled. Called on the reading thread. Empty: nothing is polled.
   Progress progress{};
 
+  /// How the user of a front end raises max_faces ("--max-faces" in the CLI, "max_faces=" in
+  /// Python): the refusals name it. Empty: they name none (the viewer has no such setting).
+  std::string limit_option;
+
   /// max_bytes, or max_faces × kBytesPerFace (saturated) when it is 0.
   std::uint64_t byte_limit() const;
+  /// " (raise it with OPTION)", or "" when limit_option is empty: the tail of a refusal.
+  std::string raise_hint() const;
 };
 
 /// Parses a mesh file into a polygon soup without validating its topology.
