@@ -27,3 +27,20 @@ endforeach()
 
 gics_add_bench(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE gics::render PkgConfig::EPOXY)
+
+# The exact-geodesics peers whose code is public, raced in one run (exact_peers_bench.cpp):
+# built from source trees the user points to, never vendored into ours.
+set(GICS_PEER_VTP_DIR "" CACHE PATH
+    "Source tree of VTP (github.com/YipengQin/VTP_source_code) for bench/exact_peers_bench")
+if(GICS_PEER_VTP_DIR AND EXISTS "${GICS_PEER_VTP_DIR}/geodesic_algorithm_exact.h")
+  gics_add_bench(exact_peers_bench exact_peers_bench.cpp)
+  # SYSTEM: the peer's own warnings are not ours to fix.
+  target_include_directories(exact_peers_bench SYSTEM PRIVATE "${GICS_PEER_VTP_DIR}")
+  message(STATUS "bench/exact_peers_bench: VTP from ${GICS_PEER_VTP_DIR}")
+elseif(GICS_PEER_VTP_DIR)
+  message(WARNING "GICS_PEER_VTP_DIR=${GICS_PEER_VTP_DIR} holds no geodesic_algorithm_exact.h: "
+                  "bench/exact_peers_bench skipped")
+else()
+  message(STATUS "bench/exact_peers_bench skipped: configure with -DGICS_PEER_VTP_DIR=<VTP's "
+                 "source tree> to race VTP")
+endif()
