@@ -32,15 +32,34 @@ target_link_libraries(render_bench PRIVATE gics::render PkgConfig::EPOXY)
 # built from source trees the user points to, never vendored into ours.
 set(GICS_PEER_VTP_DIR "" CACHE PATH
     "Source tree of VTP (github.com/YipengQin/VTP_source_code) for bench/exact_peers_bench")
+set(GICS_PEER_GC_DIR "" CACHE PATH
+    "Source tree of geometry-central (github.com/nmwsharp/geometry-central, with deps/happly) for bench/exact_peers_bench")
+set(_gics_peers "")
 if(GICS_PEER_VTP_DIR AND EXISTS "${GICS_PEER_VTP_DIR}/geodesic_algorithm_exact.h")
-  gics_add_bench(exact_peers_bench exact_peers_bench.cpp)
-  # SYSTEM: the peer's own warnings are not ours to fix.
-  target_include_directories(exact_peers_bench SYSTEM PRIVATE "${GICS_PEER_VTP_DIR}")
-  message(STATUS "bench/exact_peers_bench: VTP from ${GICS_PEER_VTP_DIR}")
+  list(APPEND _gics_peers vtp)
 elseif(GICS_PEER_VTP_DIR)
-  message(WARNING "GICS_PEER_VTP_DIR=${GICS_PEER_VTP_DIR} holds no geodesic_algorithm_exact.h: "
-                  "bench/exact_peers_bench skipped")
+  message(WARNING "GICS_PEER_VTP_DIR=${GICS_PEER_VTP_DIR} holds no geodesic_algorithm_exact.h: VTP left out")
+endif()
+if(GICS_PEER_GC_DIR AND EXISTS "${GICS_PEER_GC_DIR}/include/geometrycentral/surface/exact_geodesics.h")
+  list(APPEND _gics_peers gc)
+  # Its own build, out of `all`: only the bench needs it.
+  add_subdirectory("${GICS_PEER_GC_DIR}" "${CMAKE_BINARY_DIR}/peer-geometry-central" EXCLUDE_FROM_ALL)
+elseif(GICS_PEER_GC_DIR)
+  message(WARNING "GICS_PEER_GC_DIR=${GICS_PEER_GC_DIR} holds no geometry-central: left out")
+endif()
+if(_gics_peers)
+  gics_add_bench(exact_peers_bench exact_peers_bench.cpp)
+  if(vtp IN_LIST _gics_peers)
+    # SYSTEM: the peer's own warnings are not ours to fix.
+    target_include_directories(exact_peers_bench SYSTEM PRIVATE "${GICS_PEER_VTP_DIR}")
+    target_compile_definitions(exact_peers_bench PRIVATE GICS_PEER_VTP=1)
+  endif()
+  if(gc IN_LIST _gics_peers)
+    target_link_libraries(exact_peers_bench PRIVATE geometry-central)
+    target_compile_definitions(exact_peers_bench PRIVATE GICS_PEER_GC=1)
+  endif()
+  message(STATUS "bench/exact_peers_bench: racing ${_gics_peers}")
 else()
-  message(STATUS "bench/exact_peers_bench skipped: configure with -DGICS_PEER_VTP_DIR=<VTP's "
-                 "source tree> to race VTP")
+  message(STATUS "bench/exact_peers_bench skipped: configure with -DGICS_PEER_VTP_DIR=<VTP's tree> "
+                 "and/or -DGICS_PEER_GC_DIR=<geometry-central's tree> to race them")
 endif()
