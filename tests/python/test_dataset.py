@@ -53,7 +53,8 @@ def two_meshes(meshes_dir):
 def local_run(tmp_path_factory, two_meshes):
     """One run on a LocalCluster of 2 worker processes."""
     out = tmp_path_factory.mktemp("dataset") / "out"
-    r = run_dataset("descriptors", *two_meshes, "--out", out, *SAMPLES, "--workers", 2)
+    r = run_dataset("descriptors", *two_meshes, "--out", out, *SAMPLES, "--workers", 2,
+                    "--block", 256)
     assert r.returncode == 0, r.stderr
     return out, r
 
@@ -92,6 +93,57 @@ def test_local_cluster_equals_cli(local_run, cli_outputs, two_meshes):
     assert f"{n_blocks} blocks computed, 0 skipped" in r.stdout
 
 
+def test_small_job_runs_in_process_with_measured_blocks(local_run, two_meshes, tmp_path):
+    """Without --workers or --block: seconds of work, so no cluster (and it says so); blocks
+    sized by the measured cost, kept in plan.json; the same bytes as the CLI."""
+    first, _ = local_run
+    out = tmp_path / "out"
+    r = run_dataset("descriptors", *two_meshes, "--out", out, *SAMPLES)
+    assert r.returncode == 0, r.stderr
+    assert "computing in this process" in r.stderr
+    s = summary_of(out)
+    assert s["scheduler"].startswith("this process") and s["block"] == "auto"
+    for shape in s["shapes"]:
+        plan = json.loads((out / shape["blocks_folder"] / "plan.json").read_text())
+        blocks = plan["blocks"]
+        assert blocks[0][0] == 0 and blocks[-1][1] == shape["vertices"] - 1
+        assert all(b[0] == a[1] + 1 for a, b in zip(blocks, blocks[1:]))  # a tiling
+        assert len(blocks) == shape["blocks"] and shape["computed"] == len(blocks)
+    # Every block but the probe holds at least TASK_SECONDS of work by the measured cost.
+    for shape in s["shapes"]:
+        blocks = json.loads((out / shape["blocks_folder"] / "plan.json").read_text())["blocks"]
+        rows = [b - a + 1 for a, b in blocks[1:]]
+        if len(rows) > 1:
+            assert min(rows) * shape["row_seconds"] >= 1.0
+    for mesh in two_meshes:
+        assert_same_descriptors(out / f"{mesh.stem}.npy", first / f"{mesh.stem}.npy")
+
+    # A rerun keeps the plan (whatever it would measure now), so it resumes: only the missing
+    # block is computed and the bytes are the same.
+    folder = out / s["shapes"][1]["blocks_folder"]
+    last = json.loads((folder / "plan.json").read_text())["blocks"][-1]
+    (folder / f"{last[0]}-{last[1]}.npy").unlink()
+    (out / "elephant.npy").unlink()
+    r = run_dataset("descriptors", *two_meshes, "--out", out, *SAMPLES)
+    assert r.returncode == 0, r.stderr
+    counts = summary_of(out)["counts"]
+    assert (counts["computed"], counts["skipped"]) == (1, counts["blocks"] - 1)
+    assert_same_descriptors(out / "elephant.npy", first / "elephant.npy")
+
+
+def test_even_blocks_tile_and_hold_the_target():
+    from gics.dataset._common import even_blocks
+
+    for first, last, cost in [(0, 0, 1e-3), (0, 4999, 2.3e-4), (800, 4999, 0.03), (0, 9, 5.0)]:
+        blocks = even_blocks(first, last, cost)
+        assert blocks[0][0] == first and blocks[-1][1] == last
+        assert all(b[0] == a[1] + 1 for a, b in zip(blocks, blocks[1:]))
+        sizes = [b - a + 1 for a, b in blocks]
+        assert max(sizes) - min(sizes) <= 1
+        if len(blocks) > 1:
+            assert min(sizes) * cost >= 1.0
+
+
 def test_rerun_computes_only_missing_blocks(local_run, tmp_path):
     first, _ = local_run
     out = tmp_path / "out"
@@ -104,7 +156,7 @@ def test_rerun_computes_only_missing_blocks(local_run, tmp_path):
     for name in ("spot", "elephant"):
         (out / f"{name}.npy").unlink()
     r = run_dataset("descriptors", *(sh["mesh"] for sh in s["shapes"]), "--out", out, *SAMPLES,
-                    "--workers", 2)
+                    "--workers", 2, "--block", 256)
     assert r.returncode == 0, r.stderr
     counts = summary_of(out)["counts"]
     assert counts["computed"] == 3
@@ -113,7 +165,8 @@ def test_rerun_computes_only_missing_blocks(local_run, tmp_path):
         assert_same_descriptors(out / f"{name}.npy", first / f"{name}.npy")
 
     # Everything done: nothing is computed, the files are merged again identically.
-    r = run_dataset("descriptors", *(sh["mesh"] for sh in s["shapes"]), "--out", out, *SAMPLES)
+    r = run_dataset("descriptors", *(sh["mesh"] for sh in s["shapes"]), "--out", out, *SAMPLES,
+                    "--block", 256)
     assert r.returncode == 0, r.stderr
     assert summary_of(out)["counts"]["computed"] == 0
     assert_same_descriptors(out / "spot.npy", first / "spot.npy")
@@ -220,7 +273,10 @@ def dask_cluster(tmp_path):
 
 
 @pytest.mark.filterwarnings("ignore::DeprecationWarning")  # tornado, inside distributed
-def test_external_scheduler_and_workers(dask_cluster, local_run, two_meshes, tmp_path):
+def test_external_scheduler_and_workers(dask_cluster, local_run, cli_outputs, two_meshes,
+                                        tmp_path):
+    """Descriptors on a `dask scheduler` and two one-thread `dask worker` processes: the bytes
+    of `gics descriptors`."""
     first, _ = local_run
     out = tmp_path / "out"
     r = run_dataset("descriptors", *two_meshes, "--out", out, *SAMPLES, "--scheduler",
@@ -231,6 +287,28 @@ def test_external_scheduler_and_workers(dask_cluster, local_run, two_meshes, tmp
     assert s["counts"]["computed"] == s["counts"]["blocks"]
     for mesh in two_meshes:
         assert_same_descriptors(out / f"{mesh.stem}.npy", first / f"{mesh.stem}.npy")
+        assert_same_descriptors(out / f"{mesh.stem}.npy", cli_outputs / f"{mesh.stem}.npy")
+
+
+@pytest.mark.filterwarnings("ignore::DeprecationWarning")
+def test_external_scheduler_eval_equals_gics_eval(dask_cluster, cli, meshes_dir, tmp_path):
+    """eval on the separate scheduler and workers: the CSV curves of `gics eval`, byte for
+    byte, and its numbers."""
+    args = ["--reference", meshes_dir / "spot.obj", "--shapes", meshes_dir / "spot.obj",
+            "-d", "gics:x4", "-d", "hks", "--queries", "60", "--negatives", "20"]
+    subprocess.run([cli, "eval", *args, "--no-cache", "-o", tmp_path / "cli"], check=True,
+                   capture_output=True, timeout=300)
+    r = run_dataset("eval", *args, "--query-block", 20, "--scheduler", dask_cluster,
+                    "-o", tmp_path / "dask")
+    assert r.returncode == 0, r.stderr
+    s = summary_of(tmp_path / "dask")
+    assert s["dataset"]["scheduler"] == dask_cluster and s["dataset"]["workers"] == 2
+    files = sorted(p.relative_to(tmp_path / "cli") for p in (tmp_path / "cli").rglob("*.csv"))
+    assert files
+    for f in files:
+        assert (tmp_path / "cli" / f).read_bytes() == (tmp_path / "dask" / f).read_bytes(), f
+    ours, theirs = s["descriptors"], summary_of(tmp_path / "cli")["descriptors"]
+    assert [d["pooled"] for d in ours] == [d["pooled"] for d in theirs]
 
 
 # --- Faults: a worker killed mid-run, the whole command interrupted ---------------------------

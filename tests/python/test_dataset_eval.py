@@ -73,7 +73,7 @@ def dataset_eval(tmp_path_factory, cats):
     reference, shapes = cats
     out = tmp_path_factory.mktemp("dataset_eval") / "eval"
     r = run_dataset("eval", "--reference", reference, "--shapes", *shapes, *DESCRIPTORS,
-                    *EVAL_ARGS, "--workers", 2, "--query-block", 25, "-o", out)
+                    *EVAL_ARGS, "--workers", 2, "--block", 256, "--query-block", 25, "-o", out)
     assert r.returncode == 0, r.stderr
     return out, r
 
@@ -107,7 +107,8 @@ def test_rerun_computes_only_missing_blocks(dataset_eval, cli_eval, tmp_path):
         f.unlink()
     s0 = summary_of(first)
     r = run_dataset("eval", "--reference", s0["reference"], "--shapes", *s0["shapes"],
-                    *DESCRIPTORS, *EVAL_ARGS, "--workers", 2, "--query-block", 25, "-o", out)
+                    *DESCRIPTORS, *EVAL_ARGS, "--workers", 2, "--block", 256, "--query-block", 25,
+                    "-o", out)
     assert r.returncode == 0, r.stderr
     counts = summary_of(out)["dataset"]["counts"]
     assert (counts["computed"], counts["skipped"]) == (3, counts["blocks"] - 3)
@@ -115,7 +116,7 @@ def test_rerun_computes_only_missing_blocks(dataset_eval, cli_eval, tmp_path):
 
     # Nothing left to compute: no cluster, the same outputs written again.
     r = run_dataset("eval", "--reference", s0["reference"], "--shapes", *s0["shapes"],
-                    *DESCRIPTORS, *EVAL_ARGS, "--query-block", 25, "-o", out)
+                    *DESCRIPTORS, *EVAL_ARGS, "--block", 256, "--query-block", 25, "-o", out)
     assert r.returncode == 0, r.stderr
     s = summary_of(out)
     assert s["dataset"]["counts"]["computed"] == 0 and s["dataset"]["scheduler"] == "none needed"
@@ -133,7 +134,7 @@ def test_corrupt_shape_is_named_and_the_other_completes(dataset_eval, cats, tmp_
     out = tmp_path / "eval"
     r = run_dataset("eval", "--reference", reference, "--shapes", shapes[1], bad, *DESCRIPTORS,
                     *EVAL_ARGS, "--gt-dir", reference.parent / "corres", "--workers", 2,
-                    "--query-block", 25, "-o", out)
+                    "--block", 256, "--query-block", 25, "-o", out)
     assert r.returncode == 1, r.stderr
     s = summary_of(out)
     assert [f["mesh"] for f in s["failed"]] == [str(bad)]

@@ -9,6 +9,7 @@ import sys
 import gics
 
 from ._common import METHODS
+from ._collection import evaluate_collection
 from ._descriptors import descriptors
 from ._evaluation import MAX_NEGATIVES, evaluate
 
@@ -21,7 +22,16 @@ def _cluster_options(p):
         "--workers",
         type=int,
         default=None,
-        help="worker processes of the embedded cluster (default: one per core)",
+        help="worker processes of the embedded cluster (default: one per core); given, the "
+        "cluster starts whatever the work",
+    )
+    p.add_argument(
+        "--cluster",
+        choices=("auto", "yes", "no"),
+        default="auto",
+        help="auto: start the embedded cluster only for at least 60 s of estimated work a core, "
+        "else compute in this process on every core (as fast as the gics command); yes, no: "
+        "decide (default auto; --workers or --scheduler mean yes)",
     )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
 
@@ -49,7 +59,13 @@ def _parser():
     d.add_argument("--sampling", default="x4", help="radius sampling x, x2, x4 or pow:P (x4)")
     d.add_argument("--normalized", action="store_true", help="divide radii and lengths by d_max")
     d.add_argument("-m", "--method", default="heat", choices=METHODS, help="geodesics (heat)")
-    d.add_argument("--block", type=int, default=256, help="vertices per task (256)")
+    d.add_argument(
+        "--block",
+        type=int,
+        default=None,
+        help="vertices per task (default: about 1 s of work a task, by the method's cost "
+        "measured on the first shape)",
+    )
     _cluster_options(d)
 
     e = commands.add_parser(
@@ -64,8 +80,24 @@ def _parser():
             "\"failed\" and left out of the curves (exit status 1)."
         ),
     )
-    e.add_argument("--reference", required=True, help="reference shape M0 (queries live on it)")
-    e.add_argument("--shapes", nargs="+", required=True, help="target shapes M1...")
+    e.add_argument("--reference", help="reference shape M0 (queries live on it)")
+    e.add_argument("--shapes", nargs="+", help="target shapes M1...")
+    e.add_argument(
+        "--collection",
+        metavar="DIR",
+        help="instead of --reference/--shapes: every class of DIR (meshes named <class><number>) "
+        "against its reference (its lowest number), one output folder a class, one pooled over "
+        "all, OUT/tables.md and OUT/plots/collection.png",
+    )
+    e.add_argument(
+        "--pairs",
+        metavar="FILE",
+        help="with --collection: the pairs to match, lines 'A B' (B against reference A), e.g. "
+        "test_pairs.txt; one unit a reference",
+    )
+    e.add_argument(
+        "--classes", nargs="+", metavar="NAME", help="with --collection: only these classes"
+    )
     e.add_argument(
         "--gt",
         default="identity",
@@ -97,8 +129,18 @@ def _parser():
     )
     e.add_argument("--seed", type=int, default=1, help="seed of the negative sampling (1)")
     e.add_argument("-o", "--out", default="eval", help="output folder (eval)")
-    e.add_argument("--block", type=int, default=256, help="vertices per descriptor task (256)")
-    e.add_argument("--query-block", type=int, default=64, help="queries per protocol task (64)")
+    e.add_argument(
+        "--block",
+        type=int,
+        default=None,
+        help="vertices per descriptor task (default: about 1 s of work a task, measured)",
+    )
+    e.add_argument(
+        "--query-block",
+        type=int,
+        default=None,
+        help="queries per protocol task (default: about 1 s of work a task)",
+    )
     _cluster_options(e)
     return parser
 
@@ -115,6 +157,7 @@ def _descriptors(args):
         block=args.block,
         scheduler=args.scheduler,
         workers=args.workers,
+        cluster=args.cluster,
         progress=not args.quiet,
     )
     c, s = summary["counts"], summary["seconds"]
@@ -126,7 +169,42 @@ def _descriptors(args):
     return c["failed"]
 
 
+def _collection(args):
+    result = evaluate_collection(
+        args.collection,
+        args.out,
+        descriptors=args.descriptors,
+        pairs=args.pairs,
+        classes=args.classes,
+        gt=args.gt,
+        gt_dir=args.gt_dir,
+        symmetric=args.symmetric,
+        method=args.method,
+        queries=args.queries,
+        negatives=args.negatives,
+        seed=args.seed,
+        block=args.block,
+        query_block=args.query_block,
+        scheduler=args.scheduler,
+        workers=args.workers,
+        cluster=args.cluster,
+        progress=not args.quiet,
+    )
+    print(result["tables"].read_text())
+    print(f"eval: {len(result['classes'])} classes; tables in {result['tables']}"
+          + (f", plot {result['plot']}" if result["plot"] else ""))
+    return len(result["failed"])
+
+
 def _eval(args):
+    if args.collection:
+        if args.reference or args.shapes:
+            raise ValueError("--collection replaces --reference and --shapes")
+        return _collection(args)
+    if args.pairs or args.classes:
+        raise ValueError("--pairs and --classes go with --collection")
+    if not args.reference or not args.shapes:
+        raise ValueError("eval needs --reference and --shapes, or --collection DIR")
     summary = evaluate(
         args.reference,
         args.shapes,
@@ -143,6 +221,7 @@ def _eval(args):
         query_block=args.query_block,
         scheduler=args.scheduler,
         workers=args.workers,
+        cluster=args.cluster,
         progress=not args.quiet,
     )
     c = summary["dataset"]["counts"]

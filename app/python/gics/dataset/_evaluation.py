@@ -23,22 +23,32 @@ import gics
 
 from . import _worker
 from ._common import (
+    FIELD_SECONDS_PER_VERTEX,
     METHODS,
     Failures,
     ProgressBar,
-    TaskQueue,
     blocks_of,
-    connected,
     digest,
+    even_blocks,
+    read_plan,
+    runner,
     save_npy_atomically,
     task_error,
     worker_count,
+    write_plan,
 )
+from ._descriptors import CostModel, plan_blocks
 
 MAX_NEGATIVES = 100_000  # as `gics eval`
 # Rows of these come from one Laplace-Beltrami eigendecomposition of the whole shape: a block
 # of vertices would redo it, so a shape is one block.
 WHOLE_SHAPE = ("wks", "hks")
+# Their cost, one core: seconds a vertex of the shape (the 300 eigenpairs: 1.9 s at 5k).
+WHOLE_SHAPE_SECONDS_PER_VERTEX = 0.4e-3
+# What a query costs besides its geodesic field on the target: its descriptor distance to every
+# target row, seconds a target vertex (D_GICS integrates over the radii: 0.8 us a row with 100;
+# the others' distances are vector norms or chi-squared).
+QUERY_SECONDS_PER_TARGET_VERTEX = {"gics": 0.8e-6, "other": 0.15e-6}
 
 
 def _rows_ok(path, rows, dimensions):
@@ -109,6 +119,7 @@ class _Run:
         self.failures = failures
         self.tasks = None
         self.task_seconds = self.load_seconds = 0.0
+        self.task_count = 0
 
     def join(self, job):
         """Joins the rows of a feature job whose blocks are all done (False if it failed)."""
@@ -164,6 +175,7 @@ class _Run:
                 str(job.path(first, last)),
                 key=f"gics-queries-{job.folder.name}-{first}-{last}",
                 what=job,
+                cost=(last - first + 1) * job.row_seconds,
             )
 
     def run(self, tasks):
@@ -182,6 +194,7 @@ class _Run:
                     str(job.path(first, last)),
                     key=f"gics-features-{job.folder.name}-{first}-{last}",
                     what=job,
+                    cost=(last - first + 1) * job.row_seconds,
                 )
         for job in self.features.values():
             if job.pending == 0:
@@ -197,6 +210,7 @@ class _Run:
             else:
                 result = future.result()
                 job.computed += 1
+                self.task_count += 1
                 job.seconds += result["seconds"]
                 self.task_seconds += result["seconds"]
                 self.load_seconds += result["load_seconds"]
@@ -217,17 +231,25 @@ def evaluate(
     queries=0,
     negatives=100,
     seed=1,
-    block=256,
-    query_block=64,
+    block=None,
+    query_block=None,
     scheduler=None,
     workers=None,
     client=None,
+    cluster="auto",
     progress=True,
+    announce=True,
+    keep_results=None,
+    bar_prefix="",
+    bar_after=None,
 ):
     """`gics eval` of `descriptors` (names) from mesh `reference` to each of `shapes` on a Dask
     cluster (`client`, else `scheduler` ADDRESS, else a LocalCluster of `workers` processes):
     OUT/summary.json and the CSV curves, with the numbers `gics eval` writes. A shape that
-    fails is left out of the curves and named in the summary's "failed". Returns the summary."""
+    fails is left out of the curves and named in the summary's "failed". `block` and
+    `query_block` (None: about a second of work a task, by the cost measured on the first
+    shape) size the tasks; `cluster` "auto" runs in this process on every core when the work is
+    too little to need a cluster ("yes", "no": decide). Returns the summary."""
     if gt not in ("identity", "vts"):
         raise ValueError(f"--gt: expected identity or vts, got '{gt}'")
     if symmetric and gt != "vts":
@@ -238,8 +260,10 @@ def evaluate(
         raise ValueError("--queries must be >= 0 (0: all)")
     if not 1 <= negatives <= MAX_NEGATIVES:
         raise ValueError(f"--negatives must be 1 to {MAX_NEGATIVES}, got {negatives}")
-    if block < 1 or query_block < 1:
+    if (block is not None and block < 1) or (query_block is not None and query_block < 1):
         raise ValueError("block and query_block must be at least 1")
+    if cluster not in ("auto", "yes", "no"):
+        raise ValueError(f"cluster '{cluster}': expected auto, yes or no")
     made = [gics.make_descriptor(name) for name in descriptors]
     if not made:
         raise ValueError("give at least one descriptor")
@@ -258,11 +282,13 @@ def evaluate(
     wall_start = time.perf_counter()
 
     reference_mesh = gics.read_mesh(reference)  # nothing can be done without it
+    _worker.adopt(str(pathlib.Path(reference).absolute()), reference_mesh)
     failures = Failures()
     targets = []  # the shapes that load and have ground truth, in the given order
     for path, stem in zip(shapes, stems):
         try:
             mesh = gics.read_mesh(path)
+            _worker.adopt(str(pathlib.Path(path).absolute()), mesh)
             # The pairs `gics eval` takes (the same .vts places and subsampling).
             c = gics._gics._eval_ground_truth(
                 gt, gt_dir or "", symmetric, queries, reference, reference_mesh, path, mesh
@@ -294,23 +320,60 @@ def evaluate(
     blocks_root = out.absolute() / ".blocks"
     features = {}  # (descriptor name, mesh path) -> _Job
 
+    costs = {}  # descriptor name -> CostModel of its rows
+
     def feature_job(d, shape):
         key = (d.name, shape["path"])
         if key not in features:
             name = f"{shape['name']}-{shape['checksum']}-{digest([d.name, d.dimensions, method])}"
-            size = shape["vertices"] if d.name in WHOLE_SHAPE else block
+            folder = blocks_root / "features" / name
+            folder.mkdir(parents=True, exist_ok=True)
+            n = shape["vertices"]
+            probed = False
+            if d.name in WHOLE_SHAPE:
+                blocks, row_seconds = [(0, n - 1)], WHOLE_SHAPE_SECONDS_PER_VERTEX
+            else:
+                cost = costs.setdefault(d.name, CostModel(method))
+
+                def probe(count, folder=folder, shape=shape, d=d):
+                    def rows(solver, count):
+                        return d.compute(solver, vertices=np.arange(count), method=method,
+                                         threads=1)
+
+                    seconds, values = _worker.probe(shape["path"], method, shape["checksum"],
+                                                    count, rows)
+                    save_npy_atomically(folder / f"0-{count - 1}.npy", values)
+                    return seconds
+
+                try:
+                    blocks, probed = plan_blocks(folder, n, block, cost, probe)
+                except (gics.Error, OSError) as e:
+                    if shape is ref:
+                        raise
+                    run_failures.append((shape, str(e)))
+                    blocks = [(0, n - 1)]  # its task fails again and names the shape
+                row_seconds = cost.row_seconds(n)
             job = _Job(
                 "features",
-                blocks_root / "features" / name,
-                blocks_of(shape["vertices"], size),
+                folder,
+                blocks,
                 ".npy",
                 lambda p, a, b: _rows_ok(p, b - a + 1, d.dimensions),
             )
-            job.descriptor, job.shape = d, shape
+            if probed:  # the probe computed the first block now
+                job.skipped -= 1
+                job.computed += 1
+            job.descriptor, job.shape, job.row_seconds = d, shape, row_seconds
             job.merged = blocks_root / "features" / f"{name}.npy"
             features[key] = job
         return features[key]
 
+    def query_seconds(d, target):
+        kind = "gics" if d.name.startswith("gics") else "other"
+        n = target["vertices"]
+        return FIELD_SECONDS_PER_VERTEX[method] * n + QUERY_SECONDS_PER_TARGET_VERTEX[kind] * n
+
+    run_failures = []
     evaluations = []  # one _Job a (descriptor, target)
     for d in made:
         reference_features = feature_job(d, ref)
@@ -318,26 +381,44 @@ def evaluate(
             pairs = [p for p in t["pairs"] if p is not None]
             key = digest([d.name, method, ref["checksum"], t["checksum"], negatives, seed, *pairs])
             sym = t["pairs"][2] is not None
+            folder = blocks_root / "queries" / f"{d.name.replace(':', '_')}-{t['name']}-{key}"
+            folder.mkdir(parents=True, exist_ok=True)
+            count, per_query = len(t["pairs"][0]), query_seconds(d, t)
+            if query_block:
+                blocks = blocks_of(count, query_block)
+            else:
+                blocks = read_plan(folder, count)
+                if blocks is None:
+                    blocks = even_blocks(0, count - 1, per_query)
+                    write_plan(folder, blocks, per_query)
             job = _Job(
                 "queries",
-                blocks_root / "queries" / f"{d.name.replace(':', '_')}-{t['name']}-{key}",
-                blocks_of(len(t["pairs"][0]), query_block),
+                folder,
+                blocks,
                 ".npz",
                 lambda p, a, b, sym=sym: _records_ok(p, a, b, sym),
             )
-            job.descriptor, job.target = d, t
+            job.descriptor, job.target, job.row_seconds = d, t, per_query
             job.needs = [reference_features, feature_job(d, t)]
             evaluations.append(job)
 
     run = _Run(ref, targets, features, evaluations, method, negatives, seed, failures)
-    n_todo = sum(len(j.todo) for j in features.values()) + sum(len(j.todo) for j in evaluations)
+    for shape, message in run_failures:
+        run.fail(shape["path"], message)
+    all_jobs = list(features.values()) + evaluations
+    n_todo = sum(len(j.todo) for j in all_jobs)
+    work = sum((b - a + 1) * j.row_seconds for j in all_jobs for a, b in j.todo)
     where, n_workers, compute_wall = "none needed", 0, 0.0
     if n_todo:
-        with connected(client, scheduler, workers) as (client, where):
+        what = f" ({n_todo} blocks, {len(made)} descriptor{'s' if len(made) > 1 else ''})"
+        with runner(work, client=client, scheduler=scheduler, workers=workers,
+                    cluster=cluster, what=what, announce=announce) as on:
             compute_start = time.perf_counter()
-            run.run(TaskQueue(client, ProgressBar(n_todo) if progress else None))
+            bar = ProgressBar(n_todo, work, prefix=bar_prefix, after=bar_after)
+            run.run(on.queue(bar if progress else None))
             compute_wall = time.perf_counter() - compute_start
-            n_workers = worker_count(client)
+            where = on.where
+            n_workers = on.workers or worker_count(on.client)
     else:
         run.run(None)
 
@@ -370,7 +451,8 @@ def evaluate(
                 "total_seconds": descriptor_seconds + protocol_seconds,
             }
         )
-    all_jobs = list(features.values()) + evaluations
+        if keep_results is not None:  # the collection pools them over its classes
+            keep_results.append({**results[-1], "shape_names": [j.target["name"] for j in jobs]})
     computed = sum(j.computed for j in all_jobs)
     run_info = {
         "reference": str(reference),
@@ -387,8 +469,8 @@ def evaluate(
         "dataset": {
             "scheduler": where,
             "workers": n_workers,
-            "block": block,
-            "query_block": query_block,
+            "block": block or "auto",
+            "query_block": query_block or "auto",
             "counts": {
                 "shapes": len(shapes),
                 "done": len(done),
@@ -403,9 +485,11 @@ def evaluate(
                 "blocks_wall": compute_wall,
                 "tasks": run.task_seconds,
                 "mesh_loads": run.load_seconds,
-                "overhead_per_block": (compute_wall * n_workers - run.task_seconds) / computed
-                if computed and n_workers
+                "overhead_per_block": (compute_wall * n_workers - run.task_seconds)
+                / run.task_count
+                if run.task_count and n_workers
                 else None,
+                "estimated_work": work,
             },
         },
     }

@@ -15,8 +15,13 @@ import gics
 from ._common import save_npy_atomically, save_npz_atomically
 
 _KEPT = 4
+# Threads a task uses: 1 on a Dask worker (one worker process a core), 0 (every core) when the
+# driver runs the tasks itself (gics.dataset._common.runner sets it).
+THREADS = 1
 # (path, method) -> GeodesicSolver, most recently used last.
 _SOLVERS = collections.OrderedDict()
+# path -> Mesh the driver read already (when it runs tasks itself: not read twice).
+_MESHES = collections.OrderedDict()
 # path -> (mtime_ns, size, rows), most recently used last.
 _ROWS = collections.OrderedDict()
 _DESCRIPTORS = {}
@@ -36,7 +41,9 @@ def _solver(path, method, checksum):
     if solver is not None and solver.mesh.checksum == checksum:
         _SOLVERS.move_to_end(key)
         return solver, False
-    mesh = gics.read_mesh(path)
+    mesh = _MESHES.pop(path, None)
+    if mesh is None or mesh.checksum != checksum:
+        mesh = gics.read_mesh(path)
     if mesh.checksum != checksum:
         raise gics.MeshError(
             f"{path}: the mesh changed during the run (checksum {mesh.checksum}, "
@@ -45,6 +52,11 @@ def _solver(path, method, checksum):
     solver = gics.GeodesicSolver(mesh, method=method)
     _keep(_SOLVERS, key, solver)
     return solver, True
+
+
+def adopt(path, mesh):
+    """Keeps a mesh read at `path` for the next solver made of it in this process."""
+    _keep(_MESHES, path, mesh)
 
 
 def _rows(path):
@@ -74,13 +86,22 @@ def _timings(start, ready, loaded):
     }
 
 
+def probe(path, method, checksum, count, rows):
+    """Seconds per row of `rows(solver, count)` (one thread) on the mesh at `path`, and what it
+    returned: the measurement that sizes the blocks. The solver is kept for the next tasks."""
+    solver, _ = _solver(path, method, checksum)
+    start = time.perf_counter()
+    value = rows(solver, count)
+    return (time.perf_counter() - start) / count, value
+
+
 def compute_block(path, method, checksum, first, last, options, block_path):
     """GICS descriptors of vertices first..last (inclusive) of the mesh at `path`, written
     atomically to `block_path` (.npy and its .json: the files of gics.Descriptors.save)."""
     start = time.perf_counter()
     solver, loaded = _solver(path, method, checksum)
     ready = time.perf_counter()
-    d = gics.descriptors(solver, vertices=np.arange(first, last + 1), threads=1, **options)
+    d = gics.descriptors(solver, vertices=np.arange(first, last + 1), threads=THREADS, **options)
     d.save(block_path)
     return _timings(start, ready, loaded)
 
@@ -92,7 +113,7 @@ def feature_block(descriptor, path, method, checksum, first, last, block_path):
     solver, loaded = _solver(path, method, checksum)
     ready = time.perf_counter()
     rows = _descriptor(descriptor).compute(
-        solver, vertices=np.arange(first, last + 1), method=method, threads=1
+        solver, vertices=np.arange(first, last + 1), method=method, threads=THREADS
     )
     save_npy_atomically(block_path, rows)
     return _timings(start, ready, loaded)
@@ -132,7 +153,7 @@ def query_block(
         last + 1,
         negatives=negatives,
         seed=seed,
-        threads=1,
+        threads=THREADS,
     )
     save_npz_atomically(block_path, records)
     return _timings(start, ready, loaded)
