@@ -236,6 +236,13 @@ if(GICS_BUILD_VIEWER)
                          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
     # Where it leaves the screenshots of its measurements, for a look.
     target_compile_definitions(viewer_test PRIVATE GICS_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
+    # No work lost (autosave through a SIGKILL of the real binary, undoable close, the quit
+    # question, export folders) and the small things of issue #31 item 6.
+    gics_add_viewer_test(viewer_safety_test SOURCES app/viewer_safety_test.cpp
+                         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+    target_compile_definitions(viewer_safety_test PRIVATE GICS_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}"
+                                                          GICS_VIEWER_EXE="$<TARGET_FILE:gics-viewer>")
+    add_dependencies(viewer_safety_test gics-viewer)
     # A real session timed (minutes): label slow, out of the default run.
     gics_add_viewer_test(viewer_session_test SOURCES app/viewer_session_test.cpp
                          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)

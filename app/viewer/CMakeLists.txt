@@ -6,6 +6,7 @@ add_library(gics_viewer_lib STATIC
   export_dialog.cpp
   lazy_solver.cpp
   main_window.cpp
+  main_window_autosave.cpp
   main_window_docks.cpp
   main_window_export.cpp
   main_window_files.cpp

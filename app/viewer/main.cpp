@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // gics-viewer MESH... [--pick SHAPE:S] [--screenshot FILE.png [--size WxH]] [--quit]
-// With no meshes it opens the bundled examples (spot and bob).
+// With no meshes it restores the autosaved session of a run that did not quit cleanly, else it
+// opens the bundled examples (spot and bob).
 #include "main_window.h"
 #include "parameters_dock.h"
 #include "viewport.h"
@@ -88,7 +89,10 @@ int main(int argc, char** argv) {
   QCommandLineOption log("log",
                          "print status messages to stderr with the seconds since start, and the "
                          "frame times when the script ends");
-  QCommandLineOption quit("quit", "quit when the scripted steps are done (exit 1 on any error)");
+  QCommandLineOption pin("pin", "with --pick: pin the picked source's signature (P)");
+  QCommandLineOption quit("quit",
+                          "quit when the scripted steps are done (exit 1 on any error); such "
+                          "runs neither ask nor autosave");
   static_assert(gics::kSampledMapFrom == 20'000 && gics::kSampledMapSamples == 2'000,
                 "update the --map-samples help text");
   QCommandLineOption map_samples(
@@ -97,7 +101,7 @@ int main(int argc, char** argv) {
       "around the best match): auto (2000 on shapes of 20000 vertices or more), all, or N",
       "N", "auto");
   parser.addOptions({pick, screenshot, size, window_shot, plot, crest, match_curve, soft_map,
-                     map_samples, log, quit});
+                     map_samples, log, pin, quit});
   parser.process(*app);
 
   gics::viewer::Script script;
@@ -106,6 +110,7 @@ int main(int argc, char** argv) {
   script.window_shot = parser.value(window_shot);
   script.match_curve = parser.value(match_curve);
   script.soft_map = parser.value(soft_map);
+  script.pin = parser.isSet(pin);
   script.quit = parser.isSet(quit);
   if (parser.isSet(size)) {
     const auto m = QRegularExpression("^(\\d+)[xX](\\d+)$").match(parser.value(size));
@@ -131,8 +136,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  QStringList meshes = parser.positionalArguments();
-  if (meshes.isEmpty()) meshes = example_meshes();
+  const QStringList meshes = parser.positionalArguments();
 
   gics::viewer::MainWindow window;
   const bool scripted = script.quit || !script.screenshot.isEmpty() ||
@@ -149,7 +153,16 @@ int main(int argc, char** argv) {
     window.parameters().set_params(p);
   }
   window.show();
-  window.open_files(meshes);
+  // A session autosaved by a run that did not quit cleanly (a crash, a kill) comes back when no
+  // meshes are named; else the named meshes, or the bundled examples.
+  const QString autosave = gics::viewer::MainWindow::default_autosave_path();
+  const bool restored =
+      meshes.isEmpty() && QFileInfo::exists(autosave) && window.restore_autosave(autosave);
+  if (!restored) {
+    window.open_files(meshes.isEmpty() ? example_meshes() : meshes);
+    window.mark_saved();  // what the command line opened is not work to lose
+  }
+  if (!script.quit) window.set_autosave(autosave);  // scripted runs leave no autosave behind
   if (scripted) window.run_script(script);
   return app->exec();
 }

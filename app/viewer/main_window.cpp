@@ -15,6 +15,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -108,9 +109,21 @@ void MainWindow::build_status_bar() {
   hover_label_ = new QLabel;
   hover_label_->setObjectName("hover_readout");
   statusBar()->addPermanentWidget(hover_label_, 1);
+  mode_label_ = new QLabel;
+  mode_label_->setObjectName("mode_indicator");
+  mode_label_->setStyleSheet(
+      "QLabel { background: #ffd54f; color: black; padding: 1px 6px; "
+      "border-radius: 3px; font-weight: bold; }");
+  mode_label_->hide();
+  statusBar()->addPermanentWidget(mode_label_);
   progress_ = new QProgressBar;
+  progress_->setObjectName("descriptor_progress");
   progress_->setRange(0, 1000);
-  progress_->setMaximumWidth(220);
+  // One line: wide enough for "descriptors NAME: 100% (N more)" (names elided to fit).
+  progress_->setFixedWidth(fontMetrics().horizontalAdvance("descriptors refined_elephant: "
+                                                           "100% (99 more)") +
+                           24);
+  progress_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   progress_->setTextVisible(true);
   progress_->hide();
   statusBar()->addPermanentWidget(progress_);
@@ -121,7 +134,21 @@ void MainWindow::build_status_bar() {
   statusBar()->addPermanentWidget(cancel_button_);
 }
 
-void MainWindow::show_error(const QString& message) {
+QString MainWindow::viewer_wording(const QString& error) {
+  static const QRegularExpression cli_hint(R"(\s*\((see|raise it with) --max-faces\))");
+  QString message = error;
+  const bool limit = message.contains(cli_hint);
+  message.remove(cli_hint);
+  if (limit || message.contains("faces can take") || message.contains(", the limit") ||
+      message.contains("more than the limit"))
+    message +=
+        " — the viewer opens meshes up to this size: simplify the mesh first (e.g. "
+        "MeshLab's quadric edge collapse decimation), then open the smaller file";
+  return message;
+}
+
+void MainWindow::show_error(const QString& error) {
+  const QString message = viewer_wording(error);
   last_error_ = message;
   ++error_count_;
   statusBar()->showMessage("error: " + message, 10000);
@@ -132,12 +159,28 @@ void MainWindow::show_error(const QString& message) {
   box->open();  // not modal to the event loop: work in the background goes on
 }
 
+void MainWindow::update_mode_indicator() {
+  const bool sketch = sketch_action_ && sketch_action_->isChecked();
+  const bool measure = measure_action_ && measure_action_->isChecked();
+  mode_label_->setText(sketch    ? "Sketch mode (S): clicks add points, Enter finishes"
+                       : measure ? "Measure mode (M): click A, then B"
+                                 : QString());
+  mode_label_->setVisible(sketch || measure);
+  if (sketch || measure)
+    viewport_->setCursor(Qt::CrossCursor);
+  else
+    viewport_->unsetCursor();
+}
+
 void MainWindow::on_progress(double fraction, const QString& shape, int queued) {
   progress_->show();
   cancel_button_->show();
   progress_->setValue(static_cast<int>(fraction * 1000.0));
-  progress_->setFormat(queued > 0 ? QString("descriptors %1: %p% (%2 more)").arg(shape).arg(queued)
-                                  : QString("descriptors %1: %p%").arg(shape));
+  const QString name = fontMetrics().elidedText(
+      shape, Qt::ElideMiddle, fontMetrics().horizontalAdvance("refined_elephant"));
+  progress_->setFormat(queued > 0 ? QString("descriptors %1: %p% (%2 more)").arg(name).arg(queued)
+                                  : QString("descriptors %1: %p%").arg(name));
+  progress_->setToolTip(QString("descriptors of %1, %2 more shapes queued").arg(shape).arg(queued));
 }
 
 void MainWindow::load_settings() {
@@ -173,11 +216,6 @@ void MainWindow::save_settings() const {
   const QVariantMap params = params_to_map(session_.state().params);
   for (auto it = params.begin(); it != params.end(); ++it) s.setValue(it.key(), it.value());
   s.endGroup();
-}
-
-void MainWindow::closeEvent(QCloseEvent* event) {
-  if (use_settings_) save_settings();
-  QMainWindow::closeEvent(event);
 }
 
 // --- scripted use ------------------------------------------------------------------------
@@ -285,6 +323,7 @@ void MainWindow::script_step() {
     }
     // The picked source (or the curve's) is computed off the UI thread: shoot it once shown.
     session_.wait_for_source();
+    if (script_->pin) session_.pin_source();
     if (error_count_ > 0) status = 1;
     script_status_ = status;
     script_steps_done_ = true;

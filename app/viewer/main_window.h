@@ -14,6 +14,7 @@
 #include <QMainWindow>
 #include <QString>
 #include <QStringList>
+#include <QTimer>
 
 #include <optional>
 
@@ -41,6 +42,7 @@ struct Script {
   QString match_curve;  ///< "SHAPE:LINE": crest line LINE of SHAPE as the curve query
   QString soft_map;     ///< "SOURCE:TARGET:V": that soft map, then vertex V's row shown
   int width = 0, height = 0;  ///< screenshot size; 0: the viewport's
+  bool pin = false;           ///< pin the picked source's signature (P)
   bool quit = false;          ///< quit when done (exit code 1 after an error)
 };
 
@@ -79,6 +81,9 @@ class MainWindow : public QMainWindow {
   /// Without dialogs: the answer to "repair this mesh?" (scripted sessions, tests).
   void set_repair_without_asking(bool repair) { repair_without_asking_ = repair; }
   QString last_error() const { return last_error_; }
+  /// An error in the viewer's words: the core's hints at the command line's --max-faces (which
+  /// the viewer has not) become what a viewer user can do.
+  static QString viewer_wording(const QString& message);
   int error_count() const { return error_count_; }
 
   QAction* open_action() const { return open_action_; }
@@ -91,6 +96,23 @@ class MainWindow : public QMainWindow {
   /// back. Problems go to the error dialog; the rest is restored.
   bool save_session(const QString& path);
   bool open_session(const QString& path);
+  /// Unsaved work: shapes are open and they, the parameters, source, pins or measurements
+  /// differ from the last session saved or opened (or from the start, mark_saved()); the
+  /// cameras do not count, nor parameters alone (the settings keep them).
+  bool unsaved() const { return !session_.state().shapes.empty() && work() != saved_work_; }
+  void mark_saved() { saved_work_ = work(); }
+  /// Autosave (main_window_autosave.cpp): the session written atomically to `path` 2 s after a
+  /// change (empty: off, the default), removed on a clean quit. With dialogs, quitting with
+  /// unsaved work asks Save / Discard / Cancel.
+  void set_autosave(const QString& path);
+  const QString& autosave_path() const { return autosave_path_; }
+  /// Where the viewer autosaves: autosave.gics.json in the app's config folder.
+  static QString default_autosave_path();
+  /// Opens the autosaved session at `path` (asking first with dialogs) and says so in the
+  /// status bar. True when restored.
+  bool restore_autosave(const QString& path);
+  /// Closes the shape selected in the Shapes list (Ctrl+W; Ctrl+Z brings it back).
+  void close_selected_shape();
   /// Files opened, newest first (File → Open recent; kept in the settings).
   const QStringList& recent_files() const { return recent_files_; }
   static constexpr int kRecentFiles = 8;
@@ -118,6 +140,8 @@ class MainWindow : public QMainWindow {
   void build_docks();
   void build_status_bar();
   void show_error(const QString& message);
+  /// The sketch or measure mode's permanent status-bar label and the viewport's cursor.
+  void update_mode_indicator();
   void refresh_shape_list();
   void refresh_shape_progress();
   void refresh_plot();
@@ -127,6 +151,8 @@ class MainWindow : public QMainWindow {
   void fill_recent_menu();
   bool choose_quick_save_dir();
   static QString default_screenshot_dir();
+  /// Where exports are proposed: the quick-save folder (or its default), made if missing.
+  QString export_dir() const;
   void on_export_plot(const QString& extension);
   void on_progress(double fraction, const QString& shape, int queued);
   void set_columns(int columns);
@@ -134,6 +160,9 @@ class MainWindow : public QMainWindow {
   void save_settings() const;
   void script_step();
   QString last_dir() const;
+  QByteArray work() const;
+  void write_autosave();
+  bool ask_to_save();  // false: the user cancelled the quit
 
   Session session_;
   Viewport* viewport_ = nullptr;
@@ -141,6 +170,8 @@ class MainWindow : public QMainWindow {
   PlotWidget* plot_ = nullptr;
   QListWidget* shape_list_ = nullptr;
   QLabel* hover_label_ = nullptr;
+  QLabel* mode_label_ = nullptr;  // "Sketch mode" / "Measure mode" while one is on
+  QAction* sketch_action_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QPushButton* cancel_button_ = nullptr;
   QAction* open_action_ = nullptr;
@@ -161,6 +192,12 @@ class MainWindow : public QMainWindow {
   QString last_dir_;
   QString screenshot_dir_;  // Ctrl+S's folder
   QStringList recent_files_;
+  QByteArray saved_work_;  // work() at the last save or open
+  QString session_path_;   // the last session saved or opened
+  QString autosave_path_;  // empty: no autosave
+  QTimer autosave_timer_;
+  QByteArray autosaved_;  // the last session autosaved
+  bool autosave_connected_ = false;
   QMenu* recent_menu_ = nullptr;
   std::optional<Script> script_;
   bool script_picked_ = false;

@@ -48,10 +48,7 @@ void MainWindow::build_docks() {
       shape_list_->setCurrentRow(r + 1);
     }
   });
-  button("Close", "close the selected shape", [this] {
-    const int r = shape_list_->currentRow();
-    if (r >= 0) session_.close_shape(static_cast<std::size_t>(r));
-  });
+  button("Close", "close the selected shape", [this] { close_selected_shape(); });
   button("Descriptors", "compute the descriptors that are missing or were cancelled",
          [this] { session_.compute_missing_descriptors(); });
   buttons->addStretch(1);
@@ -122,6 +119,10 @@ void MainWindow::refresh_shape_list() {
     shape_list_->setItemWidget(item, widget);
   }
   if (row >= 0 && row < shape_list_->count()) shape_list_->setCurrentRow(row);
+  // At least three whole rows show, whatever the window's height (the plot dock gives way).
+  if (shape_list_->count() > 0)
+    shape_list_->setMinimumHeight(3 * shape_list_->sizeHintForRow(0) +
+                                  2 * shape_list_->frameWidth() + 2);
 }
 
 void MainWindow::refresh_shape_progress() {

@@ -33,20 +33,36 @@ bool MainWindow::export_image(const QString& path, const render::ExportOptions& 
     show_error(QString("exporting %1 failed: %2").arg(path, e.what()));
     return false;
   }
-  statusBar()->showMessage(
-      QString("wrote %1 (%2×%3)").arg(path).arg(options.width).arg(options.height), 5000);
+  statusBar()->showMessage(QString("wrote %1 (%2×%3)")
+                               .arg(QFileInfo(path).absoluteFilePath())
+                               .arg(options.width)
+                               .arg(options.height),
+                           8000);
   return true;
 }
 
 void MainWindow::on_export_image() {
-  ExportDialog dialog(this, QDir(last_dir()).filePath("gics.png"), viewport_->size());
+  const QString dir = export_dir();
+  const QString name = "gics-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss") + ".png";
+  ExportDialog dialog(this, QDir(dir).filePath(name), viewport_->size());
   if (dialog.exec() != QDialog::Accepted) return;
-  last_dir_ = QFileInfo(dialog.path()).absolutePath();
+  if (!QDir().mkpath(QFileInfo(dialog.path()).absolutePath())) {
+    show_error(QString("cannot create the folder %1").arg(QFileInfo(dialog.path()).absolutePath()));
+    return;
+  }
   export_image(dialog.path(), dialog.options());
+}
+
+QString MainWindow::export_dir() const {
+  // Never a mesh's folder (a dataset's, the repository's): the quick-save folder, made if missing.
+  const QString dir = screenshot_dir_.isEmpty() ? default_screenshot_dir() : screenshot_dir_;
+  QDir().mkpath(dir);
+  return dir;
 }
 
 bool MainWindow::choose_quick_save_dir() {
   const QString start = screenshot_dir_.isEmpty() ? default_screenshot_dir() : screenshot_dir_;
+  QDir().mkpath(start);  // the dialog cannot open a folder that does not exist
   const QString dir =
       QFileDialog::getExistingDirectory(this, "Folder for quick saves (Ctrl+S)", start);
   if (dir.isEmpty()) return false;
@@ -101,7 +117,7 @@ bool MainWindow::save_window_screenshot(const QString& path) {
     show_error(QString("saving the window failed: %1").arg(e.what()));
     return false;
   }
-  statusBar()->showMessage("wrote " + path, 5000);
+  statusBar()->showMessage("wrote " + QFileInfo(path).absoluteFilePath(), 8000);
   return true;
 }
 
@@ -119,13 +135,13 @@ bool MainWindow::export_plot(const QString& path) {
     show_error(QString("exporting the plot failed: %1").arg(e.what()));
     return false;
   }
-  statusBar()->showMessage("wrote " + path, 5000);
+  statusBar()->showMessage("wrote " + QFileInfo(path).absoluteFilePath(), 8000);
   return true;
 }
 
 void MainWindow::on_export_plot(const QString& extension) {
   const QString path = QFileDialog::getSaveFileName(
-      this, "Export signature plot", QDir(last_dir()).filePath("signature." + extension),
+      this, "Export signature plot", QDir(export_dir()).filePath("signature." + extension),
       extension == "svg" ? "SVG (*.svg)" : "CSV (*.csv)");
   if (!path.isEmpty()) export_plot(path);
 }

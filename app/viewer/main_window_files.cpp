@@ -15,6 +15,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QListWidget>
 #include <QMenu>
 #include <QMimeData>
 #include <QStatusBar>
@@ -62,7 +63,9 @@ bool MainWindow::save_session(const QString& path) {
     show_error(QString("saving the session failed: %1").arg(e.what()));
     return false;
   }
-  statusBar()->showMessage("saved the session to " + path, 5000);
+  session_path_ = path;
+  saved_work_ = work();
+  statusBar()->showMessage("saved the session to " + QFileInfo(path).absoluteFilePath(), 8000);
   return true;
 }
 
@@ -75,11 +78,25 @@ bool MainWindow::open_session(const QString& path) {
   const QStringList problems = session_.restore_session(f.readAll());
   parameters_->set_params(session_.state().params);
   viewport_->update();
+  session_path_ = path;
+  saved_work_ = work();
   if (!problems.isEmpty())
     show_error(QString("%1: %2").arg(path, problems.join("; ")));
   else
     statusBar()->showMessage("opened the session " + path, 5000);
   return problems.isEmpty();
+}
+
+void MainWindow::close_selected_shape() {
+  const int r = shape_list_->currentRow();
+  if (r < 0) {
+    statusBar()->showMessage("select a shape in the Shapes list to close it", 4000);
+    return;
+  }
+  const QString name =
+      QString::fromStdString(session_.state().shapes[static_cast<std::size_t>(r)].name());
+  session_.close_shape(static_cast<std::size_t>(r));
+  statusBar()->showMessage(QString("closed %1 (Ctrl+Z brings it back)").arg(name), 8000);
 }
 
 void MainWindow::on_open() {

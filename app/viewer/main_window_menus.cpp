@@ -33,7 +33,7 @@ const char* const kShortcutHelp =
     "  F: fit every shape   P: pin the signature   S: sketch mode   M: measure mode\n"
     "  G: snap the sketch to geodesics (points joined by exact shortest paths)\n"
     "  Enter: finish the sketch   Backspace: remove its last point   Esc: cancel it (or A)\n"
-    "  Ctrl+Z: undo the last measurement or source (pick, sketch or clear)\n"
+    "  Ctrl+Z: undo the last measurement, closed shape or source (pick, sketch or clear)\n"
     "  Ctrl+O: open   Ctrl+S: quick save image   Ctrl+W: close shape   Ctrl+Q: quit\n"
     "  F1: this help\n"
     "\n"
@@ -66,16 +66,13 @@ void MainWindow::build_menus() {
   file->addAction("Save &window screenshot…", this, [this] {
     const QString p =
         QFileDialog::getSaveFileName(this, "Save window screenshot",
-                                     QDir(last_dir()).filePath("gics-window.png"), "PNG (*.png)");
+                                     QDir(export_dir()).filePath("gics-window.png"), "PNG (*.png)");
     if (!p.isEmpty()) save_window_screenshot(p);
   });
   file->addAction("Export signature plot as &CSV…", this, [this] { on_export_plot("csv"); });
   file->addAction("Export signature plot as S&VG…", this, [this] { on_export_plot("svg"); });
   file->addSeparator();
-  file->addAction("&Close shape", QKeySequence::Close, this, [this] {
-    const int r = shape_list_->currentRow();
-    if (r >= 0) session_.close_shape(static_cast<std::size_t>(r));
-  });
+  file->addAction("&Close shape", QKeySequence::Close, this, [this] { close_selected_shape(); });
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* view = menuBar()->addMenu("&View");
@@ -192,7 +189,7 @@ void MainWindow::build_menus() {
 
   QMenu* source = menuBar()->addMenu("&Source");
   QAction* undo =
-      source->addAction("&Undo (measurement or source)", QKeySequence::Undo, this, [this] {
+      source->addAction("&Undo (measurement, close or source)", QKeySequence::Undo, this, [this] {
         if (!session_.undo()) statusBar()->showMessage("nothing to undo", 3000);
       });
   undo->setObjectName("undo_source");
@@ -205,8 +202,10 @@ void MainWindow::build_menus() {
   sketch->setObjectName("sketch_mode");
   sketch->setCheckable(true);
   sketch->setShortcut(QKeySequence(Qt::Key_S));
+  sketch_action_ = sketch;
   connect(sketch, &QAction::toggled, this, [this](bool on) {
     viewport_->set_sketch_mode(on);
+    update_mode_indicator();
     if (on || !measure_action_->isChecked())  // else measure mode took over and says so
       statusBar()->showMessage(
           on ? "sketch mode: click points, Enter or double-click to finish" : "sketch mode off",

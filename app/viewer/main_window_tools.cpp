@@ -47,6 +47,7 @@ void MainWindow::build_tools(QMenu* source, QAction* sketch) {
       "length, the straight-line distance and their ratio");
   connect(measure_action_, &QAction::toggled, this, [this, sketch](bool on) {
     viewport_->set_measure_mode(on);
+    update_mode_indicator();
     if (!on) session_.measure_cancel();
     if (on || !sketch->isChecked())  // else sketch mode took over and says so
       statusBar()->showMessage(

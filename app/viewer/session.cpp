@@ -172,7 +172,20 @@ void Session::close_shape(std::size_t index) {
   std::erase(queue_, id);
   for (const auto& job : descriptor_jobs_)
     if (job->shape_id == id) job->cancel->store(true);
-  if (state_.source && state_.source->shape_id == id) state_.source.reset();
+  if (state_.source && state_.source->shape_id == id) {
+    remember_source();  // the Ctrl+Z after the one that reopens the shape brings it back
+    state_.source.reset();
+  }
+  // Kept for undo(): the shape as it is, its place, its camera and its measurements.
+  constexpr std::size_t kClosedDepth = 8;
+  ClosedShape closed{state_.shapes[index], index, state_.scene.camera, {}, 0};
+  if (index < state_.scene.cell_cameras.size())
+    closed.cell_camera = state_.scene.cell_cameras[index];
+  for (const Measurement& m : state_.measurements)
+    if (m.shape_id == id) closed.measurements.push_back(m);
+  closed.step = ++undo_step_;
+  closed_shapes_.push_back(std::move(closed));
+  if (closed_shapes_.size() > kClosedDepth) closed_shapes_.erase(closed_shapes_.begin());
   if (state_.sketch && state_.sketch->shape_id == id) state_.sketch.reset();
   drop_shape_paths(id);
   if (state_.curve_query && state_.curve_query->shape_id == id) state_.curve_query.reset();
@@ -191,6 +204,40 @@ void Session::close_shape(std::size_t index) {
   refresh_scene();
   emit shapes_changed();
   emit changed();
+}
+
+void Session::reopen_closed_shape() {
+  ClosedShape closed = std::move(closed_shapes_.back());
+  closed_shapes_.pop_back();
+  const std::size_t index = std::min(closed.index, state_.shapes.size());
+  const auto at = [index](auto& v) { return v.begin() + static_cast<std::ptrdiff_t>(index); };
+  ViewerShape& s = *state_.shapes.insert(at(state_.shapes), std::move(closed.shape));
+  state_.scene.shapes.insert(at(state_.scene.shapes), s.view);
+  if (index <= state_.scene.cell_cameras.size())
+    state_.scene.cell_cameras.insert(at(state_.scene.cell_cameras), closed.cell_camera);
+  s.heatmap.resize(0);
+  if (!s.has_descriptors()) {  // its job was cancelled on closing: again (or from memory)
+    s.descriptors.reset();
+    s.sampled.reset();
+    s.descriptor_status = DescriptorStatus::missing;
+    queue_descriptors(s);
+  }
+  for (const Measurement& m : closed.measurements) {
+    state_.measurements.push_back(m);
+    if (!m.done) request_path(PathRequest{m.shape_id, m.id, 0, m.a, m.b});
+  }
+  std::sort(state_.measurements.begin(), state_.measurements.end(),
+            [](const Measurement& a, const Measurement& b) { return a.id < b.id; });
+  emit message(QString("reopened %1 (Ctrl+Z again for what came before)")
+                   .arg(QString::fromStdString(s.name())));
+  if (update_display_scales()) fit_all();
+  recompute_heatmaps();
+  recompute_curve_matches();
+  refresh_scene();
+  emit shapes_changed();
+  emit changed();
+  start_next_descriptor_job();
+  if (state_.params.show_crest_lines) compute_crest_lines();
 }
 
 void Session::move_shape(std::size_t from, std::size_t to) {

@@ -44,6 +44,9 @@ class Session : public QObject {
   void set_repair_question(RepairQuestion ask) { ask_repair_ = std::move(ask); }
   /// Adds a mesh built in memory (tests, generated shapes) as if loaded from a file.
   void add_mesh(Mesh mesh, const std::string& name);
+  /// Closes shape `index`; Ctrl+Z (undo()) brings it back at its place in the list, with its
+  /// visibility, cell camera, descriptors and measurements (the source it held comes back with
+  /// the next Ctrl+Z).
   void close_shape(std::size_t index);
   /// Moves shape `from` to position `to` (grid order).
   void move_shape(std::size_t from, std::size_t to);
@@ -97,8 +100,8 @@ class Session : public QObject {
   /// wait_for_paths() blocks until none is (and shows them), for scripted use and tests.
   bool paths_busy() const;
   void wait_for_paths();
-  /// Ctrl+Z: removes the last measurement or undoes the last source change (undo_source()),
-  /// whichever came last. False when there is nothing to undo.
+  /// Ctrl+Z: removes the last measurement, reopens the last closed shape or undoes the last
+  /// source change (undo_source()), whichever came last. False when there is nothing to undo.
   bool undo();
 
   void set_params(const ViewerParams& params);
@@ -249,7 +252,17 @@ class Session : public QObject {
     std::uint64_t step = 0;
   };
   std::vector<SourceUndo> source_history_;
-  std::uint64_t undo_step_ = 0;  // the last step given to a source change or a measurement
+  // Closed shapes, newest last, for undo(): the shape, its place and what close_shape() dropped.
+  struct ClosedShape {
+    ViewerShape shape;
+    std::size_t index = 0;
+    render::Camera cell_camera;
+    std::vector<Measurement> measurements;
+    std::uint64_t step = 0;
+  };
+  std::vector<ClosedShape> closed_shapes_;
+  void reopen_closed_shape();
+  std::uint64_t undo_step_ = 0;  // the last step given to a source change, measurement or close
   RepairQuestion ask_repair_;
   QString curve_matches_;  // the last curve-matching report, shown while the query lasts  // none:
                            // never repair (the mesh loads as it is)

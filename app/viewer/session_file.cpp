@@ -167,6 +167,7 @@ QStringList Session::restore_session(const QByteArray& json) {
   QStringList problems;
   while (!state_.shapes.empty()) close_shape(state_.shapes.size() - 1);
   source_history_.clear();
+  closed_shapes_.clear();  // an opened session is not undone shape by shape
   clear_pins();
   const ViewerParams params = params_from_map(root["params"].toObject().toVariantMap());
   set_params(params);

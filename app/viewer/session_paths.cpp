@@ -120,6 +120,13 @@ void Session::clear_measurements() {
 
 bool Session::undo() {
   const std::uint64_t source_step = source_history_.empty() ? 0 : source_history_.back().step;
+  const std::uint64_t closed_step = closed_shapes_.empty() ? 0 : closed_shapes_.back().step;
+  const std::uint64_t measured_step =
+      state_.measurements.empty() ? 0 : state_.measurements.back().id;
+  if (closed_step > source_step && closed_step > measured_step) {
+    reopen_closed_shape();
+    return true;
+  }
   if (state_.measurements.empty() || state_.measurements.back().id < source_step)
     return undo_source();
   const std::uint64_t id = state_.measurements.back().id;
