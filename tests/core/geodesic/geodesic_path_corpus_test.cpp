@@ -7,6 +7,7 @@
 #include "gics/core/mesh/mesh_io.h"
 
 #include "cgal_geodesic.h"
+#include "surface_samples.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
@@ -15,24 +16,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <random>
 #include <vector>
 
 namespace gics {
 namespace {
 
-std::vector<SurfacePoint> random_points(const Mesh& mesh, int count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> face(0, mesh.n_faces() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<SurfacePoint> points;
-  for (int i = 0; i < count; ++i) {
-    double u = unit(rng), v = unit(rng);
-    if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
-    points.push_back({face(rng), Eigen::Vector3d(1.0 - u - v, u, v)});
-  }
-  return points;
-}
+using test::random_points;
 
 int index_of_max(const Eigen::Vector3d& b) {
   Eigen::Index k = 0;

@@ -11,6 +11,7 @@
 #include "gics/core/support/error.h"
 
 #include "cgal_geodesic.h"
+#include "surface_samples.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <vector>
 
 namespace gics {
@@ -27,18 +27,7 @@ namespace {
 /// The bound: a traced length equals the exact distance to 1e-12 relative.
 constexpr double kRel = 1e-12;
 
-std::vector<SurfacePoint> random_points(const Mesh& mesh, int count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> face(0, mesh.n_faces() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<SurfacePoint> points;
-  for (int i = 0; i < count; ++i) {
-    double u = unit(rng), v = unit(rng);
-    if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
-    points.push_back({face(rng), Eigen::Vector3d(1.0 - u - v, u, v)});
-  }
-  return points;
-}
+using test::random_points;
 
 /// Every point is a valid surface point, consecutive points share a face (validate() of the
 /// path as a polyline source checks both), the last is the target, and the length is the sum
