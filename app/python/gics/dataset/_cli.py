@@ -169,13 +169,10 @@ def _descriptors(args):
     return c["failed"]
 
 
-def _collection(args):
-    result = evaluate_collection(
-        args.collection,
-        args.out,
+def _eval_options(args):
+    """The options `eval` of two shapes and of a whole collection share."""
+    return dict(
         descriptors=args.descriptors,
-        pairs=args.pairs,
-        classes=args.classes,
         gt=args.gt,
         gt_dir=args.gt_dir,
         symmetric=args.symmetric,
@@ -190,6 +187,11 @@ def _collection(args):
         cluster=args.cluster,
         progress=not args.quiet,
     )
+
+
+def _collection(args):
+    result = evaluate_collection(args.collection, args.out, pairs=args.pairs, classes=args.classes,
+                                 **_eval_options(args))
     print(result["tables"].read_text())
     print(f"eval: {len(result['classes'])} classes; tables in {result['tables']}"
           + (f", plot {result['plot']}" if result["plot"] else ""))
@@ -205,25 +207,7 @@ def _eval(args):
         raise ValueError("--pairs and --classes go with --collection")
     if not args.reference or not args.shapes:
         raise ValueError("eval needs --reference and --shapes, or --collection DIR")
-    summary = evaluate(
-        args.reference,
-        args.shapes,
-        args.out,
-        descriptors=args.descriptors,
-        gt=args.gt,
-        gt_dir=args.gt_dir,
-        symmetric=args.symmetric,
-        method=args.method,
-        queries=args.queries,
-        negatives=args.negatives,
-        seed=args.seed,
-        block=args.block,
-        query_block=args.query_block,
-        scheduler=args.scheduler,
-        workers=args.workers,
-        cluster=args.cluster,
-        progress=not args.quiet,
-    )
+    summary = evaluate(args.reference, args.shapes, args.out, **_eval_options(args))
     c = summary["dataset"]["counts"]
     print(
         f"eval: {c['done']} shapes done, {c['failed']} failed; {c['computed']} blocks "
