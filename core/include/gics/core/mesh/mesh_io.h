@@ -44,7 +44,7 @@ struct ReadLimits {
 
   /// How the user of a front end raises max_faces ("--max-faces" in the CLI, "max_faces=" in
   /// Python): the refusals name it. Empty: they name none (the viewer has no such setting).
-  std::string limit_option;
+  std::string limit_option{};
 
   /// max_bytes, or max_faces × kBytesPerFace (saturated) when it is 0.
   std::uint64_t byte_limit() const;
