@@ -6,6 +6,7 @@
 # source view and the plot export. No CLI11, no Qt, no pybind11 (the app_layers test).
 add_library(gics_app STATIC
   common/src/eval_outputs.cpp
+  common/src/mesh_export.cpp
   common/src/output_paths.cpp
   common/src/plot_export.cpp
   common/src/render_scene.cpp

@@ -8,6 +8,7 @@ uniform bool u_use_scalar;
 uniform bool u_scalar_colors;  // false: the scalar only carries isolines
 uniform vec2 u_range;  // scalar at the colormap's ends
 uniform vec3 u_base_color;
+uniform float u_opacity;  // < 1: the shape drawn see-through over what is behind it
 uniform vec3 u_iso_color;
 uniform bool u_flat;
 uniform bool u_wireframe;
@@ -44,5 +45,5 @@ void main() {
     color = mix(color, u_wire_color,
                 f_in.wire_strength * (1.0 - smoothstep(half_width - 0.5, half_width + 0.5, d)));
   }
-  o_color = vec4(color, 1.0);
+  o_color = vec4(color, u_opacity);
 }

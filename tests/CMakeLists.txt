@@ -162,6 +162,8 @@ gics_add_test(cli_signature_test SOURCES app/cli_signature_test.cpp)
 add_dependencies(cli_signature_test gics)
 gics_add_test(source_view_test SOURCES app/source_view_test.cpp)
 target_link_libraries(source_view_test PRIVATE gics::app)
+gics_add_test(mesh_export_test SOURCES app/mesh_export_test.cpp)
+target_link_libraries(mesh_export_test PRIVATE gics::app)
 gics_add_test(cli_softmap_test SOURCES app/cli_softmap_test.cpp)
 add_dependencies(cli_softmap_test gics)
 
@@ -243,6 +245,12 @@ if(GICS_BUILD_VIEWER)
     target_compile_definitions(viewer_safety_test PRIVATE GICS_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}"
                                                           GICS_VIEWER_EXE="$<TARGET_FILE:gics-viewer>")
     add_dependencies(viewer_safety_test gics-viewer)
+    # Five shapes of 3k to 44k vertices from ../shared/data: every shape whole in its cell after
+    # every step, and in exports of any aspect (issue #31, items 1 and 2).
+    gics_add_viewer_test(viewer_layout_test SOURCES app/viewer_layout_test.cpp
+                         COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+    target_compile_definitions(viewer_layout_test PRIVATE GICS_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}"
+                                                          GICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     # A real session timed (minutes): label slow, out of the default run.
     gics_add_viewer_test(viewer_session_test SOURCES app/viewer_session_test.cpp
                          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)

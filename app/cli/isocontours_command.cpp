@@ -2,6 +2,7 @@
 #include "cli_common.h"
 #include "commands.h"
 
+#include "gics/app/mesh_export.h"
 #include "gics/app/output_paths.h"
 #include "gics/core/mesh/mesh_io.h"
 #include "gics/core/signature/exact_isocontours.h"
@@ -10,6 +11,7 @@
 #include "gics/core/support/error.h"
 
 #include <memory>
+#include <sstream>
 
 namespace gics::cli {
 namespace {
@@ -24,42 +26,10 @@ struct IsocontoursCommand {
   std::string out;
 };
 
-/// OBJ: "v" lines, then one "l" polyline per curve (a closed curve repeats its first vertex).
-void write_obj(std::ostream& out, const Isocontours& c, const std::string& what) {
-  out << "# gics isocontours: radius " << c.radius << ", " << c.components() << " curves, length "
-      << c.length << ", " << what << "\n";
-  for (const auto& curve : c.curves)
-    for (const auto& p : curve.points) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  size_t base = 1;
-  for (const auto& curve : c.curves) {
-    out << 'l';
-    for (size_t i = 0; i < curve.points.size(); ++i) out << ' ' << base + i;
-    if (curve.closed) out << ' ' << base;
-    out << '\n';
-    base += curve.points.size();
-  }
-}
-
-/// PLY (ASCII): vertices and an edge element.
-void write_ply(std::ostream& out, const Isocontours& c, const std::string& what) {
-  size_t vertices = 0, edges = 0;
-  for (const auto& curve : c.curves) {
-    vertices += curve.points.size();
-    edges += curve.points.size() - (curve.closed ? 0 : 1);
-  }
-  out << "ply\nformat ascii 1.0\ncomment gics isocontours radius " << c.radius << ", " << what
-      << "\nelement vertex " << vertices
-      << "\nproperty double x\nproperty double y\nproperty double z\nelement edge " << edges
-      << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
-  for (const auto& curve : c.curves)
-    for (const auto& p : curve.points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  size_t base = 0;
-  for (const auto& curve : c.curves) {
-    const size_t n = curve.points.size();
-    for (size_t i = 0; i + 1 < n; ++i) out << base + i << ' ' << base + i + 1 << '\n';
-    if (curve.closed && n > 1) out << base + n - 1 << ' ' << base << '\n';
-    base += n;
-  }
+std::vector<app::Polyline> polylines(const Isocontours& c) {
+  std::vector<app::Polyline> out;
+  for (const auto& curve : c.curves) out.push_back({curve.points, curve.closed});
+  return out;
 }
 
 void run(const IsocontoursCommand& c, const app::WorkLimits& limits) {
@@ -91,12 +61,17 @@ void run(const IsocontoursCommand& c, const app::WorkLimits& limits) {
   } else {
     contours = isocontours(mesh, make_solver(mesh, method)->solve(source).values, c.radius);
   }
+  std::ostringstream comment;
+  comment.precision(17);
+  if (ext == ".obj")
+    comment << "gics isocontours: radius " << contours.radius << ", " << contours.components()
+            << " curves, length " << contours.length << ", " << what;
+  else
+    comment << "gics isocontours radius " << contours.radius << ", " << what;
+  const std::vector<app::Polyline> curves = polylines(contours);
   write_file_atomically(c.out, [&](std::ostream& out) {
-    out.precision(17);
-    if (ext == ".obj")
-      write_obj(out, contours, what);
-    else
-      write_ply(out, contours, what);
+    out << (ext == ".obj" ? app::polylines_obj(curves, comment.str())
+                          : app::polylines_ply(curves, comment.str()));
   });
 }
 

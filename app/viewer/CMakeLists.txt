@@ -4,14 +4,17 @@
 set(CMAKE_AUTOMOC ON)
 add_library(gics_viewer_lib STATIC
   export_dialog.cpp
+  histogram_widget.cpp
   lazy_solver.cpp
   main_window.cpp
   main_window_autosave.cpp
+  main_window_data.cpp
   main_window_docks.cpp
   main_window_export.cpp
   main_window_files.cpp
   main_window_menus.cpp
   main_window_tools.cpp
+  matches_table.cpp
   parameters_dock.cpp
   params_io.cpp
   plot_widget.cpp

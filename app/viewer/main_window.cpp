@@ -3,6 +3,7 @@
 // reporting, the settings, closing, and the scripted steps of the command line.
 #include "main_window.h"
 
+#include "histogram_widget.h"
 #include "parameters_dock.h"
 #include "params_io.h"
 #include "viewport.h"
@@ -82,13 +83,19 @@ MainWindow::MainWindow(bool use_settings, QWidget* parent)
         session_.confirm_exact_descriptors();
       else
         session_.decline_exact_descriptors();
+      parameters_->set_params(session_.state().params);  // the method it went back to
     });
     box->open();  // the window stays live meanwhile
   });
   connect(&session_, &Session::changed, this, &MainWindow::refresh_plot);
+  connect(&session_, &Session::changed, this, &MainWindow::refresh_matches);
   connect(&session_, &Session::changed, this, [this] {
     const render::ScalarStyle& style = session_.state().scene.scalar;
     parameters_->set_current_range(style.min, style.max);
+    std::vector<std::span<const float>> shown;  // the colormap editor's histogram
+    for (const auto& view : session_.state().scene.shapes)
+      if (view->visible && view->has_scalar()) shown.emplace_back(view->scalar());
+    parameters_->histogram().set_values(shown, style.colormap, style.min, style.max);
   });
   connect(&session_, &Session::descriptor_progress, this, &MainWindow::on_progress);
   connect(&session_, &Session::descriptors_idle, this, [this] {

@@ -29,6 +29,7 @@ class QPushButton;
 namespace gics::viewer {
 
 class ParametersWidget;
+class MatchesTable;
 class PlotWidget;
 class ShapeRow;
 class Viewport;
@@ -69,6 +70,12 @@ class MainWindow : public QMainWindow {
   /// Writes a PNG of the scene. Returns false (after reporting) on failure.
   bool export_image(const QString& path, const render::ExportOptions& options);
   bool export_plot(const QString& path);  ///< .csv or .svg by extension
+  /// Per-vertex values from .npy, .csv or .txt onto shape `shape` (main_window_data.cpp).
+  bool import_values_file(const QString& path, std::size_t shape);
+  /// Shape `shape` as drawn: a binary PLY with colours and the values (app::colored_mesh_ply).
+  bool export_colored_ply(const QString& path, std::size_t shape);
+  /// The source's isocontours, as drawn, as .obj 'l' lines or .ply edges.
+  bool export_isocontours(const QString& path);
   /// Runs the command line's steps (pick, screenshot, quit) once descriptors are ready.
   void run_script(const Script& script);
 
@@ -145,6 +152,9 @@ class MainWindow : public QMainWindow {
   void refresh_shape_list();
   void refresh_shape_progress();
   void refresh_plot();
+  void refresh_matches();
+  /// Goes `step` rows on in the Matches table (wrapping) and turns the camera to that match.
+  void step_match(int step);
   void on_open();
   void on_export_image();
   void on_quick_save();
@@ -154,6 +164,11 @@ class MainWindow : public QMainWindow {
   /// Where exports are proposed: the quick-save folder (or its default), made if missing.
   QString export_dir() const;
   void on_export_plot(const QString& extension);
+  void on_import_values();
+  void on_export_colored_ply();
+  void on_export_isocontours();
+  /// The shape selected in the Shapes list (the first when none is).
+  std::size_t selected_shape() const;
   void on_progress(double fraction, const QString& shape, int queued);
   void set_columns(int columns);
   void load_settings();
@@ -168,6 +183,7 @@ class MainWindow : public QMainWindow {
   Viewport* viewport_ = nullptr;
   ParametersWidget* parameters_ = nullptr;
   PlotWidget* plot_ = nullptr;
+  MatchesTable* matches_ = nullptr;
   QListWidget* shape_list_ = nullptr;
   QLabel* hover_label_ = nullptr;
   QLabel* mode_label_ = nullptr;  // "Sketch mode" / "Measure mode" while one is on

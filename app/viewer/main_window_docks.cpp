@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The main window's docks: the Shapes list with its rows, the Parameters and the Signature plot.
+// The main window's docks: the Shapes list with its rows, the Parameters, the Signature plot
+// and the Matches table.
 #include "main_window.h"
 
+#include "matches_table.h"
 #include "parameters_dock.h"
 #include "plot_widget.h"
 #include "shape_row.h"
@@ -9,13 +11,18 @@
 
 #include "gics/app/source_view.h"
 
+#include <QColorDialog>
 #include <QDockWidget>
 #include <QHBoxLayout>
 #include <QListWidget>
+#include <QMenu>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QStatusBar>
 #include <QToolButton>
 #include <QVBoxLayout>
+
+#include <cmath>
 
 namespace gics::viewer {
 
@@ -53,6 +60,40 @@ void MainWindow::build_docks() {
          [this] { session_.compute_missing_descriptors(); });
   buttons->addStretch(1);
   sl->addLayout(buttons);
+  // Right-click a shape: its colour and opacity, its values in and out.
+  shape_list_->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(shape_list_, &QListWidget::customContextMenuRequested, this, [this](const QPoint& at) {
+    const int row = shape_list_->indexAt(at).row();
+    if (row < 0) return;
+    shape_list_->setCurrentRow(row);
+    const auto index = static_cast<std::size_t>(row);
+    const render::ShapeView& view = *session_.state().shapes[index].view;
+    QMenu menu(this);
+    menu.addAction("Colour…", this, [this, index] {
+      const render::ShapeView& v = *session_.state().shapes[index].view;
+      const QColor c = QColorDialog::getColor(
+          QColor::fromRgbF(v.base_color[0], v.base_color[1], v.base_color[2]), this,
+          "Shape colour");
+      if (c.isValid())
+        session_.set_shape_look(index,
+                                {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
+                                 static_cast<float>(c.blueF())},
+                                v.opacity);
+    });
+    QMenu* opacity = menu.addMenu("Opacity");
+    for (const int percent : {100, 75, 50, 25}) {
+      QAction* a = opacity->addAction(QString("%1%").arg(percent), this, [this, index, percent] {
+        session_.set_shape_look(index, session_.state().shapes[index].view->base_color,
+                                static_cast<float>(percent) / 100.0f);
+      });
+      a->setCheckable(true);
+      a->setChecked(std::abs(view.opacity * 100.0f - static_cast<float>(percent)) < 0.5f);
+    }
+    menu.addSeparator();
+    menu.addAction("Import vertex values…", this, [this] { on_import_values(); });
+    menu.addAction("Export as coloured PLY…", this, [this] { on_export_colored_ply(); });
+    menu.exec(shape_list_->viewport()->mapToGlobal(at));
+  });
   auto* shape_dock = new QDockWidget("Shapes", this);
   shape_dock->setObjectName("shapes_dock");
   shape_dock->setWidget(shapes);
@@ -75,6 +116,7 @@ void MainWindow::build_docks() {
   plot_ = new PlotWidget;
   plot_->setObjectName("signature_plot");
   pl->addWidget(plot_, 1);
+  connect(plot_, &PlotWidget::sample_hovered, &session_, &Session::set_plot_hover);
   auto* pb = new QHBoxLayout;
   const auto plot_button = [&](const QString& text, auto slot) {
     auto* b = new QPushButton(text);
@@ -91,6 +133,25 @@ void MainWindow::build_docks() {
   plot_dock->setWidget(plot_box);
   addDockWidget(Qt::BottomDockWidgetArea, plot_dock);  // cells stay about square
   resizeDocks({plot_dock}, {230}, Qt::Vertical);
+
+  // matches: a tab beside the plot
+  matches_ = new MatchesTable;
+  auto* matches_dock = new QDockWidget("Matches", this);
+  matches_dock->setObjectName("matches_dock");
+  matches_dock->setWidget(matches_);
+  addDockWidget(Qt::BottomDockWidgetArea, matches_dock);
+  tabifyDockWidget(plot_dock, matches_dock);
+  plot_dock->raise();
+  connect(matches_, &MatchesTable::match_chosen, this, [this](const Session::MatchRow& r) {
+    session_.turn_to_vertex(r.shape, r.vertex);
+    statusBar()->showMessage(
+        QString("match %1 on %2: vertex %3, D_GICS %4")
+            .arg(r.rank)
+            .arg(QString::fromStdString(session_.state().shapes[r.shape].name()))
+            .arg(r.vertex)
+            .arg(r.distance, 0, 'g', 4),
+        5000);
+  });
   resizeDocks({shape_dock}, {150}, Qt::Vertical);
   resizeDocks({shape_dock}, {310}, Qt::Horizontal);
 }
@@ -138,11 +199,24 @@ ShapeRow* MainWindow::shape_row(int index) const {
   return qobject_cast<ShapeRow*>(shape_list_->itemWidget(shape_list_->item(index)));
 }
 
+void MainWindow::refresh_matches() {
+  matches_->set_rows(session_, session_.matches());
+}
+
+void MainWindow::step_match(int step) {
+  if (matches_->rows().empty()) {
+    statusBar()->showMessage("no matches yet: click a shape to pick a source", 5000);
+    return;
+  }
+  const int current = matches_->currentRow();
+  matches_->choose(current < 0 ? (step > 0 ? 0 : -1) : current + step);
+}
+
 void MainWindow::refresh_plot() {
   std::vector<render::PlotSeries> series;
   for (const PlottedSignature& s : session_.plotted())
     series.push_back(app::signature_series(s.signature, s.label, s.color));
-  const bool normalized = session_.state().params.normalized;
+  const bool normalized = session_.plot_normalized();
   plot_->set_series(std::move(series), QString::fromStdString(app::radius_axis_label(normalized)),
                     QString::fromStdString(app::length_axis_label(normalized)));
 }

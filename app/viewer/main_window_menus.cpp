@@ -71,6 +71,9 @@ void MainWindow::build_menus() {
   });
   file->addAction("Export signature plot as &CSV…", this, [this] { on_export_plot("csv"); });
   file->addAction("Export signature plot as S&VG…", this, [this] { on_export_plot("svg"); });
+  file->addAction("Export shape as coloured &PLY…", this, [this] { on_export_colored_ply(); });
+  file->addAction("Export &isocontours (OBJ, PLY)…", this, [this] { on_export_isocontours(); });
+  file->addAction("Import &vertex values…", this, [this] { on_import_values(); });
   file->addSeparator();
   file->addAction("&Close shape", QKeySequence::Close, this, [this] { close_selected_shape(); });
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
@@ -80,12 +83,25 @@ void MainWindow::build_menus() {
     session_.fit_all();
     viewport_->update();
   });
+  QAction* imported = view->addAction("Show &imported values");
+  imported->setCheckable(true);
+  imported->setObjectName("show_imported");
+  connect(imported, &QAction::toggled, &session_, &Session::set_show_imported);
+  connect(&session_, &Session::changed, this, [this, imported] {
+    const QSignalBlocker block(imported);
+    imported->setChecked(session_.show_imported());
+  });
+  view->addAction("Clear imported values", this, [this] { session_.clear_imported_values(); });
+  view->addAction("&Next match", QKeySequence(Qt::Key_N), this, [this] { step_match(1); });
+  view->addAction("&Previous match", QKeySequence(Qt::SHIFT | Qt::Key_N), this,
+                  [this] { step_match(-1); });
   QMenu* standard = view->addMenu("&Standard view");
   for (const char* name : {"front", "back", "left", "right", "top", "bottom"})
     standard->addAction(name, this, [this, name] {
       const auto v = render::parse_standard_view(name);
       session_.scene().camera.set_view(v);
       for (auto& c : session_.scene().cell_cameras) c.set_view(v);
+      session_.camera_turned(std::nullopt);  // a view from another side frames differently
       viewport_->update();
     });
   QMenu* up = view->addMenu("&Up axis");

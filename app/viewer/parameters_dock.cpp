@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "parameters_dock.h"
 
+#include "histogram_widget.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -110,6 +112,18 @@ ParametersWidget::ParametersWidget(QWidget* parent) : QWidget(parent) {
   range_max_ = spin(-1e9, 1e9, 0.1, 4);
   sf->addRow("range min", range_min_);
   sf->addRow("range max", range_max_);
+  histogram_ = new HistogramWidget;
+  sf->addRow(histogram_);
+  // Dragging a handle sets the range by hand, as typing it does.
+  connect(histogram_, &HistogramWidget::range_dragged, this, [this](double lo, double hi) {
+    {
+      const QSignalBlocker a(auto_range_), b(range_min_), c(range_max_);
+      auto_range_->setChecked(false);
+      range_min_->setValue(lo);
+      range_max_->setValue(hi);
+    }
+    on_edit();
+  });
   contours_ = new QSpinBox;
   contours_->setRange(0, 1000);
   contours_->setToolTip("geometric isocontours drawn on the source shape");

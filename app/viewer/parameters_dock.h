@@ -17,6 +17,8 @@ class QSpinBox;
 
 namespace gics::viewer {
 
+class HistogramWidget;
+
 class ParametersWidget : public QWidget {
   Q_OBJECT
 
@@ -28,6 +30,8 @@ class ParametersWidget : public QWidget {
   ViewerParams params() const;
   /// The colour range on screen: where the range boxes start when automatic range is unticked.
   void set_current_range(double min, double max);
+  /// The colormap editor's histogram of the values on screen.
+  HistogramWidget& histogram() { return *histogram_; }
 
  signals:
   void params_changed(const ViewerParams& params);
@@ -51,6 +55,7 @@ class ParametersWidget : public QWidget {
   QCheckBox* auto_range_;
   QDoubleSpinBox* range_min_;
   QDoubleSpinBox* range_max_;
+  HistogramWidget* histogram_;
   QSpinBox* contours_;
   QDoubleSpinBox* isoline_width_;
   QDoubleSpinBox* curve_width_;

@@ -42,6 +42,12 @@ Session::Session(QObject* parent)
   progress_timer_.setInterval(100);
   connect(&progress_timer_, &QTimer::timeout, this, &Session::poll_progress);
   state_.scene.background = {1.0f, 1.0f, 1.0f, 1.0f};
+  // Linked views: one orientation, zoom and pan, each cell framed for its own shape, so every
+  // shape fills its cell whatever the others' sizes (unless the scale is off: true sizes, one
+  // camera); the panels keep their place while empty, so a pick never moves the cells.
+  state_.scene.frame_each = true;
+  state_.scene.tight_cells = true;
+  state_.scene.overlays.reserve_panels = true;
 }
 
 Session::~Session() {
@@ -145,7 +151,7 @@ void Session::add_shape(Mesh built, const std::string& path, const std::string& 
   state_.shapes.push_back(std::move(shape));
   state_.scene.shapes.push_back(state_.shapes.back().view);
   state_.scene.cell_cameras.push_back(state_.scene.camera);
-  state_.scene.cell_cameras.back().fit(glm::vec3(0.0f), state_.shapes.back().view->radius());
+  state_.scene.fit_cell(state_.scene.shapes.size() - 1);
   queue_descriptors(state_.shapes.back());
 }
 
@@ -196,6 +202,9 @@ void Session::close_shape(std::size_t index) {
   if (index < state_.scene.cell_cameras.size())
     state_.scene.cell_cameras.erase(state_.scene.cell_cameras.begin() +
                                     static_cast<std::ptrdiff_t>(index));
+  if (index < state_.scene.layout_aspects.size())
+    state_.scene.layout_aspects.erase(state_.scene.layout_aspects.begin() +
+                                      static_cast<std::ptrdiff_t>(index));
   if (!state_.source)
     for (ViewerShape& s : state_.shapes) s.heatmap.resize(0);
   if (update_display_scales()) fit_all();
@@ -215,6 +224,9 @@ void Session::reopen_closed_shape() {
   state_.scene.shapes.insert(at(state_.scene.shapes), s.view);
   if (index <= state_.scene.cell_cameras.size())
     state_.scene.cell_cameras.insert(at(state_.scene.cell_cameras), closed.cell_camera);
+  if (index <= state_.scene.layout_aspects.size())
+    state_.scene.layout_aspects.insert(at(state_.scene.layout_aspects),
+                                       closed.cell_camera.frame_aspect());
   s.heatmap.resize(0);
   if (!s.has_descriptors()) {  // its job was cancelled on closing: again (or from memory)
     s.descriptors.reset();
@@ -256,6 +268,7 @@ void Session::move_shape(std::size_t from, std::size_t to) {
   rotate(state_.shapes);
   rotate(state_.scene.shapes);
   if (state_.scene.cell_cameras.size() == n) rotate(state_.scene.cell_cameras);
+  if (state_.scene.layout_aspects.size() == n) rotate(state_.scene.layout_aspects);
   emit shapes_changed();
   emit changed();
 }
@@ -282,6 +295,7 @@ void Session::set_params(const ViewerParams& params) {
   const ViewerParams old = state_.params;
   state_.params = params;
   if (method) {
+    if (params.method == Method::exact) method_before_exact_ = old.method;
     rebuild_solvers();
     exact_confirmed_ = false;  // exact descriptors ask again each time exact is chosen
   }
@@ -332,8 +346,19 @@ void Session::rebuild_solvers() {
 }
 
 void Session::set_layout(int columns, bool shared_camera) {
-  state_.scene.columns = columns;
-  state_.scene.shared_camera = shared_camera;
+  render::Scene& scene = state_.scene;
+  scene.columns = columns;
+  if (shared_camera != scene.shared_camera) {
+    if (scene.shared_camera) {  // each cell goes on from what it shows now
+      std::vector<render::Camera> shown;
+      for (std::size_t i = 0; i < scene.shapes.size(); ++i) shown.push_back(scene.camera_for(i));
+      scene.cell_cameras = std::move(shown);
+      scene.shared_camera = false;
+    } else {  // linked again: every cell framed as the shared camera looks
+      scene.shared_camera = true;
+      for (std::size_t i = 0; i < scene.shapes.size(); ++i) scene.fit_cell(i);
+    }
+  }
   emit changed();
 }
 
@@ -344,6 +369,8 @@ bool Session::update_display_scales() {
     lo = std::min(lo, size);
     hi = std::max(hi, size);
   }
+  // True sizes (scale off) are seen through one camera; otherwise each cell frames its shape.
+  state_.scene.frame_each = scale_mode_ != ScaleMode::off;
   scale_normalized_ =
       scale_mode_ == ScaleMode::on ||
       (scale_mode_ == ScaleMode::automatic && !state_.shapes.empty() && hi > kScaleRatio * lo);
@@ -385,16 +412,8 @@ void Session::set_frame_size(int width, int height, float pixel_scale) {
 }
 
 void Session::fit_all() {
-  render::Scene& scene = state_.scene;
-  float aspect = 1.0f;
-  if (!scene.shapes.empty() && frame_width_ > 0 && frame_height_ > 0) {
-    // The cells' aspect (all cells of a grid share it): the projections fill them.
-    const render::CellRect r =
-        render::Renderer::cell_rect(scene, frame_width_, frame_height_, 0, pixel_scale_);
-    if (r.width > 0 && r.height > 0)
-      aspect = static_cast<float>(r.width) / static_cast<float>(r.height);
-  }
-  scene.fit_all(aspect);
+  // Framed for cells of any aspect (Camera::fit_points): a later layout change cannot clip.
+  state_.scene.fit_all();
 }
 
 }  // namespace gics::viewer

@@ -118,8 +118,9 @@ class Session : public QObject {
   /// Replaces the session with a saved one; returns what could not be restored (empty: all).
   QStringList restore_session(const QByteArray& json);
   /// Normalize scale: each shape drawn at unit area (render::ShapeView::display_scale =
-  /// 1/√area) so that one shared camera shows them all. automatic: on while the shapes' sizes
-  /// (√area) differ by more than kScaleRatio, off otherwise (sizes then compare).
+  /// 1/√area). automatic: on while the shapes' sizes (√area) differ by more than kScaleRatio.
+  /// Unless off, each cell is framed for its own shape (render::Scene::frame_each); off: true
+  /// sizes through one camera, so they compare.
   enum class ScaleMode { automatic, on, off };
   static constexpr double kScaleRatio = 3.0;
   void set_scale_mode(ScaleMode mode);
@@ -155,6 +156,7 @@ class Session : public QObject {
   /// Exact all-vertex descriptors take minutes to hours: they wait (DescriptorStatus::awaiting)
   /// until the user says go, after exact_estimate_ready() has said how long they would take.
   void confirm_exact_descriptors();
+  /// No exact descriptors: the method goes back to the one before exact, with its heatmaps.
   void decline_exact_descriptors();
   /// Shapes whose descriptors are computed at the same time: one per core.
   int max_descriptor_jobs() const { return max_descriptor_jobs_; }
@@ -187,6 +189,43 @@ class Session : public QObject {
 
   /// The signatures the plot shows: pinned ones, then the current source's.
   std::vector<PlottedSignature> plotted() const;
+
+  /// A row of the Matches table: a shape's match of the given rank (1 = best) to the source.
+  struct MatchRow {
+    std::size_t shape = 0;
+    int rank = 0;
+    int vertex = -1;
+    double distance = 0.0;  ///< D_GICS
+  };
+  /// Whether the plot shows radii and lengths over each signature's d_max: when the parameters
+  /// say so, or when the plotted signatures' d_max differ more than kPlotScaleRatio times.
+  bool plot_normalized() const;
+  static constexpr double kPlotScaleRatio = 2.0;
+  /// The plot's sample under the mouse (series and sample of plotted(), -1: none): the current
+  /// source's sample is drawn as an isocontour on its shape.
+  void set_plot_hover(int series, int sample);
+  std::optional<double> hover_radius() const { return hover_radius_; }
+
+  /// Every shape's best matches, in the grid's order, best first.
+  std::vector<MatchRow> matches() const;
+  /// Turns the camera of that shape's cell (the shared one, when shared) so that the vertex's
+  /// side faces the viewer, and frames the shapes for the new view (render::Scene::reframe).
+  void turn_to_vertex(std::size_t shape, int vertex);
+  /// Shape `shape`'s surface colour (where no values are drawn) and opacity (clamped to
+  /// [0.05, 1]); saved with the session.
+  void set_shape_look(std::size_t shape, render::Rgb color, float opacity);
+
+  /// Shows `values` (one a vertex, e.g. from gics descriptors or numpy) on shape `shape`,
+  /// colouring every shape that has imported values instead of its heatmap. Throws
+  /// InvalidArgument when the count is not the shape's vertex count.
+  void import_values(std::size_t shape, Eigen::VectorXd values, std::string name);
+  bool show_imported() const { return show_imported_; }
+  void set_show_imported(bool on);
+  void clear_imported_values();
+
+  /// A turn of cell `cell`'s camera (every cell's when none) ended, a drag or a standard view:
+  /// frames the shapes for the new view.
+  void camera_turned(std::optional<std::size_t> cell);
   /// Hover readout of vertex v of shape `shape`: id, geodesic and descriptor distances.
   QString readout(std::size_t shape, int vertex, int face = -1) const;
 
@@ -325,11 +364,14 @@ class Session : public QObject {
       false;  // the user said go for exact descriptors (until the method changes)
   struct EstimateJob;
   std::unique_ptr<EstimateJob> estimate_job_;
+  Method method_before_exact_ = Method::heat;  // what declining exact returns to
   QTimer progress_timer_;
   std::uint64_t generation_ = 0;        // bumped when descriptor options change
   std::uint64_t crest_generation_ = 0;  // bumped when crest options change
   int pinned_colors_ = 0;
   double last_source_ms_ = 0.0;
+  std::optional<double> hover_radius_;  // set_plot_hover(), mesh units
+  bool show_imported_ = false;          // import_values() turns it on
   int frame_width_ = 0, frame_height_ = 0;
   float pixel_scale_ = 1.0f;               // the viewport's device pixel ratio
   std::optional<render::UpAxis> up_axis_;  // none: guessed per mesh

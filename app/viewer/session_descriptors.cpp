@@ -89,6 +89,16 @@ void Session::decline_exact_descriptors() {
   for (ViewerShape& s : state_.shapes)
     if (s.descriptor_status == DescriptorStatus::awaiting)
       s.descriptor_status = DescriptorStatus::missing;
+  // Back to the method before exact, whose descriptors are still in memory: its heatmaps
+  // return at once instead of "exact descriptors missing" on every shape.
+  if (state_.params.method == Method::exact && method_before_exact_ != Method::exact) {
+    ViewerParams p = state_.params;
+    p.method = method_before_exact_;
+    set_params(p);
+    const std::string_view name = to_string(p.method);
+    emit message(QString("exact declined: back to %1")
+                     .arg(QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()))));
+  }
   emit shapes_changed();
 }
 

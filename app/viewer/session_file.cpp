@@ -26,7 +26,9 @@ QJsonObject camera_json(const render::Camera& c) {
           {"target", QJsonArray{p.target.x, p.target.y, p.target.z}},
           {"distance", p.distance},
           {"radius", p.radius},
-          {"orthographic", p.orthographic}};
+          {"orthographic", p.orthographic},
+          {"frame_aspect", p.frame_aspect},
+          {"fit_distance", p.fit_distance}};
 }
 
 void apply_camera(const QJsonValue& v, render::Camera& camera) {
@@ -41,6 +43,8 @@ void apply_camera(const QJsonValue& v, render::Camera& camera) {
   p.distance = static_cast<float>(o["distance"].toDouble(-1.0));
   p.radius = static_cast<float>(o["radius"].toDouble(-1.0));
   p.orthographic = o["orthographic"].toBool(false);
+  p.frame_aspect = static_cast<float>(o["frame_aspect"].toDouble(1.0));
+  p.fit_distance = static_cast<float>(o["fit_distance"].toDouble(0.0));
   camera.set_pose(p);  // ignores a malformed pose
 }
 
@@ -120,9 +124,12 @@ QByteArray Session::save_session() const {
   QJsonObject root{{"gics_session", kSessionVersion}};
   QJsonArray shapes;
   for (const ViewerShape& s : state_.shapes)
-    shapes.append(QJsonObject{{"path", QString::fromStdString(s.path)},
-                              {"name", QString::fromStdString(s.name())},
-                              {"visible", s.view->visible}});
+    shapes.append(QJsonObject{
+        {"path", QString::fromStdString(s.path)},
+        {"name", QString::fromStdString(s.name())},
+        {"visible", s.view->visible},
+        {"color", QJsonArray{s.view->base_color[0], s.view->base_color[1], s.view->base_color[2]}},
+        {"opacity", s.view->opacity}});
   root["shapes"] = shapes;
   root["params"] = QJsonObject::fromVariantMap(params_to_map(state_.params));
   root["up"] = up_axis_ ? QString::fromUtf8(render::to_string(*up_axis_).data()) : QString("auto");
@@ -181,9 +188,11 @@ QStringList Session::restore_session(const QByteArray& json) {
   // Shapes by path; one that cannot be read is reported and the others come back.
   QStringList paths;
   std::vector<bool> visible;
+  std::vector<QJsonObject> looks;
   for (const QJsonValue& v : root["shapes"].toArray()) {
     paths << v.toObject()["path"].toString();
     visible.push_back(v.toObject()["visible"].toBool(true));
+    looks.push_back(v.toObject());
   }
   std::vector<int> index_of_saved(static_cast<std::size_t>(paths.size()), -1);
   for (qsizetype i = 0; i < paths.size(); ++i) {
@@ -191,6 +200,14 @@ QStringList Session::restore_session(const QByteArray& json) {
     if (load_files({paths[i]}) == 1) {
       index_of_saved[static_cast<std::size_t>(i)] = static_cast<int>(before);
       state_.shapes.back().view->visible = visible[static_cast<std::size_t>(i)];
+      const QJsonObject& look = looks[static_cast<std::size_t>(i)];
+      const QJsonArray c = look["color"].toArray();
+      render::ShapeView& view = *state_.shapes.back().view;
+      if (c.size() == 3)
+        view.base_color = {std::clamp(static_cast<float>(c[0].toDouble()), 0.0f, 1.0f),
+                           std::clamp(static_cast<float>(c[1].toDouble()), 0.0f, 1.0f),
+                           std::clamp(static_cast<float>(c[2].toDouble()), 0.0f, 1.0f)};
+      view.opacity = std::clamp(static_cast<float>(look["opacity"].toDouble(1.0)), 0.05f, 1.0f);
     } else {
       problems << QString("%1: could not be opened").arg(paths[i]);
     }

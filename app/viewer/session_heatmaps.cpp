@@ -39,6 +39,7 @@ void Session::recompute_heatmaps(std::optional<std::uint64_t> only) {
       if (job->shape_id == s.id()) job->cancel->store(true);
     s.heatmap.resize(0);
     s.heatmap_refined = true;
+    s.heatmap_refining = false;
     if (!state_.source || !(s.descriptors || s.sampled)) continue;
     try {
       if (s.descriptors) {
@@ -97,6 +98,8 @@ void Session::start_refine_jobs() {
           return result;
         }));
     refine_jobs_.push_back(std::move(job));
+    s.heatmap_refining = true;
+    emit shape_progress();  // the row says so
   }
 }
 
@@ -111,6 +114,11 @@ void Session::refine_job_finished(RefineJob* finished) {
   // Only for the heatmap it was started from: a newer source or descriptors replaced it.
   const bool current =
       s && !result.cancelled && job->token == s->heatmap_token && !s->heatmap_refined;
+  if (s && job->token == s->heatmap_token) {  // what the row and the readout say ends with it
+    s->heatmap_refining = false;
+    emit shape_progress();
+    if (result.cancelled) emit changed();
+  }
   if (current) {
     if (!result.error.empty() || result.heatmap.size() != s->heatmap.size()) {
       emit error(QString::fromStdString("refining the heatmap of " + s->name() + ": " +

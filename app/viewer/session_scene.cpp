@@ -7,9 +7,11 @@
 #include "sketch.h"
 
 #include "gics/app/source_view.h"
+#include "gics/core/support/error.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gics::viewer {
 namespace {
@@ -22,6 +24,8 @@ const render::Rgba kMatchColor = app::kMatchMarkerColor;
 // Measured geodesics: a bright cyan, brighter than viridis' blues and absent from magma (a
 // hot pink was lost on magma's purples).
 const render::Rgba kMeasureColor = {0.0f, 0.85f, 1.0f, 1.0f};
+// The isocontour of the plot sample under the mouse: magenta, on no colormap's path.
+const render::Rgba kHoverColor = {1.0f, 0.0f, 0.85f, 1.0f};
 const render::Rgba kRidgeColor = {0.95f, 0.55f, 0.0f, 1.0f};
 const render::Rgba kValleyColor = {0.0f, 0.6f, 0.45f, 1.0f};
 
@@ -41,10 +45,11 @@ bool same_curves(const std::vector<render::Curve>& a, const std::vector<render::
 }
 
 bool same_markers(const std::vector<render::Marker>& a, const std::vector<render::Marker>& b) {
-  return std::equal(
-      a.begin(), a.end(), b.begin(), b.end(), [](const render::Marker& x, const render::Marker& y) {
-        return x.position == y.position && x.color == y.color && x.size_px == y.size_px;
-      });
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const render::Marker& x, const render::Marker& y) {
+                      return x.position == y.position && x.color == y.color &&
+                             x.size_px == y.size_px && x.label == y.label;
+                    });
 }
 
 // The point halfway along a polyline (by length): where a measurement's label is anchored.
@@ -73,6 +78,106 @@ std::string measurement_label(std::size_t i, const Measurement& m) {
 
 }  // namespace
 
+std::vector<Session::MatchRow> Session::matches() const {
+  std::vector<MatchRow> rows;
+  for (std::size_t i = 0; i < state_.shapes.size(); ++i) {
+    const std::vector<app::Match>& m = state_.shapes[i].matches;
+    for (std::size_t r = 0; r < m.size(); ++r)
+      rows.push_back({i, static_cast<int>(r + 1), m[r].vertex, m[r].distance});
+  }
+  return rows;
+}
+
+void Session::turn_to_vertex(std::size_t shape, int vertex) {
+  if (shape >= state_.shapes.size()) return;
+  const render::ShapeView& view = *state_.shapes[shape].view;
+  if (vertex < 0 || vertex >= view.normals().rows()) return;
+  // the vertex's normal as drawn: turned upright like the shape (Renderer::model_view)
+  const Eigen::Vector3f n = render::up_rotation(view.up) * view.normals().row(vertex).transpose();
+  render::Scene& scene = state_.scene;
+  if (scene.shared_camera) {
+    scene.camera.face({n.x(), n.y(), n.z()});
+  } else {
+    scene.cell_cameras.resize(scene.shapes.size(), scene.camera);
+    scene.cell_cameras[shape].face({n.x(), n.y(), n.z()});
+  }
+  camera_turned(shape);
+}
+
+void Session::set_shape_look(std::size_t shape, render::Rgb color, float opacity) {
+  if (shape >= state_.shapes.size()) return;
+  render::ShapeView& view = *state_.shapes[shape].view;
+  for (float& c : color) c = std::isfinite(c) ? std::clamp(c, 0.0f, 1.0f) : 0.78f;
+  view.base_color = color;
+  view.opacity = std::isfinite(opacity) ? std::clamp(opacity, 0.05f, 1.0f) : 1.0f;
+  emit changed();
+}
+
+void Session::import_values(std::size_t shape, Eigen::VectorXd values, std::string name) {
+  if (shape >= state_.shapes.size()) throw InvalidArgument("no such shape");
+  ViewerShape& s = state_.shapes[shape];
+  if (values.size() != s.mesh->n_vertices())
+    throw InvalidArgument(name + ": " + std::to_string(values.size()) + " values for " + s.name() +
+                          " with " + std::to_string(s.mesh->n_vertices()) + " vertices");
+  s.imported = std::move(values);
+  s.imported_name = std::move(name);
+  show_imported_ = true;
+  refresh_scene();
+  emit changed();
+}
+
+void Session::set_show_imported(bool on) {
+  show_imported_ = on;
+  refresh_scene();
+  emit changed();
+}
+
+void Session::clear_imported_values() {
+  for (ViewerShape& s : state_.shapes) {
+    s.imported.resize(0);
+    s.imported_name.clear();
+  }
+  refresh_scene();
+  emit changed();
+}
+
+void Session::camera_turned(std::optional<std::size_t> cell) {
+  render::Scene& scene = state_.scene;
+  if (cell || scene.shared_camera)
+    scene.reframe(cell.value_or(0));
+  else
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) scene.reframe(i);
+  emit changed();
+}
+
+void Session::set_plot_hover(int series, int sample) {
+  std::optional<double> radius;
+  // the current source's curve is the last plotted (plotted()); pins have no field on screen
+  if (state_.source && series >= 0 && static_cast<std::size_t>(series) == state_.pinned.size() &&
+      sample >= 0 && sample < state_.source->signature.radii.size()) {
+    const double scale = state_.params.normalized ? state_.source->signature.dmax : 1.0;
+    radius = state_.source->signature.radii[sample] * scale;
+  }
+  if (radius == hover_radius_) return;
+  hover_radius_ = radius;
+  refresh_scene();
+  emit changed();
+}
+
+bool Session::plot_normalized() const {
+  if (state_.params.normalized) return true;
+  double lo = std::numeric_limits<double>::max(), hi = 0.0;
+  for (const PlottedSignature& p : state_.pinned) {
+    lo = std::min(lo, p.signature.dmax);
+    hi = std::max(hi, p.signature.dmax);
+  }
+  if (state_.source) {
+    lo = std::min(lo, state_.source->signature.dmax);
+    hi = std::max(hi, state_.source->signature.dmax);
+  }
+  return lo > 0.0 && hi > kPlotScaleRatio * lo;
+}
+
 std::vector<PlottedSignature> Session::plotted() const {
   std::vector<PlottedSignature> out = state_.pinned;
   if (state_.source) {
@@ -89,6 +194,14 @@ std::vector<PlottedSignature> Session::plotted() const {
     }
     out.push_back({state_.source->label, state_.source->signature, kCurrentColor});
   }
+  // Signatures of shapes of different scales, each over its d_max (plot_normalized()): in
+  // mesh units the smaller shapes' curves would be squashed at the origin.
+  if (!state_.params.normalized && plot_normalized())
+    for (PlottedSignature& p : out)
+      if (p.signature.dmax > 0.0) {
+        p.signature.radii /= p.signature.dmax;
+        p.signature.lengths /= p.signature.dmax;
+      }
   return out;
 }
 
@@ -126,10 +239,17 @@ QString Session::readout(std::size_t shape, int vertex, int face) const {
           QString("  soft map probability %1").arg(P(state_.soft_map->vertex, vertex), 0, 'g', 4);
   } else if (vertex < s.heatmap.size()) {
     text += QString("  D_GICS %1").arg(s.heatmap[vertex], 0, 'g', 5);
-    if (s.sampled)
-      text += s.heatmap_refined
-                  ? QString(" (map from %1 samples)").arg(s.sampled->samples.size())
-                  : QString(" (from %1 samples, refining)").arg(s.sampled->samples.size());
+    if (s.sampled) {
+      const auto n = static_cast<qsizetype>(s.sampled->samples.size());
+      if (s.heatmap_refined)
+        text += QString(" (map from %1 samples)").arg(n);
+      else if (s.heatmap_refining)
+        text += QString(" (from %1 samples, refining)").arg(n);
+      else if (!s.sampled_final)
+        text += QString(" (from %1 first samples; the others compute)").arg(n);
+      else
+        text += QString(" (interpolated from %1 samples; not refined)").arg(n);
+    }
   } else if (state_.source && !s.has_descriptors())
     text += QString("  D_GICS: descriptors %1").arg(to_string(s.descriptor_status));
   return text;
@@ -138,6 +258,10 @@ QString Session::readout(std::size_t shape, int vertex, int face) const {
 void Session::refresh_scene() {
   render::Scene& scene = state_.scene;
   const ViewerParams& p = state_.params;
+  // Imported values, while shown, take every shape's colours (one colorbar reads them).
+  const bool imported_mode =
+      show_imported_ && std::any_of(state_.shapes.begin(), state_.shapes.end(),
+                                    [](const ViewerShape& s) { return s.imported.size() > 0; });
   const bool heat_mode = p.show_heatmap && state_.source &&
                          std::any_of(state_.shapes.begin(), state_.shapes.end(),
                                      [](const ViewerShape& s) { return s.heatmap.size() > 0; });
@@ -160,6 +284,7 @@ void Session::refresh_scene() {
       row = state_.soft_map->map->probabilities.row(state_.soft_map->vertex).transpose();
       values = &row;
     }
+    if (imported_mode) values = s.imported.size() > 0 ? &s.imported : nullptr;
     if (values) {
       std::vector<float> scalar = app::to_float(*values);
       if (scalar != s.view->scalar()) s.view->set_scalar(std::move(scalar));
@@ -174,6 +299,15 @@ void Session::refresh_scene() {
                             std::any_of(state_.shapes.begin(), state_.shapes.end(),
                                         [](const ViewerShape& x) { return x.crest_best >= 0; });
     if (is_source && p.show_curves && !curve_mode) curves = state_.source->curves;
+    if (is_source && hover_radius_ && !curve_mode) {  // the plot's hovered sample, on the shape
+      const double radius[1] = {*hover_radius_};
+      for (render::Curve& c :
+           app::isocontour_curves(*s.mesh, state_.source->field, radius, p.curve_colormap)) {
+        c.color = kHoverColor;
+        c.colors.clear();
+        curves.push_back(std::move(c));
+      }
+    }
     if (state_.sketch && state_.sketch->shape_id == s.id() && !state_.sketch->clicks.empty()) {
       const SurfacePolyline line = sketched_polyline(s, *state_.sketch);
       render::Curve c;
@@ -212,9 +346,12 @@ void Session::refresh_scene() {
     if (!same_curves(curves, s.view->curves())) s.view->set_curves(std::move(curves));
     // markers: the source, the best matches, the sketch's clicks
     std::vector<render::Marker> markers;
+    s.matches.clear();
+    if (s.heatmap.size() > 0 && p.best_matches > 0 && !curve_mode)
+      s.matches =
+          app::best_matches(*s.mesh, s.heatmap, p.best_matches, app::match_separation(*s.mesh));
     if (p.show_markers) {
-      if (s.heatmap.size() > 0 && p.best_matches > 0 && !curve_mode)
-        markers = app::best_match_markers(*s.mesh, s.heatmap, p.best_matches, kMatchColor);
+      markers = app::match_markers(*s.mesh, s.matches, kMatchColor);
       if (is_source && !curve_mode)
         markers.insert(markers.end(), state_.source->markers.begin(), state_.source->markers.end());
     }
@@ -247,9 +384,29 @@ void Session::refresh_scene() {
   style.isoline_width_px = p.isoline_width_px;
   style.isolines = false;
   style.isoline_levels.clear();
-  float max = 1.0f;
+  float max = 1.0f, min = 0.0f;
   const bool row_mode = state_.soft_map && state_.soft_map->map && state_.soft_map->vertex >= 0;
-  if (row_mode) {
+  if (imported_mode) {
+    float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
+    std::string names;
+    for (const ViewerShape& s : state_.shapes)
+      if (s.imported.size() > 0) {
+        for (const double v : s.imported)
+          if (std::isfinite(v)) {
+            lo = std::min(lo, static_cast<float>(v));
+            hi = std::max(hi, static_cast<float>(v));
+          }
+        if (names.find(s.imported_name) == std::string::npos) {
+          if (!names.empty()) names += ", ";
+          names += s.imported_name;
+        }
+      }
+    if (lo <= hi) {
+      min = lo;
+      max = hi;
+    }
+    scene.overlays.colorbar_label = "imported " + names;
+  } else if (row_mode) {
     max = static_cast<float>(
         state_.soft_map->map->probabilities.row(state_.soft_map->vertex).maxCoeff());
     scene.overlays.colorbar_label = "soft map probability";
@@ -267,7 +424,7 @@ void Session::refresh_scene() {
           style.isoline_levels.push_back(static_cast<float>(r));
     }
   }
-  style.min = p.auto_range ? 0.0f : p.range_min;
+  style.min = p.auto_range ? min : p.range_min;
   style.max = p.auto_range ? std::max(max, 1e-12f) : p.range_max;
   if (style.max <= style.min) style.max = style.min + 1e-6f;
   scene.curve_width_px = p.curve_width_px;
@@ -310,11 +467,14 @@ void Session::refresh_overlays() {
       o.text.push_back("measure: A on " + state_.shapes[*index].name() + ", click B");
   o.plot = p.show_plot_overlay;
   o.plot_title = "signature";
-  o.plot_x_label = app::radius_axis_label(p.normalized);
-  o.plot_y_label = app::length_axis_label(p.normalized);
+  o.plot_x_label = app::radius_axis_label(plot_normalized());
+  o.plot_y_label = app::length_axis_label(plot_normalized());
   o.plot_series.clear();
   o.plot_marks.clear();
   if (state_.source && p.show_curves) o.plot_marks = state_.source->plot_marks;
+  if (state_.source && !p.normalized && plot_normalized() && state_.source->signature.dmax > 0.0)
+    for (render::PlotMark& m : o.plot_marks)  // over d_max, like the curves (plotted())
+      m.x /= static_cast<float>(state_.source->signature.dmax);
   for (const PlottedSignature& s : plotted())
     o.plot_series.push_back(app::signature_series(s.signature, s.label, s.color));
 }

@@ -32,6 +32,7 @@ SourceState compute_source_state(const Mesh& mesh, const GeodesicSolver& solver,
   if (params.isocontour_count > 0)
     s.contour_radii = app::spread_radii(radii, params.isocontour_count);
   s.curves = app::isocontour_curves(mesh, field, s.contour_radii, params.curve_colormap);
+  s.contour_curves = s.curves.size();
   const std::size_t m = s.contour_radii.size();
   for (std::size_t i = 0; i < m; ++i) {
     const render::Rgb c = render::colormap_color(

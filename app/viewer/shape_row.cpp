@@ -32,8 +32,14 @@ QString descriptor_summary(const ViewerShape& s, Method method) {
     case DescriptorStatus::failed:
       return QString("%1 descriptors failed: %2")
           .arg(m, QString::fromStdString(s.descriptor_error));
-    default:
-      return QString("%1 descriptors %2").arg(m, to_string(s.descriptor_status));
+    default: {
+      QString text = QString("%1 descriptors %2").arg(m, to_string(s.descriptor_status));
+      // what its heatmap is: the row never says "ready" while the map is still refined
+      if (s.heatmap.size() > 0 && s.sampled && !s.heatmap_refined)
+        text += s.heatmap_refining ? QString(" · heatmap refining")
+                                   : QString(" · heatmap interpolated, not refined");
+      return text;
+    }
   }
 }
 

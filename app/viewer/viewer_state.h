@@ -114,9 +114,17 @@ struct ViewerShape {
   /// last kDescriptorMemo sets, the current one included).
   std::vector<DescriptorMemo> descriptor_memo;
   Eigen::VectorXd heatmap;  ///< D_GICS from the source to every vertex; empty when not known
+  /// The best matches on the heatmap (ViewerParams::best_matches of them, spread apart), best
+  /// first: what the markers show and the Matches table lists.
+  std::vector<app::Match> matches;
   /// false while a sampled heatmap is interpolated only (its refinement runs or waits)
   bool heatmap_refined = true;
   std::uint64_t heatmap_token = 0;  ///< bumped with each new heatmap (refinements carry it)
+  bool heatmap_refining = false;    ///< a refinement of this heatmap is running
+  /// Per-vertex values imported from a file (File → Import vertex values), shown instead of
+  /// the heatmaps while Session::show_imported(); empty: none.
+  Eigen::VectorXd imported;
+  std::string imported_name;  ///< the file's name, for the colorbar
   /// Crest lines and the signature of each (the line as the source); null until the whole
   /// background job is done: nothing partial.
   std::shared_ptr<const CrestLines> crest_lines;
@@ -148,7 +156,8 @@ struct SourceState {
   Eigen::VectorXd field;      ///< #V geodesic distances on the source shape
   Signature signature;
   std::vector<double> contour_radii;         ///< the isocontours' radii, in mesh units
-  std::vector<render::Curve> curves;         ///< isocontours at contour_radii
+  std::vector<render::Curve> curves;         ///< isocontours at contour_radii, then the source's
+  std::size_t contour_curves = 0;            ///< the leading curves that are isocontours
   std::vector<render::PlotMark> plot_marks;  ///< contour_radii on the plot, in their colours
   std::vector<render::Marker> markers;       ///< the source's own markers
 };

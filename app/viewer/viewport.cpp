@@ -139,7 +139,11 @@ render::Image Viewport::render_image(const render::ExportOptions& options) {
     Viewport* v;
     ~Done() { v->doneCurrent(); }
   } done{this};
-  return renderer_->render_image(session_.scene(), options);
+  // A figure has no empty panels: the places the window keeps for a plot or a colorbar still
+  // to come go to the shapes (the grid re-flows for the image's aspect, same order, cameras).
+  render::Scene scene = session_.scene();
+  scene.overlays.reserve_panels = false;
+  return renderer_->render_image(scene, options);
 }
 
 render::Camera& Viewport::camera_at(QPoint) {
@@ -210,7 +214,10 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   const bool click = !dragged_ && event->button() == Qt::LeftButton && button_ == Qt::LeftButton;
+  const bool turned =
+      dragged_ && button_ == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier);
   button_ = Qt::NoButton;
+  if (turned) session_.camera_turned(drag_cell_);  // framed for the new view: shapes stay whole
   if (!click) return;
   const auto hit = pick_at(event->position().toPoint());
   const bool shift = event->modifiers() & Qt::ShiftModifier;

@@ -59,15 +59,27 @@ void Camera::fit(const glm::vec3& center, float radius, float aspect) {
   if (aspect > 0.0f && aspect < 1.0f && std::isfinite(aspect))
     half = std::atan(aspect * std::tan(half));
   distance_ = 1.08f * radius_ / std::sin(half);
+  frame_aspect_ = aspect > 0.0f && aspect < 1.0f && std::isfinite(aspect) ? aspect : 1.0f;
+  fit_distance_ = distance_;
 }
 
 void Camera::fit_points(std::span<const glm::vec3> points, float radius, float aspect) {
-  fit(glm::vec3(0.0f), radius, aspect);
+  const glm::quat to_camera = glm::inverse(orientation_);
+  float a = aspect;
+  if (!(a > 0.0f) || !std::isfinite(a)) {  // the aspect of the points' own projection
+    float x = 0.0f, y = 0.0f;
+    for (const glm::vec3& p : points) {
+      const glm::vec3 c = to_camera * p;
+      x = std::max(x, std::abs(c.x));
+      y = std::max(y, std::abs(c.y));
+    }
+    a = y > 0.0f && x > 0.0f ? std::clamp(x / y, 0.1f, 10.0f) : 1.0f;
+  }
+  fit(glm::vec3(0.0f), radius, a);
+  frame_aspect_ = a;
   if (points.empty()) return;
-  const float a = aspect > 0.0f && std::isfinite(aspect) ? aspect : 1.0f;
   const float ty = std::tan(0.5f * fov_y_), tx = a * ty;
   constexpr float kFill = 0.94f;  // the projection's share of the narrower side
-  const glm::quat to_camera = glm::inverse(orientation_);
   float distance = 0.0f, half_height = 0.0f;
   for (const glm::vec3& p : points) {
     const glm::vec3 c = to_camera * p;  // x right, y up, z towards the eye
@@ -77,6 +89,18 @@ void Camera::fit_points(std::span<const glm::vec3> points, float radius, float a
   // Orthographic views show distance·tan(fov/2) above the target: frame the extent, not depth.
   if (orthographic_) distance = half_height / ty;
   if (distance > 0.0f && std::isfinite(distance)) distance_ = std::max(distance, 0.05f * radius_);
+  fit_distance_ = distance_;
+}
+
+Camera Camera::applied_to(const Camera& frame) const {
+  Camera c = frame;
+  c.orientation_ = orientation_;
+  c.orthographic_ = orthographic_;
+  const float zoom = fit_distance_ > 0.0f ? distance_ / fit_distance_ : 1.0f;
+  const float base = frame.fit_distance_ > 0.0f ? frame.fit_distance_ : frame.distance_;
+  c.distance_ = std::clamp(base * zoom, 0.01f * c.radius_, 100.0f * c.radius_);
+  c.target_ = target_ * (frame.radius_ / radius_);
+  return c;
 }
 
 void Camera::face(const glm::vec3& direction) {
@@ -152,6 +176,10 @@ void Camera::set_pose(const Pose& p) {
   distance_ = p.distance;
   radius_ = p.radius;
   orthographic_ = p.orthographic;
+  frame_aspect_ = p.frame_aspect > 0.0f && std::isfinite(p.frame_aspect)
+                      ? std::clamp(p.frame_aspect, 0.1f, 10.0f)
+                      : 1.0f;
+  fit_distance_ = p.fit_distance > 0.0f && std::isfinite(p.fit_distance) ? p.fit_distance : 0.0f;
 }
 
 glm::vec3 Camera::eye() const {
@@ -168,11 +196,14 @@ glm::mat4 Camera::projection_matrix(float aspect) const {
   const float a = aspect > 0.0f && std::isfinite(aspect) ? aspect : 1.0f;
   const float near_plane = std::max(distance_ - 4.0f * radius_, 0.002f * distance_);
   const float far_plane = distance_ + 4.0f * radius_;
+  // Narrower than framed: widen, so the framed width stays in view.
+  const float widen = frame_aspect_ > a ? frame_aspect_ / a : 1.0f;
+  const float t = std::tan(0.5f * fov_y_) * widen;
   if (orthographic_) {
-    const float h = distance_ * std::tan(0.5f * fov_y_);
+    const float h = distance_ * t;
     return glm::ortho(-h * a, h * a, -h, h, near_plane, far_plane);
   }
-  return glm::perspective(fov_y_, a, near_plane, far_plane);
+  return glm::perspective(2.0f * std::atan(t), a, near_plane, far_plane);
 }
 
 }  // namespace gics::render

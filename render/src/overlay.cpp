@@ -7,6 +7,7 @@
 #include "gics/render/renderer.h"
 
 #include <backends/imgui_impl_opengl3.h>
+#include <epoxy/gl.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -234,6 +235,81 @@ void draw_labels(const Painter& p, const Scene& scene, const FrameLayout& L) {
   }
 }
 
+// Whether the surface drawn at pixel (x, y) (origin top left) of a frame `height` tall lies in
+// front of view-space point `eye` by more than `slack`: the frame's depth buffer, unprojected
+// through the cell's projection `proj`.
+bool hidden_at(float x, float y, int height, const CellRect& cell, const glm::mat4& proj,
+               const glm::vec3& eye, float slack) {
+  const int px = static_cast<int>(x), py = height - 1 - static_cast<int>(y);
+  GLfloat depth = 1.0f;
+  glReadPixels(px, py, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  if (!(depth < 1.0f)) return false;  // background: nothing in front
+  const float nx = 2.0f * (x - static_cast<float>(cell.x)) / static_cast<float>(cell.width) - 1.0f;
+  const float ny = 1.0f - 2.0f * (y - static_cast<float>(cell.y)) / static_cast<float>(cell.height);
+  const glm::vec4 v = glm::inverse(proj) * glm::vec4(nx, ny, 2.0f * depth - 1.0f, 1.0f);
+  if (!(std::abs(v.w) > 0.0f)) return false;
+  const float surface = -v.z / v.w;  // distance along the view axis of what was drawn there
+  return surface < -eye.z - slack;
+}
+
+// The ranks of tagged markers (best matches) beside them, and in a line at the cell's lower
+// edge for those facing away or hidden behind the surface ("hidden: 2, 4 (N)"), so no match
+// goes unseen. Reads the frame's depth buffer, so it runs before anything else is drawn on it.
+void draw_marker_tags(const Painter& p, const Scene& scene, const FrameLayout& L, int height) {
+  const float s = p.s, pad = 2.0f * s;
+  for (std::size_t i = 0; i < scene.shapes.size() && i < L.cells.size(); ++i) {
+    const ShapeView& shape = *scene.shapes[i];
+    const CellRect& r = L.cells[i];
+    if (!shape.visible || r.empty()) continue;
+    const glm::mat4 mv = Renderer::model_view(scene, i);
+    const glm::mat4 proj = Renderer::projection(scene, i, r);
+    const glm::mat4 m = proj * mv;
+    const float x0 = static_cast<float>(r.x), y0 = static_cast<float>(r.y);
+    const float x1 = x0 + static_cast<float>(r.width), y1 = y0 + static_cast<float>(r.height);
+    // 2% of the shape's size as drawn: the marker's own surface is never "in front" of it
+    const float slack = 0.02f * shape.radius() * shape.display_scale;
+    std::string far;
+    ImU32 far_color = kInk;
+    p.list.PushClipRect(v2(x0, y0), v2(x1, y1), true);
+    for (const Marker& marker : shape.markers()) {
+      if (marker.label.empty()) continue;
+      const Eigen::Vector3f& q = marker.position;
+      const glm::vec4 eye = mv * glm::vec4(q.x(), q.y(), q.z(), 1.0f);
+      bool facing = true;
+      if (marker.vertex >= 0 && marker.vertex < shape.normals().rows()) {
+        const Eigen::Vector3f n = shape.normals().row(marker.vertex);
+        const glm::vec3 nv = glm::mat3(mv) * glm::vec3(n.x(), n.y(), n.z());
+        facing = glm::dot(nv, -glm::vec3(eye)) > 0.0f;
+      }
+      const glm::vec4 clip = m * glm::vec4(q.x(), q.y(), q.z(), 1.0f);
+      const float ax = x0 + (0.5f * clip.x / clip.w + 0.5f) * static_cast<float>(r.width);
+      const float ay = y0 + (0.5f - 0.5f * clip.y / clip.w) * static_cast<float>(r.height);
+      const bool in_cell = clip.w > 0.0f && ax >= x0 && ax < x1 && ay >= y0 && ay < y1;
+      if (!facing || !in_cell || hidden_at(ax, ay, height, r, proj, glm::vec3(eye), slack)) {
+        far += (far.empty() ? "" : ", ") + marker.label;
+        far_color = to_u32(
+            Rgba{0.45f * marker.color[0], 0.45f * marker.color[1], 0.45f * marker.color[2], 1.0f});
+        continue;
+      }
+      const float w = p.width_of(marker.label) + 2.0f * pad, h = p.f + 2.0f * pad;
+      const float bx = ax + 0.5f * marker.size_px * s + 1.0f * s, by = ay - h - 1.0f * s;
+      p.list.AddRectFilled(v2(bx, by), v2(bx + w, by + h), IM_COL32(255, 255, 255, 220), 2.0f * s);
+      p.list.AddRect(v2(bx, by), v2(bx + w, by + h), to_u32(marker.color), 2.0f * s, 0,
+                     std::max(1.0f, s));
+      p.text(bx + pad, by + pad, kInk, marker.label);
+    }
+    if (!far.empty()) {
+      const std::string line = "hidden: " + far + " (N)";
+      const float h = p.f + 4.0f * s;
+      p.list.AddRectFilled(v2(x0 + 2.0f * s, y1 - h - 2.0f * s),
+                           v2(x0 + 6.0f * s + p.width_of(line), y1 - 2.0f * s),
+                           IM_COL32(255, 255, 255, 200), 2.0f * s);
+      p.text(x0 + 4.0f * s, y1 - h, far_color, line);
+    }
+    p.list.PopClipRect();
+  }
+}
+
 }  // namespace
 
 OverlayPainter::OverlayPainter() {
@@ -314,7 +390,16 @@ void OverlayPainter::draw(const Scene& scene, const FrameLayout& L, int width, i
     }
   }
   draw_labels(p, scene, L);
-  if (!L.plot.empty()) draw_plot(p, scene, L.plot);
+  draw_marker_tags(p, scene, L, height);
+  if (!L.plot.empty() && !o.plot_series.empty()) {
+    draw_plot(p, scene, L.plot);
+  } else if (!L.plot.empty()) {  // reserved: say what will come, in the panel's middle
+    const CellRect& r = L.plot;
+    const Rgba grey{0.45f, 0.45f, 0.48f, 1.0f};
+    p.text_centred(static_cast<float>(r.x) + 0.5f * static_cast<float>(r.width),
+                   static_cast<float>(r.y) + 0.5f * (static_cast<float>(r.height) - p.f),
+                   to_u32(grey), "signature: click a shape");
+  }
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   ImGui::SetCurrentContext(previous == context_ ? nullptr : previous);

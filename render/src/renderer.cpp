@@ -123,6 +123,9 @@ struct Renderer::Impl {
     mesh.set("u_scalar_colors", style.colors ? 1 : 0);
     mesh.set("u_range", glm::vec2(style.min, style.max));
     mesh.set("u_base_color", vec3(shape.base_color));
+    const float opacity =
+        std::isfinite(shape.opacity) ? std::clamp(shape.opacity, 0.0f, 1.0f) : 1.0f;
+    mesh.set("u_opacity", opacity);
     mesh.set("u_flat", scene.flat_shading ? 1 : 0);
     mesh.set("u_wireframe", scene.wireframe ? 1 : 0);
     mesh.set("u_wire_width", scene.wireframe_width_px * scale);
@@ -148,6 +151,15 @@ struct Renderer::Impl {
     glPolygonOffset(1.0f, 1.0f);  // curves and markers on the surface win the depth test
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
+    if (opacity < 1.0f) {
+      // See-through: the nearest layer alone, blended over the background (a depth pass
+      // first, so the shape's own hidden parts do not add up in an order-dependent mess).
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      gpu.draw_surface();
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glEnable(GL_BLEND);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    }
     gpu.draw_surface();
     glDisable(GL_POLYGON_OFFSET_FILL);
 

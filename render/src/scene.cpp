@@ -170,25 +170,66 @@ void ShapeView::set_markers(std::vector<Marker> markers) {
   ++markers_version_;
 }
 
-const Camera& Scene::camera_for(std::size_t cell) const {
-  if (shared_camera || cell >= cell_cameras.size()) return camera;
-  return cell_cameras[cell];
+Camera Scene::camera_for(std::size_t cell) const {
+  if (!shared_camera) return cell < cell_cameras.size() ? cell_cameras[cell] : camera;
+  if (!frame_each || cell >= cell_cameras.size()) return camera;
+  return camera.applied_to(cell_cameras[cell]);
 }
 
 void Scene::fit_all(float cell_aspect) {
   float radius = 0.0f;
   std::vector<glm::vec3> all;
-  std::vector<std::vector<glm::vec3>> each;
   for (const auto& s : shapes) {
     radius = std::max(radius, s->radius() * s->display_scale);
-    each.push_back(framed_points(*s));
-    all.insert(all.end(), each.back().begin(), each.back().end());
+    const std::vector<glm::vec3> points = framed_points(*s);
+    all.insert(all.end(), points.begin(), points.end());
   }
   camera.fit_points(all, radius > 0.0f ? radius : 1.0f, cell_aspect);
   cell_cameras.resize(shapes.size(), camera);
-  for (std::size_t i = 0; i < shapes.size(); ++i)
-    cell_cameras[i].fit_points(each[i], shapes[i]->radius() * shapes[i]->display_scale,
-                               cell_aspect);
+  for (std::size_t i = 0; i < shapes.size(); ++i) fit_cell(i, cell_aspect);
+}
+
+float Scene::layout_aspect(std::size_t cell) const {
+  if (cell < layout_aspects.size() && layout_aspects[cell] > 0.0f) return layout_aspects[cell];
+  return camera_for(cell).frame_aspect();
+}
+
+void Scene::fit_cell(std::size_t cell, float cell_aspect) {
+  frame_cell(cell, cell_aspect);
+  layout_aspects.resize(shapes.size(), 0.0f);
+  layout_aspects[cell] = cell_cameras[cell].frame_aspect();
+}
+
+void Scene::frame_cell(std::size_t cell, float cell_aspect) {
+  if (cell >= shapes.size()) return;
+  cell_cameras.resize(shapes.size(), camera);
+  Camera& c = cell_cameras[cell];
+  if (shared_camera && frame_each) {  // framed as the shared camera looks
+    Camera::Pose pose = c.pose();
+    pose.orientation = camera.pose().orientation;
+    c.set_pose(pose);
+    c.set_orthographic(camera.orthographic());
+  }
+  const ShapeView& s = *shapes[cell];
+  c.fit_points(framed_points(s), s.radius() * s.display_scale, cell_aspect);
+}
+
+void Scene::reframe(std::size_t cell) {
+  if (shared_camera) {
+    if (frame_each)
+      for (std::size_t i = 0; i < shapes.size(); ++i) frame_cell(i, 0.0f);
+    return;  // one camera for shapes of their true sizes: the user's framing stands
+  }
+  if (cell >= shapes.size()) return;
+  cell_cameras.resize(shapes.size(), camera);
+  Camera& c = cell_cameras[cell];
+  const Camera::Pose before = c.pose();
+  const float zoom = before.fit_distance > 0.0f ? before.distance / before.fit_distance : 1.0f;
+  frame_cell(cell, 0.0f);
+  Camera::Pose after = c.pose();
+  after.distance *= zoom;
+  after.target = before.target;
+  c.set_pose(after);
 }
 
 }  // namespace gics::render

@@ -2,7 +2,9 @@
 // gics-viewer end to end, with GL (run under xvfb-run): the main window, loading through the
 // menu's code, clicking a vertex, the heatmap on every shape, sketching, export, bad files,
 // cancelling descriptors, measuring geodesics and sketches snapped to them.
+#include "histogram_widget.h"
 #include "main_window.h"
+#include "parameters_dock.h"
 #include "plot_widget.h"
 #include "shape_row.h"
 #include "sketch.h"
@@ -96,11 +98,20 @@ class ViewerTest : public QObject {
     return SurfacePoint{static_cast<int>(hit->face), b / b.sum()};
   }
   // A click on shape `shape` at `offset` from its cell's centre; the point it picks.
+  // A click near `offset` from the cell's centre: there, or the nearest point of a small ring
+  // around it that shows the shape (a framing may put a hole, e.g. bob's, under the offset).
   std::optional<SurfacePoint> click_on(std::size_t shape, QPoint offset) {
-    const QPoint at = cell_point(shape, offset);
-    const std::optional<SurfacePoint> p = surface_point_at(at, shape);
-    if (p) QTest::mouseClick(&window_->viewport(), Qt::LeftButton, {}, at);
-    return p;
+    for (const int r : {0, 8, 16, 24})
+      for (int k = 0; k < (r == 0 ? 1 : 8); ++k) {
+        const double a = 2.0 * M_PI * k / 8.0;
+        const QPoint at = cell_point(shape, offset + QPoint(static_cast<int>(r * std::cos(a)),
+                                                            static_cast<int>(r * std::sin(a))));
+        if (const std::optional<SurfacePoint> p = surface_point_at(at, shape)) {
+          QTest::mouseClick(&window_->viewport(), Qt::LeftButton, {}, at);
+          return p;
+        }
+      }
+    return std::nullopt;
   }
   // The exact geodesic distance between two surface points: an exact solve from a.
   static double exact_distance(const Mesh& mesh, const SurfacePoint& a, const SurfacePoint& b) {
@@ -753,6 +764,98 @@ class ViewerTest : public QObject {
     QTest::keyClick(window_.get(), Qt::Key_G);
     QVERIFY(!state.params.snap_sketch);
     QVERIFY(!window_->findChild<QAction*>("sketch_mode")->isChecked());
+  }
+
+  // Issue #31 item 7, what peer viewers have: values imported onto a shape, the shape exported
+  // coloured as drawn, the isocontours exported, a shape's colour and opacity, the histogram
+  // of the colormap editor and its handles.
+  void values_in_and_out_colour_opacity_and_the_histogram() {
+    const Mesh& spot = *session().state().shapes[0].mesh;
+    const int n = spot.n_vertices();
+    // a .csv of numpy.savetxt's kind: the vertex ids
+    const QString csv = cache_.filePath("ids.csv");
+    {
+      QFile f(csv);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      for (int v = 0; v < n; ++v) f.write(QByteArray::number(v) + "\n");
+    }
+    QVERIFY(window_->import_values_file(csv, 0));
+    const render::ShapeView& view = *session().state().shapes[0].view;
+    QCOMPARE(static_cast<int>(view.scalar().size()), n);
+    QCOMPARE(view.scalar()[123], 123.0f);
+    QVERIFY(!session().state().shapes[1].view->has_scalar());  // bob has none: plain
+    QCOMPARE(session().scene().overlays.colorbar_label, std::string("imported ids"));
+    QCOMPARE(session().scene().scalar.min, 0.0f);
+    QCOMPARE(session().scene().scalar.max, static_cast<float>(n - 1));
+    // a count that is not the shape's: refused, nothing changed
+    const int errors = window_->error_count();
+    QVERIFY(!window_->import_values_file(csv, 1));
+    QCOMPARE(window_->error_count(), errors + 1);
+    // the histogram: every value counted, and a drag sets the range by hand
+    HistogramWidget& histogram = window_->parameters().histogram();
+    int counted = 0;
+    for (const int c : histogram.counts()) counted += c;
+    QCOMPARE(counted, n);
+    histogram.resize(260, 90);
+    QTest::mousePress(&histogram, Qt::LeftButton, {},
+                      QPoint(static_cast<int>(histogram.x_of(n - 1)), 40));
+    QTest::mouseMove(&histogram, QPoint(static_cast<int>(histogram.x_of(0.5 * n)), 40));
+    QTest::mouseRelease(&histogram, Qt::LeftButton, {},
+                        QPoint(static_cast<int>(histogram.x_of(0.5 * n)), 40));
+    QTRY_VERIFY(!session().state().params.auto_range);
+    QVERIFY(std::abs(session().scene().scalar.max - 0.5f * static_cast<float>(n)) <
+            0.02f * static_cast<float>(n));
+    // the shape as drawn, as a coloured PLY that MeshLab reads
+    const QString ply = cache_.filePath("spot-colored.ply");
+    QVERIFY(window_->export_colored_ply(ply, 0));
+    QFile in(ply);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    const QByteArray bytes = in.readAll();
+    QVERIFY(bytes.startsWith("ply\nformat binary_little_endian 1.0\n"));
+    QVERIFY(bytes.contains(QByteArray("element vertex ") + QByteArray::number(n)));
+    QVERIFY(!window_->export_colored_ply(cache_.filePath("bob.ply"), 1));  // shows no values
+    QVERIFY(!QFile::exists(cache_.filePath("bob.ply")));
+    session().set_show_imported(false);
+    ViewerParams p = session().state().params;
+    p.auto_range = true;
+    session().set_params(p);
+    window_->parameters().set_params(p);
+    // the isocontours as drawn, as OBJ polylines
+    session().set_source(0, Source::vertex(200), "spot v:200");
+    session().wait_for_source();
+    const QString obj = cache_.filePath("contours.obj");
+    QVERIFY(window_->export_isocontours(obj));
+    QFile contours(obj);
+    QVERIFY(contours.open(QIODevice::ReadOnly));
+    const QByteArray text = contours.readAll();
+    QCOMPARE(static_cast<std::size_t>(text.count("\nl ")),
+             session().state().source->contour_curves);
+    QVERIFY(session().state().source->contour_curves > 0);
+    // bob red and half see-through: lighter over the white background than opaque red
+    const auto bob_pixel = [&] {
+      render::ExportOptions o;
+      o.width = 400;
+      o.height = 200;
+      o.supersample = 1;
+      o.overlays = false;
+      const render::Image image = window_->viewport().render_image(o);
+      render::Scene scene = session().scene();
+      scene.overlays.reserve_panels = false;
+      const render::CellRect c = render::Renderer::cell_rect(scene, 400, 200, 1, 1.0f);
+      double sum = 0.0;
+      for (int y = c.y; y < c.y + c.height; ++y)
+        for (int x = c.x; x < c.x + c.width; ++x)
+          sum +=
+              image.rgba[4 * (static_cast<std::size_t>(y) * 400 + static_cast<std::size_t>(x)) + 1];
+      return sum;  // green: 0 on opaque red, towards 255 where white shows through
+    };
+    session().set_shape_look(1, {1.0f, 0.0f, 0.0f}, 1.0f);
+    const double opaque = bob_pixel();
+    session().set_shape_look(1, {1.0f, 0.0f, 0.0f}, 0.5f);
+    const double half = bob_pixel();
+    QVERIFY2(half > opaque * 1.05, qPrintable(QString("%1 vs %2").arg(half).arg(opaque)));
+    QCOMPARE(session().state().shapes[1].view->opacity, 0.5f);
+    session().set_shape_look(1, {0.78f, 0.78f, 0.80f}, 1.0f);
   }
 
   void cleanupTestCase() { window_.reset(); }

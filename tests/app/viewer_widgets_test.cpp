@@ -7,6 +7,7 @@
 #include "main_window.h"
 #include "parameters_dock.h"
 #include "params_io.h"
+#include "plot_widget.h"
 #include "session.h"
 #include "sketch.h"
 #include "viewport.h"
@@ -62,6 +63,22 @@ struct ExactSession {
     p.samples = samples;
     session.set_params(p);
     session.add_mesh(std::move(mesh), "shape");
+  }
+};
+
+// A session with its own descriptor cache and the given parameters.
+struct CachedSession {
+  QTemporaryDir cache;
+  Session session;
+  explicit CachedSession(const ViewerParams& p = {}) {
+    session.set_cache_dir(cache.path().toStdString());
+    session.set_params(p);
+  }
+  // A pick of vertex v of shape `shape`, waited for.
+  void pick(std::size_t shape, int v) {
+    const SurfacePoint at = vertex_point(*session.state().shapes[shape].mesh, v);
+    session.pick(shape, at.face, at.bary, v);
+    session.wait_for_source();
   }
 };
 
@@ -757,6 +774,133 @@ class ViewerWidgetsTest : public QObject {
     QVERIFY(svg.find("<polyline") != std::string::npos);
     QVERIFY(svg.find("length &lt;l&gt;") != std::string::npos);
     QVERIFY(svg.find("</svg>") != std::string::npos);
+  }
+
+  // Issue #31 item 3: the matches are the best D_GICS, spread apart, best first, and listed.
+  void matches_are_the_best_spread_apart_and_listed() {
+    ViewerParams p;
+    p.best_matches = 5;
+    CachedSession cached(p);
+    Session& session = cached.session;
+    QCOMPARE(session.load_files({kMeshes + "/spot.obj", kMeshes + "/bob.obj"}), 2);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    cached.pick(0, 1000);
+    const auto rows = session.matches();
+    QCOMPARE(rows.size(), std::size_t{10});  // five on each shape
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const ViewerShape& s = session.state().shapes[rows[k].shape];
+      QCOMPARE(rows[k].rank, static_cast<int>(k % 5) + 1);
+      QCOMPARE(rows[k].distance, s.heatmap[rows[k].vertex]);
+      if (rows[k].rank > 1) QVERIFY(rows[k].distance >= rows[k - 1].distance);
+    }
+    QCOMPARE(rows[0].vertex, 1000);  // the source matches itself, at D_GICS 0
+    QCOMPARE(rows[0].distance, 0.0);
+    for (std::size_t shape = 0; shape < 2; ++shape) {
+      const ViewerShape& s = session.state().shapes[shape];
+      const double apart = app::match_separation(*s.mesh);
+      QVERIFY(apart > 0.0);
+      for (std::size_t a = 0; a < s.matches.size(); ++a)
+        for (std::size_t b = a + 1; b < s.matches.size(); ++b)
+          QVERIFY((s.mesh->V().row(s.matches[a].vertex) - s.mesh->V().row(s.matches[b].vertex))
+                      .norm() >= apart);
+      // nothing better was skipped but a vertex too near a better match
+      const double worst = s.matches.back().distance;
+      for (Eigen::Index v = 0; v < s.heatmap.size(); ++v)
+        if (s.heatmap[v] < worst) {
+          bool near = false;
+          for (const app::Match& m : s.matches)
+            near = near || m.vertex == v ||
+                   (s.mesh->V().row(m.vertex) - s.mesh->V().row(v)).norm() < apart;
+          QVERIFY2(near, qPrintable(QString("vertex %1 skipped").arg(v)));
+        }
+      // the markers: tagged with the ranks, the best one larger
+      std::vector<const render::Marker*> tagged;
+      for (const render::Marker& m : s.view->markers())
+        if (!m.label.empty()) tagged.push_back(&m);
+      QCOMPARE(tagged.size(), std::size_t{5});
+      QCOMPARE(tagged[0]->label, std::string("1"));
+      for (std::size_t k = 1; k < tagged.size(); ++k)
+        QVERIFY(tagged[0]->size_px > tagged[k]->size_px);
+    }
+    // turning to a match: the camera then looks against the match's normal (as drawn)
+    const Session::MatchRow far = rows[7];
+    session.turn_to_vertex(far.shape, far.vertex);
+    const render::ShapeView& view = *session.state().shapes[far.shape].view;
+    const Eigen::Vector3f n =
+        render::up_rotation(view.up) * view.normals().row(far.vertex).transpose();
+    const render::Camera c = session.scene().camera_for(far.shape);
+    const glm::vec3 to_eye = glm::normalize(c.eye() - c.target());
+    QVERIFY(glm::dot(to_eye, glm::vec3(n.x(), n.y(), n.z())) > 0.5f);
+  }
+
+  // Issue #31 item 5: declining exact goes back to heat, whose heatmaps return at once.
+  void declining_exact_returns_to_the_previous_method_and_its_heatmaps() {
+    CachedSession cached;
+    Session& session = cached.session;
+    QCOMPARE(session.load_files({kMeshes + "/spot.obj"}), 1);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    const Mesh& spot = *session.state().shapes[0].mesh;
+    cached.pick(0, 10);
+    const Eigen::VectorXd heat = session.state().shapes[0].heatmap;
+    QCOMPARE(heat.size(), Eigen::Index{spot.n_vertices()});
+    ViewerParams p = session.state().params;
+    p.method = Method::exact;
+    session.set_params(p);
+    QCOMPARE(session.state().shapes[0].descriptor_status, DescriptorStatus::awaiting);
+    session.decline_exact_descriptors();
+    session.wait_for_source();
+    QCOMPARE(session.state().params.method, Method::heat);
+    QTRY_VERIFY_WITH_TIMEOUT(session.state().shapes[0].heatmap.size() == heat.size(), 30000);
+    QVERIFY((session.state().shapes[0].heatmap - heat).cwiseAbs().maxCoeff() < 1e-12);
+  }
+
+  // Issue #31 item 4: pins of shapes of different scales are each drawn over their d_max,
+  // and the plot's texts are never cut at the widths the dock takes in a 1024+ window.
+  void plot_normalizes_pins_of_other_scales_and_clips_no_text() {
+    CachedSession cached;
+    Session& session = cached.session;
+    QCOMPARE(session.load_files({kMeshes + "/spot.obj"}), 1);
+    Mesh big = *session.state().shapes[0].mesh;
+    big = make_mesh(big.V() * 10.0, big.F());  // ten times spot
+    session.add_mesh(std::move(big), "spot x10");
+    cached.pick(0, 1000);
+    QVERIFY(!session.plot_normalized());
+    session.pin_source();
+    cached.pick(1, 1000);
+    QVERIFY(session.plot_normalized());  // d_max ten times apart
+    const auto plotted = session.plotted();
+    QCOMPARE(plotted.size(), std::size_t{2});
+    // the same vertex of the same shape at ten times the size: one curve over d_max
+    for (Eigen::Index i = 0; i < plotted[0].signature.radii.size(); ++i) {
+      QVERIFY(std::abs(plotted[0].signature.radii[i] - plotted[1].signature.radii[i]) < 1e-9);
+      QVERIFY(std::abs(plotted[0].signature.lengths[i] - plotted[1].signature.lengths[i]) < 1e-6);
+    }
+    QVERIFY(QString::fromStdString(session.scene().overlays.plot_x_label).contains("d_max"));
+    // the dock's plot: long names, every width from the narrowest dock up
+    PlotWidget plot;
+    std::vector<render::PlotSeries> series;
+    for (const PlottedSignature& s : plotted)
+      series.push_back(app::signature_series(s.signature, s.label + " with a long name", s.color));
+    plot.set_series(series, "geodesic radius r / d_max", "isocontour length / d_max");
+    for (const int width : {240, 320, 480, 800}) {
+      plot.resize(width, 220);
+      const PlotWidget::Layout L = plot.layout();
+      const QRectF widget(0, 0, width, 220);
+      const QFontMetricsF fm(plot.font());
+      QCOMPARE(L.legend.size(), series.size());
+      for (std::size_t k = 0; k < L.legend.size(); ++k) {
+        QVERIFY2(widget.contains(L.legend[k]), qPrintable(QString("legend at %1").arg(width)));
+        // whole unless one name alone is wider than the widget
+        const QString name = QString::fromStdString(series[k].name);
+        if (fm.horizontalAdvance(name) + 40.0 < width) QCOMPARE(L.legend_texts[k], name);
+      }
+      for (const QRectF& r : {L.x_label, L.y_label})
+        QVERIFY2(widget.contains(r), qPrintable(QString("label at %1").arg(width)));
+      QCOMPARE(L.x_text, QString("geodesic radius r / d_max"));
+      QCOMPARE(L.y_text, QString("isocontour length / d_max"));
+      QVERIFY(widget.contains(L.plot) && L.plot.height() > 40.0);
+      for (const QRectF& r : L.legend) QVERIFY(!r.intersects(L.plot));
+    }
   }
 };
 

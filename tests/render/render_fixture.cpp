@@ -28,7 +28,7 @@ render::Scene RenderTest::scene_of(const std::vector<const Mesh*>& meshes) {
     scene.shapes.push_back(
         std::make_shared<render::ShapeView>("shape" + std::to_string(i++), *mesh));
   scene.overlays.enabled = false;
-  scene.fit_all();
+  scene.fit_all(1.0f);  // framed for square cells, as the goldens were drawn
   return scene;
 }
 

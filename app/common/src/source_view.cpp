@@ -203,22 +203,51 @@ render::PlotSeries signature_series(const Signature& s, std::string name, render
   return series;
 }
 
-std::vector<render::Marker> best_match_markers(const Mesh& mesh, const Eigen::VectorXd& distances,
-                                               int k, render::Rgba color) {
+std::vector<Match> best_matches(const Mesh& mesh, const Eigen::VectorXd& distances, int k,
+                                double separation) {
+  std::vector<Match> out;
+  if (k <= 0 || distances.size() != mesh.n_vertices()) return out;
   std::vector<int> order;
   for (Eigen::Index v = 0; v < distances.size(); ++v)
     if (std::isfinite(distances[v])) order.push_back(static_cast<int>(v));
-  const auto count =
-      static_cast<std::size_t>(std::clamp<int>(k, 0, static_cast<int>(order.size())));
-  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count), order.end(),
-                    [&](int a, int b) {
-                      return distances[a] < distances[b] || (distances[a] == distances[b] && a < b);
-                    });
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return distances[a] < distances[b] || (distances[a] == distances[b] && a < b);
+  });
+  const double s2 = separation > 0.0 && std::isfinite(separation) ? separation * separation : 0.0;
+  for (const int v : order) {
+    const Eigen::Vector3d x = mesh.V().row(v).transpose();
+    const bool apart = std::all_of(out.begin(), out.end(), [&](const Match& m) {
+      return (mesh.V().row(m.vertex).transpose() - x).squaredNorm() >= s2;
+    });
+    if (s2 > 0.0 && !apart) continue;
+    out.push_back({v, distances[v]});
+    if (static_cast<int>(out.size()) == k) break;
+  }
+  return out;
+}
+
+double match_separation(const Mesh& mesh) {
+  if (mesh.n_vertices() == 0) return 0.0;
+  const Eigen::Vector3d lo = mesh.V().colwise().minCoeff(), hi = mesh.V().colwise().maxCoeff();
+  return 0.05 * (hi - lo).norm();
+}
+
+std::vector<render::Marker> match_markers(const Mesh& mesh, const std::vector<Match>& matches,
+                                          render::Rgba color) {
   std::vector<render::Marker> markers;
-  for (std::size_t i = 0; i < count; ++i)
-    markers.push_back(
-        {mesh.V().row(order[i]).transpose().cast<float>(), color, i == 0 ? 14.0f : 10.0f});
+  for (std::size_t i = 0; i < matches.size(); ++i) {
+    render::Marker m{mesh.V().row(matches[i].vertex).transpose().cast<float>(), color,
+                     i == 0 ? 16.0f : 10.0f};
+    m.label = std::to_string(i + 1);
+    m.vertex = matches[i].vertex;
+    markers.push_back(std::move(m));
+  }
   return markers;
+}
+
+std::vector<render::Marker> best_match_markers(const Mesh& mesh, const Eigen::VectorXd& distances,
+                                               int k, render::Rgba color) {
+  return match_markers(mesh, best_matches(mesh, distances, k, match_separation(mesh)), color);
 }
 
 std::vector<float> to_float(const Eigen::VectorXd& values) {

@@ -5,6 +5,7 @@
 #include "gics/core/support/error.h"
 #include "support/checked_count.h"
 #include "support/regular_file.h"
+#include "support/text_lines.h"
 
 #include <algorithm>
 #include <bit>
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace gics {
 namespace {
@@ -193,6 +195,29 @@ Eigen::VectorXd read_npy_vector(const std::filesystem::path& path) {
     }
   }
   return values;
+}
+
+Eigen::VectorXd read_vector(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".npy") return read_npy_vector(path);
+  if (ext != ".csv" && ext != ".txt")
+    throw InvalidArgument(path.string() + ": per-vertex values are read from .npy, .csv or .txt");
+  const std::string name = path.string();
+  const std::string text = detail::read_file(name);
+  std::vector<double> values;
+  detail::TextLines lines(text);
+  while (lines.next()) {
+    const auto& tokens = lines.tokens();
+    double v = 0.0;
+    if (tokens.size() != 1 || !detail::parse_double(tokens[0], v))
+      throw FormatError(detail::at(name, lines.line()) + "expected one number a line, got '" +
+                        std::string(tokens[0]) + (tokens.size() > 1 ? " ...'" : "'"));
+    values.push_back(v);
+  }
+  if (values.empty()) throw FormatError(name + ": no values");
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
 std::string format_value(double value) {

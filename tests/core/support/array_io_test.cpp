@@ -119,6 +119,47 @@ TEST(ArrayIo, CsvRoundTripsEveryDouble) {
   EXPECT_EQ(format_value(std::numeric_limits<double>::quiet_NaN()), "nan");
 }
 
+TEST(ArrayIo, ReadVectorTakesWhatWriteVectorWritesAndNumpyText) {
+  const auto dir = test::temp_dir();
+  for (const char* name : {"r.csv", "r.npy"}) {
+    write_vector(dir / name, sample());
+    const Eigen::VectorXd back = read_vector(dir / name);
+    ASSERT_EQ(back.size(), sample().size()) << name;
+    for (Eigen::Index i = 0; i < back.size(); ++i)
+      EXPECT_TRUE(back[i] == sample()[i] || (std::isnan(back[i]) && std::isnan(sample()[i])))
+          << name << " " << i;
+  }
+  // numpy.savetxt's form: '%.18e' a line, a '#' header, a blank line at the end
+  {
+    std::ofstream out(dir / "r.txt");
+    out << "# values\n1.000000000000000000e+00\n-2.5e-3\n\n";
+  }
+  const Eigen::VectorXd txt = read_vector(dir / "r.txt");
+  ASSERT_EQ(txt.size(), 2);
+  EXPECT_EQ(txt[0], 1.0);
+  EXPECT_EQ(txt[1], -2.5e-3);
+}
+
+TEST(ArrayIo, ReadVectorNamesTheLineThatIsNotANumber) {
+  const auto dir = test::temp_dir();
+  {
+    std::ofstream out(dir / "bad.csv");
+    out << "1\n2\n3,4\n";
+  }
+  try {
+    read_vector(dir / "bad.csv");
+    FAIL() << "a line of two values was read";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3: expected one number a line"),
+              std::string::npos)
+        << e.what();
+  }
+  { std::ofstream out(dir / "empty.csv"); }
+  EXPECT_THROW(read_vector(dir / "empty.csv"), FormatError);
+  EXPECT_THROW(read_vector(dir / "values.json"), InvalidArgument);
+  EXPECT_THROW(read_vector(dir / "missing.csv"), IoError);
+}
+
 TEST(ArrayIo, UnknownExtensionIsRefused) {
   const auto dir = test::temp_dir();
   EXPECT_THROW(write_vector(dir / "d.txt", sample()), InvalidArgument);

@@ -29,9 +29,17 @@ class Camera {
   /// aspect (width / height): vertically, or horizontally when the view is narrower than tall.
   void fit(const glm::vec3& center, float radius, float aspect = 1.0f);
   /// Frames `points` (about the origin, which becomes the target; keeps the orientation) so
-  /// that their projection fills the view of the given aspect with a small margin: tighter
-  /// than fit() for elongated shapes. `radius` bounds them and sets the clip planes.
-  void fit_points(std::span<const glm::vec3> points, float radius, float aspect = 1.0f);
+  /// that their projection fills a view of the given aspect with a small margin: tighter than
+  /// fit() for elongated shapes. `aspect` 0 frames them for the aspect of their own projection,
+  /// which with projection_matrix()'s widening fills a view of every aspect in its limiting
+  /// direction. `radius` bounds them and sets the clip planes.
+  void fit_points(std::span<const glm::vec3> points, float radius, float aspect = 0.0f);
+  /// The aspect the last fit framed for: projection_matrix() widens the field of view of a
+  /// narrower view so that what was framed stays in it (a layout change never clips a shape).
+  float frame_aspect() const { return frame_aspect_; }
+  /// This camera's orientation, projection kind, and zoom and pan relative to its own last
+  /// fit, applied to `frame`'s framing: a shared camera driving cells framed for their shapes.
+  Camera applied_to(const Camera& frame) const;
   /// Turns the camera (about its target, +y kept up) to look along -direction, so a surface
   /// whose normal is `direction` faces the viewer; the elevation is kept within [-25°, 50°] so
   /// the shape is not seen from straight above or below.
@@ -58,13 +66,18 @@ class Camera {
     float distance = 3.0f;
     float radius = 1.0f;
     bool orthographic = false;
+    float frame_aspect = 1.0f;  ///< frame_aspect()
+    float fit_distance = 0.0f;  ///< the distance of the last fit (0: unknown, no zoom applied)
   };
-  Pose pose() const { return {orientation_, target_, distance_, radius_, orthographic_}; }
+  Pose pose() const {
+    return {orientation_, target_, distance_, radius_, orthographic_, frame_aspect_, fit_distance_};
+  }
   /// Restores a pose (a non-unit orientation is normalized; bad numbers keep the current one).
   void set_pose(const Pose& pose);
 
   glm::mat4 view_matrix() const;
   /// Projection for a cell of aspect width/height; near/far planes follow the framed radius.
+  /// A cell narrower than frame_aspect() gets a wider field of view (the framed width kept).
   glm::mat4 projection_matrix(float aspect) const;
 
   const glm::vec3& target() const { return target_; }
@@ -79,6 +92,8 @@ class Camera {
   float radius_ = 1.0f;
   float fov_y_ = glm::radians(35.0f);
   bool orthographic_ = false;
+  float frame_aspect_ = 1.0f;
+  float fit_distance_ = 0.0f;
 };
 
 }  // namespace gics::render

@@ -44,9 +44,11 @@ struct FrameLayout {
 /// The layout of `scene` in a width×height frame at `pixel_scale` (text, margins and marker
 /// sizes multiply by it). `overlays` false (an export without overlays) gives the whole frame
 /// to the grid. The grid has a cell for each visible shape (a hidden one leaves no gap); its
-/// column count is
-/// Scene::columns when set, else the one that gives the largest cells (ties to a count that
-/// fills every row); an incomplete last row is centred, so no empty cell shows.
+/// column count is Scene::columns when set, else the one at which the shapes, framed as they
+/// were last fitted (Scene::layout_aspect), show largest (within 3%, one that fills every
+/// row). With Scene::tight_cells, cells are no larger than those framings need and the grid is
+/// centred in its room; an incomplete last row is centred, so no empty cell shows.
+/// Overlays::reserve_panels keeps the panels' places while they are empty.
 FrameLayout layout_frame(const Scene& scene, int width, int height, float pixel_scale = 1.0f,
                          bool overlays = true);
 

@@ -56,6 +56,10 @@ struct Marker {
   Eigen::Vector3f position = Eigen::Vector3f::Zero();
   Rgba color{1.0f, 0.2f, 0.1f, 1.0f};
   float size_px = 12.0f;
+  /// Drawn beside it by the overlays (a match's rank); a tagged marker on the side facing away
+  /// or hidden is listed at its cell's lower edge instead ("hidden: 2, 4 (N)").
+  std::string label{};
+  int vertex = -1;  ///< the vertex it marks, whose normal says which way it faces (-1: none)
 };
 
 /// Text anchored at a point of the shape (a measured path's length at its midpoint), drawn with
@@ -107,6 +111,8 @@ class ShapeView {
   /// shapes of very different sizes share one camera); picking still returns mesh coordinates.
   float display_scale = 1.0f;
   Rgb base_color{0.78f, 0.78f, 0.80f};
+  /// 1 opaque; below, the surface's nearest layer is blended over what lies behind it.
+  float opacity = 1.0f;
 
  private:
   void finish_geometry();
@@ -166,14 +172,27 @@ struct Overlays {
   std::vector<PlotSeries> plot_series;
   std::vector<PlotMark> plot_marks;  ///< e.g. the isocontour radii drawn, in their colours
   std::string plot_marks_label = "isocontours drawn";
+  /// The plot's panel and the bottom band (two text lines and the colorbar) keep their place
+  /// while empty, so the cells do not move when a pick fills them (the viewer).
+  bool reserve_panels = false;
 };
 
 struct Scene {
   std::vector<std::shared_ptr<ShapeView>> shapes;
-  int columns = 0;            ///< grid columns; 0: chosen by layout_frame() for the frame
+  int columns = 0;  ///< grid columns; 0: chosen by layout_frame() for the frame
+  /// Cells no larger than the shapes' framings need, the grid centred (the viewer and its
+  /// exports); false: the cells share out the whole room (gics figure sizes its image by it).
+  bool tight_cells = false;
   bool shared_camera = true;  ///< one camera for all cells, else `cell_cameras`
+  /// With the shared camera: each cell framed for its own shape (`cell_cameras` hold the
+  /// framings), the shared camera's orientation, zoom and pan applied to all (linked views);
+  /// false: the shared camera alone, so shapes keep their relative sizes.
+  bool frame_each = false;
   Camera camera;
-  std::vector<Camera> cell_cameras;  ///< one per shape when !shared_camera
+  std::vector<Camera> cell_cameras;  ///< one per shape: its own, or its framing (frame_each)
+  /// Each shape's projected aspect at its last fit (fit_all, fit_cell; not reframe): what the
+  /// layout sizes the cells by, so turning a camera never moves the cells.
+  std::vector<float> layout_aspects;
   ScalarStyle scalar;
   bool flat_shading = false;
   bool wireframe = false;
@@ -185,11 +204,23 @@ struct Scene {
   Overlays overlays;
 
   /// The camera of cell i.
-  const Camera& camera_for(std::size_t cell) const;
+  Camera camera_for(std::size_t cell) const;
   /// Fits the shared camera to every shape (each centred in its cell, turned upright) and each
-  /// cell camera to its shape, for cells of the given aspect (width / height): the framed
-  /// shapes' projections fill the cell, keeping the cameras' orientations.
-  void fit_all(float cell_aspect = 1.0f);
+  /// cell camera to its shape (with the shared orientation when frame_each), for cells of the
+  /// given aspect (width / height), or for cells of any aspect when it is 0 (Camera::
+  /// fit_points): the framed shapes' projections fill the cell, keeping the orientations.
+  void fit_all(float cell_aspect = 0.0f);
+  /// Fits cell camera i alone, as fit_all() does (e.g. for a shape just added).
+  void fit_cell(std::size_t cell, float cell_aspect = 0.0f);
+  /// The aspect the layout gives cell i's shape: layout_aspects[i], else its camera's.
+  float layout_aspect(std::size_t cell) const;
+  /// After a turn: frames cell i anew for the orientation it now has, keeping the zoom relative
+  /// to the fit and the pan (with frame_each, the shared camera's are kept and every cell is
+  /// framed anew), so a turned shape that was whole in its cell stays whole.
+  void reframe(std::size_t cell);
+
+ private:
+  void frame_cell(std::size_t cell, float cell_aspect);  // fit_cell() but for layout_aspects
 };
 
 }  // namespace gics::render

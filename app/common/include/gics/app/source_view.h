@@ -91,7 +91,26 @@ std::string length_axis_label(bool normalized);
 render::PlotSeries signature_series(const Signature& signature, std::string name,
                                     render::Rgba color = {0.1f, 0.3f, 0.9f, 1.0f});
 
-/// Markers at the k vertices of smallest finite distance (the best matches), best first.
+/// A best match: a vertex and its distance (D_GICS) to the source.
+struct Match {
+  int vertex = -1;
+  double distance = 0.0;
+};
+
+/// The k best matches, best first: the smallest finite distances, each at least `separation`
+/// (mesh units, straight line) from every better one, so that the best vertex's neighbours do
+/// not crowd out the next region; separation 0 gives the k smallest distances.
+std::vector<Match> best_matches(const Mesh& mesh, const Eigen::VectorXd& distances, int k,
+                                double separation = 0.0);
+
+/// The separation the viewer and `gics render` use: 5% of the mesh's bounding-box diagonal.
+double match_separation(const Mesh& mesh);
+
+/// Markers at `matches`, tagged with their ranks (1 = best) and vertices; the best larger.
+std::vector<render::Marker> match_markers(const Mesh& mesh, const std::vector<Match>& matches,
+                                          render::Rgba color = kMatchMarkerColor);
+
+/// match_markers(best_matches(mesh, distances, k, match_separation(mesh))).
 std::vector<render::Marker> best_match_markers(const Mesh& mesh, const Eigen::VectorXd& distances,
                                                int k = 1, render::Rgba color = kMatchMarkerColor);
 

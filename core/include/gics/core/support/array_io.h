@@ -31,6 +31,12 @@ MatrixXfRowMajor read_npy_f4_matrix(const std::filesystem::path& path);
 /// values written by write_vector(). Throws IoError or FormatError.
 Eigen::VectorXd read_npy_vector(const std::filesystem::path& path);
 
+/// Reads per-vertex values from .npy (read_npy_vector) or text (.csv, .txt: one value a line,
+/// as write_csv() writes them and numpy.savetxt does; '#' comments and blank lines skipped),
+/// chosen by the extension (case-insensitive). Throws IoError, FormatError naming file:line,
+/// or InvalidArgument for another extension.
+Eigen::VectorXd read_vector(const std::filesystem::path& path);
+
 /// Writes one value a line in the shortest form that reads back to the same double
 /// (std::to_chars); infinities as "inf" / "-inf", NaN as "nan".
 void write_csv(std::ostream& out, const Eigen::VectorXd& values);
