@@ -96,15 +96,18 @@ class ViewerLayoutTest : public QObject {
     const QString shot = QString("%1/viewer_layout_%2.png").arg(GICS_TEST_OUTPUT).arg(++step_);
     v.grabFramebuffer().save(shot);
     const render::Scene& scene = session().scene();
+    double least = 1.0;
     for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
       if (!scene.shapes[i]->visible) continue;
       const Fit f = fit_of(scene, i, v.frame_width(), v.frame_height(),
                            static_cast<float>(v.devicePixelRatioF()));
+      least = std::min(least, f.fill);
       const QString where = QString("%1: %2 (%3)").arg(what, scene.shapes[i]->name().c_str(), shot);
       QVERIFY2(f.inside, qPrintable(where + " is clipped: " + f.worst.c_str()));
       QVERIFY2(f.fill >= kMinFill,
                qPrintable(where + QString(" fills %1 of its cell").arg(f.fill)));
     }
+    qInfo("%s: every shape inside its cell, the least filled at %.2f", what, least);
   }
 
   // A real click on shape `i`: at the first of its vertices from `v` on that shows (the pick
@@ -225,6 +228,7 @@ class ViewerLayoutTest : public QObject {
       // what the export draws: the window's scene without the reserved empty panels
       render::Scene scene = session().scene();
       scene.overlays.reserve_panels = false;
+      double least = 1.0;
       for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
         const Fit f = fit_of(scene, i, o.width, o.height, o.scale);
         const QString where = QString("%1x%2 export: %3")
@@ -233,7 +237,10 @@ class ViewerLayoutTest : public QObject {
                                   .arg(scene.shapes[i]->name().c_str());
         QVERIFY2(f.inside, qPrintable(where + " is clipped: " + f.worst.c_str()));
         QVERIFY2(f.fill >= kMinFill, qPrintable(where + QString(" fills %1").arg(f.fill)));
+        least = std::min(least, f.fill);
       }
+      qInfo("%dx%d export: every shape inside its cell, the least filled at %.2f", o.width,
+            o.height, least);
       const render::Image image = window_->viewport().render_image(o);
       QCOMPARE(image.width, o.width);
       const std::string path = std::string(GICS_TEST_OUTPUT) + "/viewer_layout_export_" +
