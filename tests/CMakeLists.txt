@@ -253,13 +253,15 @@ if(GICS_BUILD_VIEWER)
                                                           GICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     # Ten minutes of random real events (label slow; in a GICS_SANITIZE build with the viewer
     # it is the issue's sanitizer monkey test): GICS_MONKEY_SECONDS, GICS_MONKEY_SEED.
+    # (QtTest's watchdog ends a test function after 5 minutes unless QTEST_FUNCTION_TIMEOUT.)
     gics_add_viewer_test(viewer_monkey_test SOURCES app/viewer_monkey_test.cpp
-                         COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+                         COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24"
+                         ENVIRONMENT QT_QPA_PLATFORM=xcb QTEST_FUNCTION_TIMEOUT=1400000)
     target_compile_definitions(viewer_monkey_test PRIVATE GICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_tests_properties(viewer_monkey_test PROPERTIES LABELS slow TIMEOUT 1500)
     # A real session timed (minutes): label slow, out of the default run.
     gics_add_viewer_test(viewer_session_test SOURCES app/viewer_session_test.cpp
-                         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+                         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ENVIRONMENT QT_QPA_PLATFORM=xcb QTEST_FUNCTION_TIMEOUT=2300000)
     target_compile_definitions(viewer_session_test PRIVATE GICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_tests_properties(viewer_session_test PROPERTIES LABELS slow TIMEOUT 2400)
     # The scripted use of the README: pick, screenshot, quit (exit 1 on any error).

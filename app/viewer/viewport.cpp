@@ -143,6 +143,7 @@ render::Image Viewport::render_image(const render::ExportOptions& options) {
   // to come go to the shapes (the grid re-flows for the image's aspect, same order, cameras).
   render::Scene scene = session_.scene();
   scene.overlays.reserve_panels = false;
+  scene.overlays.hints = false;  // "hidden: 2, 4 (N)" is for the window, not the page
   return renderer_->render_image(scene, options);
 }
 

@@ -298,7 +298,7 @@ void draw_marker_tags(const Painter& p, const Scene& scene, const FrameLayout& L
                      std::max(1.0f, s));
       p.text(bx + pad, by + pad, kInk, marker.label);
     }
-    if (!far.empty()) {
+    if (!far.empty() && scene.overlays.hints) {
       const std::string line = "hidden: " + far + " (N)";
       const float h = p.f + 4.0f * s;
       p.list.AddRectFilled(v2(x0 + 2.0f * s, y1 - h - 2.0f * s),

@@ -175,6 +175,9 @@ struct Overlays {
   /// The plot's panel and the bottom band (two text lines and the colorbar) keep their place
   /// while empty, so the cells do not move when a pick fills them (the viewer).
   bool reserve_panels = false;
+  /// Hints for the person at the window (the "hidden: 2, 4 (N)" line of a cell); exports,
+  /// which are read on paper, leave them out.
+  bool hints = true;
 };
 
 struct Scene {
