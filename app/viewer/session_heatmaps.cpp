@@ -41,6 +41,10 @@ void Session::recompute_heatmaps(std::optional<std::uint64_t> only) {
     s.heatmap_refined = true;
     s.heatmap_refining = false;
     if (!state_.source || !(s.descriptors || s.sampled)) continue;
+    // Between a change of n and the source recomputed for it, the source and the descriptors
+    // have different sample counts: no map yet (it comes with the new source), not an error.
+    const Descriptors& d = s.descriptors ? *s.descriptors : s.sampled->descriptors;
+    if (d.unit_radii.size() != state_.source->signature.lengths.size()) continue;
     try {
       if (s.descriptors) {
         s.heatmap = distance_map(state_.source->signature, *s.descriptors);

@@ -195,6 +195,7 @@ float Scene::layout_aspect(std::size_t cell) const {
 }
 
 void Scene::fit_cell(std::size_t cell, float cell_aspect) {
+  if (cell >= shapes.size()) return;
   frame_cell(cell, cell_aspect);
   layout_aspects.resize(shapes.size(), 0.0f);
   layout_aspects[cell] = cell_cameras[cell].frame_aspect();

@@ -833,6 +833,30 @@ class ViewerWidgetsTest : public QObject {
     QVERIFY(glm::dot(to_eye, glm::vec3(n.x(), n.y(), n.z())) > 0.5f);
   }
 
+  // Found by the monkey test: going back to an n whose descriptors are in memory put up
+  // "heatmap of spot: the source signature has 100 samples, the target descriptors 32" until
+  // the source was recomputed for the new n. Now there is no map meanwhile, and no error.
+  void changing_n_back_reports_no_mismatch_while_the_source_catches_up() {
+    ViewerParams p;
+    p.samples = 32;
+    CachedSession cached(p);
+    Session& session = cached.session;
+    QSignalSpy errors(&session, &Session::error);
+    QCOMPARE(session.load_files({kMeshes + "/spot.obj"}), 1);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    p.samples = 100;
+    session.set_params(p);
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    cached.pick(0, 7);
+    p.samples = 32;  // its descriptors come back from memory at once
+    session.set_params(p);
+    session.wait_for_source();
+    QTRY_VERIFY_WITH_TIMEOUT(!session.descriptors_busy(), 120000);
+    QCOMPARE(errors.count(), 0);
+    QCOMPARE(session.state().source->signature.lengths.size(), Eigen::Index{32});
+    QCOMPARE(session.state().shapes[0].heatmap[7], 0.0);  // the map for the new n is there
+  }
+
   // Issue #31 item 5: declining exact goes back to heat, whose heatmaps return at once.
   void declining_exact_returns_to_the_previous_method_and_its_heatmaps() {
     CachedSession cached;

@@ -7,7 +7,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace gics::test {
 namespace {
@@ -73,6 +75,45 @@ TEST(Camera, FitPointsFramesAnElongatedShapeTighterThanItsSphere) {
     EXPECT_LE(std::abs(clip.y / clip.w), 1.0f);
   }
   EXPECT_NEAR(widest, 0.94f, 0.01f);
+}
+
+TEST(Camera, FitPointsForAnyAspectKeepsTheShapeWholeAndFilledInEveryView) {
+  // The 4x1 box framed for its own aspect: in a view of any aspect, from 1:5 to 5:1 (a cell
+  // after any layout change), every corner is inside and the limiting side is 94% filled.
+  std::vector<glm::vec3> points;
+  for (const float x : {-2.0f, 2.0f})
+    for (const float y : {-0.5f, 0.5f})
+      for (const float z : {-0.1f, 0.1f}) points.emplace_back(x, y, z);
+  for (const bool ortho : {false, true}) {
+    Camera c;
+    c.set_view(render::StandardView::front);
+    c.set_orthographic(ortho);
+    c.fit_points(points, std::sqrt(17.0f) / 2.0f);
+    EXPECT_NEAR(c.frame_aspect(), 4.0f, 0.2f);
+    for (const float aspect : {0.2f, 0.5f, 1.0f, 2.0f, 4.0f, 5.0f}) {
+      const glm::mat4 pv = c.projection_matrix(aspect) * c.view_matrix();
+      float widest = 0.0f;
+      for (const glm::vec3& p : points) {
+        const glm::vec4 clip = pv * glm::vec4(p, 1.0f);
+        EXPECT_LE(std::abs(clip.x / clip.w), 1.0f) << aspect;
+        EXPECT_LE(std::abs(clip.y / clip.w), 1.0f) << aspect;
+        widest = std::max({widest, std::abs(clip.x / clip.w), std::abs(clip.y / clip.w)});
+      }
+      EXPECT_NEAR(widest, 0.94f, 0.02f) << aspect << (ortho ? " orthographic" : "");
+    }
+  }
+}
+
+TEST(Camera, AppliedToAFramingKeepsTheZoomAndTheOrientation) {
+  Camera shared = Camera::from_spherical(30.0f, 10.0f, 3.0f), frame;
+  shared.fit(glm::vec3(0.0f), 1.0f);
+  frame.fit(glm::vec3(0.0f), 0.25f);  // a shape a quarter the size, framed alone
+  shared.zoom(0.5f);                  // the user zooms in twice
+  const Camera c = shared.applied_to(frame);
+  EXPECT_NEAR(c.distance(), 0.5f * frame.distance(), 1e-5f);
+  EXPECT_NEAR(glm::length(glm::normalize(c.eye() - c.target()) -
+                          glm::normalize(shared.eye() - shared.target())),
+              0.0f, 1e-5f);
 }
 
 TEST(Camera, TurntableKeepsTheWorldUpAndStopsShortOfThePoles) {
