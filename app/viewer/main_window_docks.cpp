@@ -70,15 +70,15 @@ void MainWindow::build_docks() {
     const render::ShapeView& view = *session_.state().shapes[index].view;
     QMenu menu(this);
     menu.addAction("Colour…", this, [this, index] {
-      const render::ShapeView& v = *session_.state().shapes[index].view;
-      const QColor c = QColorDialog::getColor(
-          QColor::fromRgbF(v.base_color[0], v.base_color[1], v.base_color[2]), this,
-          "Shape colour");
-      if (c.isValid())
-        session_.set_shape_look(index,
-                                {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
-                                 static_cast<float>(c.blueF())},
-                                v.opacity);
+      const render::Rgb was = session_.state().shapes[index].view->base_color;
+      const QColor c =
+          QColorDialog::getColor(QColor::fromRgbF(was[0], was[1], was[2]), this, "Shape colour");
+      // the dialog ran its own event loop: the shape may have gone meanwhile
+      if (!c.isValid() || index >= session_.state().shapes.size()) return;
+      session_.set_shape_look(index,
+                              {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
+                               static_cast<float>(c.blueF())},
+                              session_.state().shapes[index].view->opacity);
     });
     QMenu* opacity = menu.addMenu("Opacity");
     for (const int percent : {100, 75, 50, 25}) {
@@ -143,6 +143,7 @@ void MainWindow::build_docks() {
   tabifyDockWidget(plot_dock, matches_dock);
   plot_dock->raise();
   connect(matches_, &MatchesTable::match_chosen, this, [this](const Session::MatchRow& r) {
+    if (r.shape >= session_.state().shapes.size()) return;
     session_.turn_to_vertex(r.shape, r.vertex);
     statusBar()->showMessage(
         QString("match %1 on %2: vertex %3, D_GICS %4")
