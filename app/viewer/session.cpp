@@ -207,7 +207,11 @@ void Session::close_shape(std::size_t index) {
                                       static_cast<std::ptrdiff_t>(index));
   if (!state_.source)
     for (ViewerShape& s : state_.shapes) s.heatmap.resize(0);
-  if (update_display_scales()) fit_all();
+  shape_set_changed();
+}
+
+void Session::shape_set_changed() {
+  if (update_display_scales()) fit_all();  // every shape changed size on screen
   recompute_heatmaps();
   recompute_curve_matches();
   refresh_scene();
@@ -242,12 +246,7 @@ void Session::reopen_closed_shape() {
             [](const Measurement& a, const Measurement& b) { return a.id < b.id; });
   emit message(QString("reopened %1 (Ctrl+Z again for what came before)")
                    .arg(QString::fromStdString(s.name())));
-  if (update_display_scales()) fit_all();
-  recompute_heatmaps();
-  recompute_curve_matches();
-  refresh_scene();
-  emit shapes_changed();
-  emit changed();
+  shape_set_changed();
   start_next_descriptor_job();
   if (state_.params.show_crest_lines) compute_crest_lines();
 }

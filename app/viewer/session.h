@@ -301,6 +301,8 @@ class Session : public QObject {
   };
   std::vector<ClosedShape> closed_shapes_;
   void reopen_closed_shape();
+  // After a shape closed or came back: scales, heatmaps, curve matches, the scene, signals.
+  void shape_set_changed();
   std::uint64_t undo_step_ = 0;  // the last step given to a source change, measurement or close
   RepairQuestion ask_repair_;
   QString curve_matches_;  // the last curve-matching report, shown while the query lasts  // none:

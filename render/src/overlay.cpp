@@ -237,8 +237,8 @@ void draw_labels(const Painter& p, const Scene& scene, const FrameLayout& L) {
 
 // Whether the surface drawn at pixel (x, y) (origin top left) of a frame `height` tall lies in
 // front of view-space point `eye` by more than `slack`: the frame's depth buffer, unprojected
-// through the cell's projection `proj`.
-bool hidden_at(float x, float y, int height, const CellRect& cell, const glm::mat4& proj,
+// through `unproject`, the inverse of the cell's projection.
+bool hidden_at(float x, float y, int height, const CellRect& cell, const glm::mat4& unproject,
                const glm::vec3& eye, float slack) {
   const int px = static_cast<int>(x), py = height - 1 - static_cast<int>(y);
   GLfloat depth = 1.0f;
@@ -246,7 +246,7 @@ bool hidden_at(float x, float y, int height, const CellRect& cell, const glm::ma
   if (!(depth < 1.0f)) return false;  // background: nothing in front
   const float nx = 2.0f * (x - static_cast<float>(cell.x)) / static_cast<float>(cell.width) - 1.0f;
   const float ny = 1.0f - 2.0f * (y - static_cast<float>(cell.y)) / static_cast<float>(cell.height);
-  const glm::vec4 v = glm::inverse(proj) * glm::vec4(nx, ny, 2.0f * depth - 1.0f, 1.0f);
+  const glm::vec4 v = unproject * glm::vec4(nx, ny, 2.0f * depth - 1.0f, 1.0f);
   if (!(std::abs(v.w) > 0.0f)) return false;
   const float surface = -v.z / v.w;  // distance along the view axis of what was drawn there
   return surface < -eye.z - slack;
@@ -263,7 +263,7 @@ void draw_marker_tags(const Painter& p, const Scene& scene, const FrameLayout& L
     if (!shape.visible || r.empty()) continue;
     const glm::mat4 mv = Renderer::model_view(scene, i);
     const glm::mat4 proj = Renderer::projection(scene, i, r);
-    const glm::mat4 m = proj * mv;
+    const glm::mat4 m = proj * mv, unproject = glm::inverse(proj);
     const float x0 = static_cast<float>(r.x), y0 = static_cast<float>(r.y);
     const float x1 = x0 + static_cast<float>(r.width), y1 = y0 + static_cast<float>(r.height);
     // 2% of the shape's size as drawn: the marker's own surface is never "in front" of it
@@ -285,7 +285,7 @@ void draw_marker_tags(const Painter& p, const Scene& scene, const FrameLayout& L
       const float ax = x0 + (0.5f * clip.x / clip.w + 0.5f) * static_cast<float>(r.width);
       const float ay = y0 + (0.5f - 0.5f * clip.y / clip.w) * static_cast<float>(r.height);
       const bool in_cell = clip.w > 0.0f && ax >= x0 && ax < x1 && ay >= y0 && ay < y1;
-      if (!facing || !in_cell || hidden_at(ax, ay, height, r, proj, glm::vec3(eye), slack)) {
+      if (!facing || !in_cell || hidden_at(ax, ay, height, r, unproject, glm::vec3(eye), slack)) {
         far += (far.empty() ? "" : ", ") + marker.label;
         far_color = to_u32(
             Rgba{0.45f * marker.color[0], 0.45f * marker.color[1], 0.45f * marker.color[2], 1.0f});
